@@ -1,0 +1,38 @@
+"""Kinematic backstepping control, eq. (15), and the first-order command filters of SPEC §4."""
+
+from __future__ import annotations
+
+import math
+
+
+def relative_speed(u_r: float, v_r: float, w_r: float) -> float:
+    """U_r = |(u_r, v_r, w_r)|, the speed through the water (before eq. 14)."""
+    return math.sqrt(u_r * u_r + v_r * v_r + w_r * w_r)
+
+
+def virtual_target_speed(k_b: float, k_1: float, U_r: float, psi_e: float, theta_e: float, xe: float) -> float:
+    """Speed of the virtual target along the path, eq. (15): u_F = k_b U_r cos(psi_e) cos(theta_e) + k_1 x_e."""
+    return k_b * U_r * math.cos(psi_e) * math.cos(theta_e) + k_1 * xe
+
+
+def virtual_rates(
+    k_theta: float,
+    k_psi: float,
+    theta: float,
+    theta_tilde: float,
+    psi_tilde: float,
+    theta_d_dot: float,
+    psi_d_dot: float,
+):
+    """Desired pitch and yaw rates, eq. (15): q_d = -k_theta th~ + th_d', r_d = cos(th) (-k_psi psi~ + psi_d')."""
+    q_d = -k_theta * theta_tilde + theta_d_dot
+    r_d = math.cos(theta) * (-k_psi * psi_tilde + psi_d_dot)
+    return q_d, r_d
+
+
+def filter_rate(difference: float, T_f: float) -> float:
+    """First-order command filter, SPEC §4: xi' = (c - xi)/T_f, which is also the estimate of c'.
+
+    ``difference`` is c - xi (wrapped for yaw by the caller).
+    """
+    return difference / T_f

@@ -1,0 +1,123 @@
+"""Currents, disturbances and thrust schedules: piecewise-in-time sums of constant and sinusoidal terms.
+
+Eqs (38)-(40) are such schedules: each channel is a list of pieces, piece k holding from its start time
+until the next piece starts, and each piece is a sum of terms a, a sin(omega t + phi), a cos(omega t + phi).
+Time t inside a term is absolute simulation time, as the paper writes it.
+
+The engine evaluates a schedule at the time of an RK4 stage but picks the piece from the step's midpoint
+(``t_piece``), so that a step that ends exactly on a switch time uses the piece it started in: no step
+straddles a switch (SPEC §7; the scenario loader rejects a dt that does not divide the switch times).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+TERM_CONST = 0
+TERM_SIN = 1
+TERM_COS = 2
+TERM_KINDS = {"const": TERM_CONST, "sin": TERM_SIN, "cos": TERM_COS}
+
+#: Channels of the schedule table, in engine order: earth-frame current (m/s), disturbances as
+#: accelerations (eq. 4; m/s^2, rad/s^2), open-loop thrust (N, N m).
+CHANNELS = (
+    "current.u", "current.v", "current.w",
+    "disturbance.u", "disturbance.v", "disturbance.w", "disturbance.q", "disturbance.r",
+    "thrust.X", "thrust.M", "thrust.N",
+)  # fmt: skip
+CUR_U, CUR_V, CUR_W, DIST_U, DIST_V, DIST_W, DIST_Q, DIST_R, THR_X, THR_M, THR_N = range(len(CHANNELS))
+
+
+@dataclass(frozen=True)
+class Term:
+    """One term of a piece: kind 'const' (a), 'sin' (a sin(omega t + phi)) or 'cos' (a cos(omega t + phi))."""
+
+    kind: str
+    a: float
+    omega: float = 0.0
+    phi: float = 0.0
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A schedule piece: the sum of its terms, from ``start`` [s] until the next piece starts."""
+
+    start: float
+    terms: tuple[Term, ...]
+
+
+Schedule = tuple[Piece, ...]
+ZERO: Schedule = (Piece(0.0, ()),)
+
+
+def constant(value: float) -> Schedule:
+    """A schedule holding one constant value for all time."""
+    return (Piece(0.0, (Term("const", float(value)),)),)
+
+
+class ScheduleTable(NamedTuple):
+    """All channels' schedules packed into flat arrays (the engine's form; build with :func:`pack`).
+
+    Pieces of channel c are ``piece_ptr[c]:piece_ptr[c+1]``; terms of piece k are ``term_ptr[k]:term_ptr[k+1]``.
+    """
+
+    piece_ptr: np.ndarray  # int64 (n_channels + 1,)
+    piece_start: np.ndarray  # float64 (n_pieces,)
+    term_ptr: np.ndarray  # int64 (n_pieces + 1,)
+    term_kind: np.ndarray  # int64 (n_terms,)
+    term_a: np.ndarray  # float64 (n_terms,)
+    term_omega: np.ndarray
+    term_phi: np.ndarray
+
+
+def pack(channels: dict[str, Schedule]) -> ScheduleTable:
+    """Pack named channel schedules (missing channels are zero) into a :class:`ScheduleTable`."""
+    unknown = set(channels) - set(CHANNELS)
+    if unknown:
+        raise ValueError(f"unknown schedule channels {sorted(unknown)}")
+    piece_ptr, starts, term_ptr = [0], [], [0]
+    kinds, amps, omegas, phis = [], [], [], []
+    for name in CHANNELS:
+        for piece in channels.get(name, ZERO):
+            starts.append(piece.start)
+            for term in piece.terms:
+                kinds.append(TERM_KINDS[term.kind])
+                amps.append(term.a)
+                omegas.append(term.omega)
+                phis.append(term.phi)
+            term_ptr.append(len(kinds))
+        piece_ptr.append(len(starts))
+    i64 = np.int64
+    return ScheduleTable(
+        np.array(piece_ptr, dtype=i64), np.array(starts, dtype=float), np.array(term_ptr, dtype=i64),
+        np.array(kinds, dtype=i64), np.array(amps, dtype=float), np.array(omegas, dtype=float),
+        np.array(phis, dtype=float),
+    )  # fmt: skip
+
+
+def schedule_value(tab: ScheduleTable, channel: int, t: float, t_piece: float) -> float:
+    """Value of one channel at time t, using the piece in force at ``t_piece`` (eqs 38-40)."""
+    first, last = tab.piece_ptr[channel], tab.piece_ptr[channel + 1]
+    k = first
+    for j in range(first + 1, last):
+        if tab.piece_start[j] <= t_piece:
+            k = j
+    value = 0.0
+    for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
+        kind = tab.term_kind[i]
+        if kind == TERM_CONST:
+            value += tab.term_a[i]
+        elif kind == TERM_SIN:
+            value += tab.term_a[i] * math.sin(tab.term_omega[i] * t + tab.term_phi[i])
+        else:
+            value += tab.term_a[i] * math.cos(tab.term_omega[i] * t + tab.term_phi[i])
+    return value
+
+
+def switch_times(channels: dict[str, Schedule]) -> list[float]:
+    """Every piece start after t = 0, over all channels (where a step must not straddle)."""
+    return sorted({p.start for sched in channels.values() for p in sched if p.start > 0.0})

@@ -1,0 +1,45 @@
+"""Adaptive line-of-sight guidance, eqs (11), (12), (16), and its error angles (SPEC §3)."""
+
+from __future__ import annotations
+
+import math
+
+from auvbench.angles import sat, wrap
+
+
+def lookahead_distance(l: float, k_c: float, c: float, c_max: float) -> float:
+    """Curvature-adaptive look-ahead distance, eq. (12): l (2.5 - sat(k_c |c| / c_max)).
+
+    Lies in [1.5 l, 2.5 l]; where c_max is 0 (no curvature in this channel) the ratio is 0 and the result is
+    2.5 l (SPEC §3).
+    """
+    ratio = 0.0 if c_max == 0.0 else k_c * abs(c) / c_max
+    return l * (2.5 - sat(ratio))
+
+
+def alos_desired_angles(
+    theta_f: float, psi_f: float, ye: float, ze: float, d_theta: float, d_psi: float, alpha_hat: float, beta_hat: float
+):
+    """Desired pitch and yaw of the ALOS law, eq. (11)."""
+    theta_d = theta_f + math.atan(ze / d_theta) + alpha_hat
+    psi_d = psi_f - math.atan(ye / d_psi) - beta_hat
+    return theta_d, psi_d
+
+
+def alos_adaptation(ye: float, ze: float, d_theta: float, d_psi: float, theta_e: float, k_alpha: float, k_beta: float):
+    """Rates of the angle-of-attack and crab-angle estimates, eq. (16), as printed.
+
+    With eq. (11) this is a correctly signed integral action; alpha_hat then converges to -alpha of
+    eq. (7) (the paper's sign slip, SPEC §3).
+    """
+    alpha_dot = k_alpha * ze * d_theta / math.sqrt(d_theta * d_theta + ze * ze)
+    beta_dot = k_beta * ye * d_psi * math.cos(theta_e) / math.sqrt(d_psi * d_psi + ye * ye)
+    return alpha_dot, beta_dot
+
+
+def alos_error_angles(theta: float, psi: float, theta_f: float, psi_f: float, alpha_hat: float, beta_hat: float):
+    """Estimated error angles of ALOS: theta_e = theta - alpha_hat - theta_f, psi_e = wrap(psi + beta_hat - psi_f).
+
+    SPEC §3: eq. (9)'s theta + alpha - theta_f with the unknown alpha replaced by its estimate -alpha_hat.
+    """
+    return theta - alpha_hat - theta_f, wrap(psi + beta_hat - psi_f)

@@ -1,0 +1,121 @@
+"""Parametric 3D paths p(s) with analytic p'(s), p''(s), and the Serret-Frenet quantities of eqs (5)-(8).
+
+A path is a type code and a small parameter vector (plain floats, so a compiled engine can use it). The
+registry :data:`PATH_TYPES` maps the names used in scenario files to codes and parameter names; the
+parameter s is not arc length in general, so the rates per unit arc length divide by |p'(s)| (SPEC §2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+S_CURVE = 0
+LINE = 1
+
+
+@dataclass(frozen=True)
+class PathType:
+    """A registered path type: its engine code, parameter names (in order) and their defaults."""
+
+    code: int
+    params: tuple[str, ...]
+    defaults: dict[str, float]
+    description: str
+
+
+PATH_TYPES: dict[str, PathType] = {
+    "s-curve": PathType(
+        S_CURVE,
+        ("amplitude", "half_period", "slope"),
+        {"amplitude": 50.0, "half_period": 50.0, "slope": 0.1},
+        "x = s, y = amplitude sin(pi s / half_period), z = slope s (eq. 37 with the defaults)",
+    ),
+    "line": PathType(
+        LINE,
+        ("x0", "y0", "z0", "heading", "dive"),
+        {"x0": 0.0, "y0": 0.0, "z0": 0.0, "heading": 0.0, "dive": 0.0},
+        "straight line from (x0, y0, z0), heading and dive angle (rad, dive > 0 goes down), s = arc length",
+    ),
+}
+
+
+def path_point(kind: int, prm, s: float):
+    """p(s), p'(s), p''(s) of a path, as nine floats (x, y, z, x', y', z', x'', y'', z'')."""
+    if kind == S_CURVE:
+        a, half, slope = prm[0], prm[1], prm[2]
+        w = math.pi / half
+        sn, cs = math.sin(w * s), math.cos(w * s)
+        return s, a * sn, slope * s, 1.0, a * w * cs, slope, 0.0, -a * w * w * sn, 0.0
+    # LINE
+    x0, y0, z0, hd, dv = prm[0], prm[1], prm[2], prm[3], prm[4]
+    dx, dy, dz = math.cos(dv) * math.cos(hd), math.cos(dv) * math.sin(hd), math.sin(dv)
+    return x0 + s * dx, y0 + s * dy, z0 + s * dz, dx, dy, dz, 0.0, 0.0, 0.0
+
+
+def frame_angles(x1: float, y1: float, z1: float):
+    """Path-frame pitch and yaw, eq. (5): theta_f = -atan(z'/sqrt(x'^2 + y'^2)), psi_f = atan2(y', x')."""
+    return -math.atan(z1 / math.sqrt(x1 * x1 + y1 * y1)), math.atan2(y1, x1)
+
+
+def frame_rates(x1: float, y1: float, z1: float, x2: float, y2: float, z2: float):
+    """Rates of the path frame per unit arc length (c_f, c_u) and the speed |p'(s)|, eq. (6) and SPEC §2.
+
+    c_u = (d psi_f/ds)/|p'| and c_f = (d theta_f/ds)/|p'|, so that psi_f' = c_u u_F and theta_f' = c_f u_F
+    when the virtual target moves with s' = u_F/|p'|.
+    """
+    h2 = x1 * x1 + y1 * y1
+    h = math.sqrt(h2)
+    speed = math.sqrt(h2 + z1 * z1)
+    dpsi = (x1 * y2 - y1 * x2) / h2
+    dh = (x1 * x2 + y1 * y2) / h
+    dtheta = -(z2 * h - z1 * dh) / (h2 + z1 * z1)
+    return dtheta / speed, dpsi / speed, speed
+
+
+FRAME_STANDARD = 0
+FRAME_PAPER_EQ8 = 1
+#: Variant `frame` of SPEC §2: names used in method files -> engine codes.
+FRAMES = {"standard": FRAME_STANDARD, "paper-eq8": FRAME_PAPER_EQ8}
+
+
+def position_error(frame: int, theta_f: float, psi_f: float, dx: float, dy: float, dz: float):
+    """Along-track, cross-track and vertical errors P_e = R1 (eta1 - eta_d1), eq. (8).
+
+    ``frame`` selects R1: FRAME_STANDARD is (R_z(psi_f) R_y(theta_f))^T, whose first row is the path tangent;
+    FRAME_PAPER_EQ8 is the matrix exactly as eq. (8) prints it (SPEC §2 variant `frame`).
+    """
+    ct, st = math.cos(theta_f), math.sin(theta_f)
+    cp, sp = math.cos(psi_f), math.sin(psi_f)
+    if frame == FRAME_STANDARD:
+        xe = cp * ct * dx + sp * ct * dy - st * dz
+        ye = -sp * dx + cp * dy
+        ze = cp * st * dx + sp * st * dy + ct * dz
+    else:
+        xe = cp * ct * dx + sp * dy - cp * st * dz
+        ye = -sp * ct * dx + cp * dy + sp * st * dz
+        ze = st * dx + ct * dz
+    return xe, ye, ze
+
+
+def rotation_matrix(frame: int, theta_f: float, psi_f: float) -> np.ndarray:
+    """R1 of eq. (8) as a 3x3 array (for tests and plots; the engine uses :func:`position_error`)."""
+    cols = [position_error(frame, theta_f, psi_f, *e) for e in np.eye(3)]
+    return np.array(cols).T
+
+
+def max_rates(kind: int, prm, s_start: float, s_end: float, n: int = 20001):
+    """c_f,max and c_u,max of eq. (12): max |c_f|, |c_u| over s in [s_start, s_end], sampled densely.
+
+    A sampled maximum below 1e-12 is round-off of an exactly zero rate (a line; the pitch of a helix) and
+    is returned as 0, which :func:`auvbench.guidance.alos.lookahead_distance` treats as "no adaptation".
+    """
+    cf_max = cu_max = 0.0
+    for s in np.linspace(s_start, s_end, n):
+        pt = path_point(kind, prm, float(s))
+        cf, cu, _ = frame_rates(*pt[3:])
+        cf_max = max(cf_max, abs(cf))
+        cu_max = max(cu_max, abs(cu))
+    return (cf_max if cf_max >= 1e-12 else 0.0), (cu_max if cu_max >= 1e-12 else 0.0)

@@ -1,0 +1,119 @@
+"""From validated configurations to a finished run: the engine's inputs, the run, and its result object."""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from auvbench import engine
+from auvbench import environment as env
+from auvbench.config import Method, Scenario, config_hash
+from auvbench.methods import MethodParams, method_params
+from auvbench.metrics import METRIC_KEYS, from_accumulators
+from auvbench.paths import PATH_TYPES, max_rates
+
+
+def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
+    """The engine form of a scenario (with the method's open-loop thrust channels, if any)."""
+    ptype = PATH_TYPES[scenario.path_type]
+    prm = np.array([scenario.path_params[k] for k in ptype.params], dtype=float)
+    cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
+    return engine.Problem(
+        plant=scenario.plant,
+        model=scenario.vehicle,
+        path_kind=ptype.code,
+        path_prm=prm,
+        cf_max=cf_max,
+        cu_max=cu_max,
+        sched=env.pack({**scenario.schedules, **method.thrust}),
+        y_max=scenario.limits["cross_track"],
+        z_max=scenario.limits["vertical"],
+        theta_max=math.radians(scenario.limits["pitch_deg"]),
+    )
+
+
+def initial_state(scenario: Scenario, pr: engine.Problem, mp: MethodParams) -> np.ndarray:
+    """The augmented initial state: the scenario's plant state, s = 0, estimates 0, filters and NDO set."""
+    X0 = np.zeros(engine.N_STATES)
+    for i, name in enumerate(engine.STATES[:10]):
+        X0[i] = scenario.initial[name]
+    engine.initialise(X0, pr, mp)
+    return X0
+
+
+@dataclass
+class RunResult:
+    """One finished (or failed) run: stored trajectory, metrics and provenance."""
+
+    scenario: str
+    method: str
+    t: np.ndarray
+    states: np.ndarray
+    signals: np.ndarray
+    metrics: dict[str, Any]
+    manifest: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def failed(self) -> bool:
+        return bool(self.metrics["diverged"])
+
+    def to_pandas(self):
+        """The stored trajectory as a DataFrame: time, every state, then every signal."""
+        import pandas as pd
+
+        data = {"t": self.t}
+        data.update({name: self.states[:, i] for i, name in enumerate(engine.STATES)})
+        data.update({name: self.signals[:, i] for i, name in enumerate(engine.SIGNALS)})
+        return pd.DataFrame(data)
+
+
+def run(scenario: Scenario, method: Method) -> RunResult:
+    """Simulate one (scenario, method) pair with the fixed-step RK4 engine."""
+    start = time.perf_counter()
+    pr = build_problem(scenario, method)
+    mp = method_params(method, scenario.vehicle)
+    X0 = initial_state(scenario, pr, mp)
+    dt = scenario.dt
+    n_steps = scenario.n_steps
+    every = round(scenario.output_interval / dt)
+    n_window = round(scenario.window_start / dt)
+    T, XS, SIG, acc, stored, status, t_fail = engine.simulate(X0, dt, n_steps, every, n_window, pr, mp)
+    wall = time.perf_counter() - start
+
+    failed = status != engine.FAIL_NONE
+    values = dict.fromkeys(METRIC_KEYS) if failed else from_accumulators(acc)
+    metrics = {
+        "scenario": scenario.name,
+        "method": method.name,
+        **values,
+        "diverged": failed,
+        "t_diverged": None if not failed else float(t_fail),
+        "failure": engine.FAIL_REASONS[status] or None,
+        "window_start": scenario.window_start,
+        "window_end": scenario.duration,
+        "n_samples": int(acc[0]),
+        "dt": dt,
+        "frame": method.frame,
+        "sgn": method.sgn,
+        "config_hash": config_hash(scenario.resolved, method.resolved),
+    }
+    from auvbench import __version__
+
+    manifest = {
+        "scenario": scenario.name,
+        "method": method.name,
+        "config_hash": metrics["config_hash"],
+        "auvbench_version": __version__,
+        "dt": dt,
+        "n_steps": n_steps,
+        "output_interval": scenario.output_interval,
+        "wall_time_s": wall,
+        "sources": {"scenario": scenario.source, "method": method.source},
+        "scenario_config": scenario.resolved,
+        "method_config": method.resolved,
+    }
+    return RunResult(scenario.name, method.name, T[:stored], XS[:stored], SIG[:stored], metrics, manifest)

@@ -1,0 +1,1 @@
+"""Bundled scenario, method and vehicle files (data only; read through auvbench.config)."""
