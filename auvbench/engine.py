@@ -228,26 +228,35 @@ RK4_B = np.array([1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0])
 RK4_C = np.array([0.0, 0.5, 0.5, 1.0])
 
 
+def rk_stage_state(X, K, i, h, Xs):
+    """Xs = X + h sum_k A[i, k] K[k]: the state at which stage i of the tableau is evaluated."""
+    for j in range(X.shape[0]):
+        acc = X[j]
+        for k in range(i):
+            acc += h * RK4_A[i, k] * K[k, j]
+        Xs[j] = acc
+
+
+def rk_final_state(X, K, h, out):
+    """out = X + h sum_k B[k] K[k]: the state after a step, from its stage derivatives."""
+    for j in range(X.shape[0]):
+        acc = X[j]
+        for k in range(K.shape[0]):
+            acc += h * RK4_B[k] * K[k, j]
+        out[j] = acc
+
+
 def rk_step(t, h, X, K, Xs, sig, pr, mp, out):
     """One explicit Runge-Kutta step of the closed loop with the tableau (RK4_A, RK4_B, RK4_C).
 
     ``K[0]`` must already hold f(t, X) (the caller evaluated it for the signals at t); ``out`` receives
     X(t + h). Every stage picks schedule pieces at the step's midpoint, so no step straddles a switch.
     """
-    n_stage, n = K.shape
     t_piece = t + 0.5 * h
-    for i in range(1, n_stage):
-        for j in range(n):
-            acc = X[j]
-            for k in range(i):
-                acc += h * RK4_A[i, k] * K[k, j]
-            Xs[j] = acc
+    for i in range(1, K.shape[0]):
+        rk_stage_state(X, K, i, h, Xs)
         closed_loop(t + RK4_C[i] * h, t_piece, Xs, K[i], sig, pr, mp)
-    for j in range(n):
-        acc = X[j]
-        for k in range(n_stage):
-            acc += h * RK4_B[k] * K[k, j]
-        out[j] = acc
+    rk_final_state(X, K, h, out)
 
 
 def initialise(X0, pr: Problem, mp: MethodParams):

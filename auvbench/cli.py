@@ -1,0 +1,204 @@
+"""The command-line interface: thin typer commands over the library (the only module importing typer).
+
+A user's mistake (bad YAML, unknown name, missing results) is one line on stderr and exit code 2; a run
+that fails (diverges) is reported, the other runs go on, and the command exits with 1 at the end.
+Heavy modules are imported inside the commands so that `--help` and `list` answer at once.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="auvbench: reproduce and extend the 3D path-following comparison of NDO-ABSC, ALOS+BS, LOS+NDOBS "
+    "and ILOS+NDOBS for an underactuated AUV.",
+)
+
+PAPER_CASES = ("case1", "case2")
+OutOption = Annotated[Path, typer.Option("--out", "-o", help="Results folder (read and written).")]
+
+
+class UserError(Exception):
+    """A mistake in the command line itself."""
+
+
+def _fail(message: str) -> typer.Exit:
+    typer.echo(f"error: {message}", err=True)
+    return typer.Exit(2)
+
+
+def _user_errors():
+    from auvbench.config import ConfigError
+    from auvbench.results import ResultsError
+
+    return (ConfigError, ResultsError, UserError)
+
+
+def _version(value: bool) -> None:
+    if value:
+        from auvbench import __version__
+
+        typer.echo(f"auvbench {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Show the version and exit.")
+    ] = False,
+) -> None:
+    pass
+
+
+def _split(values: list[str]) -> list[str]:
+    out = []
+    for v in values:
+        out.extend(p.strip() for p in v.split(",") if p.strip())
+    return out
+
+
+def _parse_sets(sets: list[str], targets: list[str]) -> dict[str, dict[str, object]]:
+    """`--set name.key.sub=value` -> {name: {"key.sub": value}}; name is a selected case or method."""
+    from auvbench.config import parse_value
+
+    out: dict[str, dict[str, object]] = {}
+    for item in sets:
+        if "=" not in item or "." not in item.split("=", 1)[0]:
+            raise UserError(f"--set {item}: expected NAME.KEY=VALUE, e.g. ndo-absc.guidance.k_alpha=1.0")
+        lhs, rhs = item.split("=", 1)
+        name, key = lhs.split(".", 1)
+        if name not in targets:
+            raise UserError(f"--set {item}: '{name}' is not a selected case or method ({', '.join(targets)})")
+        out.setdefault(name, {})[key] = parse_value(rhs)
+    return out
+
+
+@app.command()
+def run(
+    cases: Annotated[list[str], typer.Argument(help="Scenario names or paths; 'all' means case1 and case2.")],
+    method: Annotated[
+        list[str],
+        typer.Option("--method", "-m", help="'all' (the paper's four), names or paths; repeat or use commas."),
+    ] = ["all"],  # noqa: B006 - typer reads the default
+    out: OutOption = Path("results"),
+    set_: Annotated[
+        list[str], typer.Option("--set", help="Override a parameter: NAME.KEY=VALUE (NAME: a case or method).")
+    ] = [],  # noqa: B006
+) -> None:
+    """Simulate every (case, method) pair and write results/<case>/<method>/."""
+    try:
+        from auvbench.config import load_method, load_scenario
+        from auvbench.methods import PAPER_METHODS
+
+        case_refs = [c for ref in _split(cases) for c in (PAPER_CASES if ref == "all" else (ref,))]
+        method_refs = [m for ref in _split(method) for m in (PAPER_METHODS if ref == "all" else (ref,))]
+        case_refs = list(dict.fromkeys(case_refs))
+        method_refs = list(dict.fromkeys(method_refs))
+        names = [Path(r).stem for r in case_refs + method_refs]
+        overrides = _parse_sets(set_, names)
+        # Validate everything before the first run: a bad file writes nothing.
+        scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
+        methods = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+
+    from tqdm import tqdm
+
+    from auvbench.results import write_run
+    from auvbench.runner import run as run_one
+
+    failed = []
+    pairs = [(s, m) for s in scenarios for m in methods]
+    with tqdm(pairs, desc="runs", unit="run", disable=None) as bar:
+        for scenario, meth in bar:
+            bar.set_postfix_str(f"{scenario.name}/{meth.name}")
+            result = run_one(scenario, meth)
+            if overrides:
+                result.manifest["overrides"] = {k: overrides.get(k, {}) for k in (scenario.name, meth.name)}
+            write_run(out, result)
+            m = result.metrics
+            if result.failed:
+                failed.append(f"{scenario.name}/{meth.name}")
+                tqdm.write(f"{scenario.name}/{meth.name}: FAILED at t = {m['t_diverged']:.2f} s: {m['failure']}")
+            else:
+                tqdm.write(
+                    f"{scenario.name}/{meth.name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
+                    f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m "
+                    f"({result.manifest['wall_time_s']:.2f} s)"
+                )
+    typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
+    if failed:
+        typer.echo(f"{len(failed)} run(s) failed: {', '.join(failed)}", err=True)
+        raise typer.Exit(1)
+
+
+@app.command()
+def table(
+    out: OutOption = Path("results"),
+    format: Annotated[str, typer.Option("--format", "-f", help="markdown, csv or latex.")] = "markdown",
+    paper: Annotated[bool, typer.Option("--paper", help="Show the paper's values and our deviation.")] = False,
+) -> None:
+    """Print the MAE/RMSE table of the stored results (layout of Tables 2-3) and write results/table.*."""
+    from auvbench.report import FORMATS
+
+    if format not in FORMATS:
+        raise _fail(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
+    try:
+        from auvbench.report import metrics_table, orderings, render, window_note, write_tables
+
+        df = metrics_table(out, paper=paper)
+        typer.echo(render(df, format, window_note(out)), nl=False)
+        written = write_tables(out, paper=paper)
+        if paper and format == "markdown":
+            rows = orderings(out)
+            if rows:
+                typer.echo("\nPaper's claim 'the proposed method is best' per cell:")
+                for row in rows:
+                    verdict = "holds" if row["proposed_best"] else "does not hold"
+                    same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
+                    typer.echo(
+                        f"  {row['case']} {row['indicator']}: {verdict}; {same} "
+                        f"(ours: {' < '.join(row['ours'])}; paper: {' < '.join(row['paper'])})"
+                    )
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    typer.echo(f"\nwrote {', '.join(str(p) for p in written.values())}", err=True)
+
+
+@app.command("list")
+def list_() -> None:
+    """Show the bundled scenarios and methods, one line each."""
+    from auvbench.config import bundled_names, describe
+
+    for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles")):
+        typer.echo(f"{title}:")
+        names = bundled_names(kind)
+        width = max(len(n) for n in names)
+        for name in names:
+            typer.echo(f"  {name:<{width}}  {describe(name, kind)}")
+
+
+@app.command()
+def schema(
+    out: Annotated[Path, typer.Option("--out", "-o", help="Folder for the JSON Schema files.")] = Path("."),
+) -> None:
+    """Write JSON Schemas of the scenario, method and vehicle files (for editors that check YAML)."""
+    import json
+
+    from auvbench.config import json_schema
+    from auvbench.results import atomic_write_text
+
+    for kind, sch in json_schema().items():
+        path = out / f"auvbench-{kind}.schema.json"
+        atomic_write_text(path, json.dumps(sch, indent=2) + "\n")
+        typer.echo(f"wrote {path}")
+
+
+def main() -> None:
+    app()

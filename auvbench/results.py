@@ -1,0 +1,88 @@
+"""Writing and reading run directories: ``<out>/<case>/<method>/{trajectory.csv, metrics.json, manifest.json}``.
+
+Every file is written atomically (a temporary file in the same folder, then ``os.replace``), so an
+interrupted run leaves either the previous file or the new one, never half of one.
+
+metrics.json is a flat object other tools can read:
+
+=================  ==============================================================================
+key                meaning
+=================  ==============================================================================
+scenario, method   names of the run's scenario and method
+x_e_mae ...        MAE and RMSE of x_e, y_e, z_e [m] over the window (null if the run failed)
+peak_X/M/N         peak |X_tau| [N], |M_tau|, |N_tau| [N m] over the window (null if failed)
+diverged           true if the run failed (non-finite state, pitch limit, error limits; SPEC §8)
+t_diverged         time of the failure [s], or null
+failure            why the run failed, or null
+window_start/end   the metrics window [s]; every integration step inside it counts, both ends included
+n_samples          number of steps that entered the metrics
+dt                 the RK4 step [s]
+frame, sgn         the SPEC variants the method used
+config_hash        sha256 of the resolved scenario and method configuration (see manifest.json)
+=================  ==============================================================================
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from auvbench.runner import RunResult
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write text to path through a temporary file in the same folder and an atomic rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_json(path: Path, obj: Any) -> None:
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, allow_nan=False) + "\n")
+
+
+def run_dir(out: Path, scenario: str, method: str) -> Path:
+    return Path(out) / scenario / method
+
+
+def write_run(out: Path, result: RunResult) -> Path:
+    """Write one run's trajectory, metrics and manifest; returns its folder."""
+    folder = run_dir(out, result.scenario, result.method)
+    atomic_write_text(folder / "trajectory.csv", result.to_pandas().to_csv(index=False, float_format="%.10g"))
+    write_json(folder / "metrics.json", result.metrics)
+    write_json(folder / "manifest.json", result.manifest)
+    return folder
+
+
+def read_metrics(out: Path) -> list[dict[str, Any]]:
+    """Every metrics.json under out (``<out>/<case>/<method>/metrics.json``)."""
+    records = []
+    for path in sorted(Path(out).glob("*/*/metrics.json")):
+        try:
+            records.append(json.loads(path.read_text(encoding="utf-8")))
+        except (OSError, json.JSONDecodeError) as exc:
+            raise ResultsError(f"{path}: not a readable metrics file ({exc})") from None
+    return records
+
+
+def read_trajectory(out: Path, scenario: str, method: str):
+    """The stored trajectory of one run as a DataFrame."""
+    import pandas as pd
+
+    path = run_dir(out, scenario, method) / "trajectory.csv"
+    if not path.is_file():
+        raise ResultsError(f"{path}: no such trajectory; run `auvbench run {scenario} --method {method}` first")
+    return pd.read_csv(path)
+
+
+class ResultsError(Exception):
+    """Stored results are missing or unreadable (a user-facing, one-line message)."""

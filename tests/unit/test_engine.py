@@ -1,0 +1,152 @@
+"""The RK4 engine: tableau, order, agreement with scipy, initialisation, failures, determinism."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from auvbench import engine
+from auvbench.config import load_method, load_scenario
+from auvbench.methods import method_params
+from auvbench.metrics import mae, rmse
+from auvbench.runner import build_problem, initial_state, run
+
+
+def _setup(case="case2", method="ndo-absc", overrides=None):
+    sc = load_scenario(case, overrides)
+    me = load_method(method)
+    pr = build_problem(sc, me)
+    mp = method_params(me, sc.vehicle)
+    return sc, me, pr, mp, initial_state(sc, pr, mp)
+
+
+def test_rk4_tableau_invariants():
+    A, B, C = engine.RK4_A, engine.RK4_B, engine.RK4_C
+    assert B.sum() == pytest.approx(1.0)
+    np.testing.assert_allclose(A.sum(axis=1), C)  # row sums equal the nodes
+    assert np.all(np.triu(A) == 0.0)  # explicit
+    # order conditions up to 4
+    assert B @ C == pytest.approx(1 / 2)
+    assert B @ C**2 == pytest.approx(1 / 3)
+    assert B @ (A @ C) == pytest.approx(1 / 6)
+    assert B @ C**3 == pytest.approx(1 / 4)
+    assert B @ (C * (A @ C)) == pytest.approx(1 / 8)
+    assert B @ (A @ C**2) == pytest.approx(1 / 12)
+    assert B @ (A @ (A @ C)) == pytest.approx(1 / 24)
+
+
+def _integrate_known(h, T=3.0):
+    """y' = y cos(t), y(0) = 1, with the engine's stage helpers; the exact solution is e^(sin t)."""
+    X = np.array([1.0])
+    K = np.zeros((4, 1))
+    Xs = np.zeros(1)
+    t = 0.0
+    for _ in range(round(T / h)):
+        for i in range(4):
+            engine.rk_stage_state(X, K, i, h, Xs)
+            K[i, 0] = Xs[0] * math.cos(t + engine.RK4_C[i] * h)
+        engine.rk_final_state(X, K, h, X)
+        t += h
+    return X[0] - math.exp(math.sin(T))
+
+
+def test_rk4_fourth_order_on_a_known_ode():
+    e1, e2 = abs(_integrate_known(0.025)), abs(_integrate_known(0.0125))
+    assert 15.5 < e1 / e2 < 17.5  # 2^4 = 16 in the asymptotic range (measured: 16.5)
+
+
+def test_rk4_fourth_order_on_the_closed_loop():
+    _, _, pr, mp, X0 = _setup()
+    T = 2.0
+
+    def final(n):
+        T_, XS, *_rest, stored, _, _ = engine.simulate(X0, T / n, n, n, 0, pr, mp)
+        return XS[stored - 1]
+
+    ref = final(6400)
+    e1 = np.max(np.abs(final(400) - ref))
+    e2 = np.max(np.abs(final(800) - ref))
+    assert 14.0 < e1 / e2 < 19.0
+
+
+def test_open_loop_plant_agrees_with_dop853():
+    """Our RK4 at dt = 0.01 against solve_ivp(DOP853, rtol = atol = 1e-10) on the same right-hand side."""
+    sc, _, pr, mp, X0 = _setup("case1", "open-loop")
+    dX, sig = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS)
+
+    def f(t, X):
+        engine.closed_loop(t, t, X, dX, sig, pr, mp)
+        return dX.copy()
+
+    T, n = 60.0, 6000
+    _, XS, *_rest, stored, status, _ = engine.simulate(X0, T / n, n, n, 0, pr._replace(y_max=1e9, z_max=1e9), mp)
+    ref = solve_ivp(f, (0.0, T), X0, method="DOP853", rtol=1e-10, atol=1e-10)
+    assert ref.success and status == engine.FAIL_NONE
+    np.testing.assert_allclose(XS[stored - 1, :10], ref.y[:10, -1], rtol=0, atol=1e-5)
+    assert np.max(np.abs(XS[stored - 1, :10])) > 1.0  # the vehicle really moved
+
+
+def test_initial_state_starts_filters_and_observer_at_rest():
+    _, _, pr, mp, X0 = _setup()
+    dX, sig = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS)
+    engine.closed_loop(0.0, 0.0, X0, dX, sig, pr, mp)
+    for name in ("theta_d_dot", "psi_d_dot", "q_d_dot", "r_d_dot", "tau_hat_u", "tau_hat_q", "tau_hat_r"):
+        assert sig[engine.SIGNALS.index(name)] == pytest.approx(0.0, abs=1e-12), name
+    assert X0[:10].tolist() == [2.0, 5.0, 0.0, 0.0, 0.2, 0.15, 0.0, 0.0, 0.0, 0.0]
+    assert X0[engine.IS] == 0.0 and X0[engine.IAH] == 0.0 and X0[engine.IBH] == 0.0
+
+
+def test_streaming_metrics_equal_the_stored_trajectory_when_every_step_is_stored():
+    sc = load_scenario("case2", {"duration": 20.0, "output_interval": 0.01})
+    res = run(sc, load_method("ilos-ndobs"))
+    df = res.to_pandas()
+    assert len(df) == 2001
+    for name in ("x_e", "y_e", "z_e"):
+        assert res.metrics[f"{name}_mae"] == pytest.approx(mae(df[name]), rel=1e-12)
+        assert res.metrics[f"{name}_rmse"] == pytest.approx(rmse(df[name]), rel=1e-12)
+    assert res.metrics["peak_N"] == pytest.approx(df["N_tau"].abs().max(), rel=1e-12)
+
+
+def test_metrics_window_skips_the_start():
+    full = run(load_scenario("case1", {"duration": 20.0}), load_method("los-ndobs")).metrics
+    late = run(load_scenario("case1", {"duration": 20.0, "metrics": {"window_start": 10.0}}),
+               load_method("los-ndobs")).metrics  # fmt: skip
+    assert full["n_samples"] == 2001 and late["n_samples"] == 1001
+    assert late["peak_N"] < full["peak_N"]  # the start-up torque is outside the window
+
+
+def test_a_run_past_its_limits_is_recorded_as_failed_with_its_time():
+    res = run(load_scenario("case1", {"duration": 100.0, "limits": {"cross_track": 10.0}}), load_method("open-loop"))
+    m = res.metrics
+    assert m["diverged"] is True and m["failure"].startswith("|y_e|")
+    assert 0.0 < m["t_diverged"] < 100.0
+    assert m["y_e_mae"] is None and m["peak_X"] is None
+    assert res.t[-1] == pytest.approx(m["t_diverged"])  # the trajectory ends where the run failed
+    assert abs(res.to_pandas()["y_e"].iloc[-1]) > 10.0
+
+
+def test_a_non_finite_state_is_a_failure_not_a_crash():
+    _, _, pr, mp, X0 = _setup()
+    X0[engine.IU] = math.nan
+    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr, mp)
+    assert status == engine.FAIL_NONFINITE and t_fail == 0.0
+
+
+def test_pitch_limit_is_a_failure():
+    _, _, pr, mp, X0 = _setup()
+    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr._replace(theta_max=1e-6), mp)
+    assert status == engine.FAIL_PITCH and t_fail > 0.0
+
+
+def test_runs_are_deterministic_bit_for_bit():
+    sc, me = load_scenario("case2", {"duration": 10.0}), load_method("ndo-absc")
+    a, b = run(sc, me), run(sc, me)
+    assert np.array_equal(a.states, b.states) and np.array_equal(a.signals, b.signals)
+    assert a.metrics == b.metrics
+
+
+def test_state_and_signal_tables_are_consistent():
+    assert len(engine.STATES) == engine.N_STATES == 25
+    assert len(set(engine.STATES + engine.SIGNALS)) == engine.N_STATES + engine.N_SIGNALS
+    assert engine.STATES[engine.ID3] == "delta_hat_3" and engine.SIGNALS[engine.S_BE] == "beta"
