@@ -158,13 +158,15 @@ def table(
         if paper and format == "markdown":
             rows = orderings(out)
             if rows:
-                typer.echo("\nPaper's claim 'the proposed method is best' per cell:")
+                from auvbench.methods import PAPER_NUMERALS as num
+
+                typer.echo("\nPaper's claim 'the proposed method (IV) is best', per cell (rankings best first):")
                 for row in rows:
                     verdict = "holds" if row["proposed_best"] else "does not hold"
                     same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
                     typer.echo(
                         f"  {row['case']} {row['indicator']}: {verdict}; {same} "
-                        f"(ours: {' < '.join(row['ours'])}; paper: {' < '.join(row['paper'])})"
+                        f"(ours {' < '.join(num[m] for m in row['ours'])}; paper {' < '.join(num[m] for m in row['paper'])})"
                     )
     except _user_errors() as exc:
         raise _fail(str(exc)) from None

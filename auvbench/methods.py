@@ -21,6 +21,7 @@ CONTROLLER_CODES = {"backstepping": control.BACKSTEPPING, "open-loop": control.O
 
 #: The four methods of the paper, in the order of its tables (Method I, II, III, proposed).
 PAPER_METHODS = ("alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc")
+PAPER_NUMERALS = {"alos-bs": "I", "los-ndobs": "II", "ilos-ndobs": "III", "ndo-absc": "IV"}
 PAPER_LABELS = {"alos-bs": "I ALOS+BS", "los-ndobs": "II LOS+NDOBS", "ilos-ndobs": "III ILOS+NDOBS",
                 "ndo-absc": "IV NDO-ABSC"}  # fmt: skip
 

@@ -24,9 +24,12 @@ def mae(e) -> float:
 
 
 def rmse(e) -> float:
-    """Root-mean-square error, sqrt(mean e^2) (SPEC §8)."""
+    """Root-mean-square error, sqrt(mean e^2) (SPEC §8), scaled by max |e| so tiny errors do not underflow."""
     e = np.asarray(e, dtype=float)
-    return float(np.sqrt(np.mean(e * e)))
+    peak = float(np.max(np.abs(e)))
+    if peak == 0.0 or not math.isfinite(peak):
+        return peak
+    return peak * float(np.sqrt(np.mean((e / peak) ** 2)))
 
 
 def from_accumulators(acc) -> dict[str, float]:

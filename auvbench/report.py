@@ -115,14 +115,27 @@ def _cell(value: Any, kind: str) -> str:
     return str(value)
 
 
+def _merged(df):
+    """One text cell per method: ours, then the paper's value and our deviation when the table has them."""
+    shown = df[["case", "indicator"]].copy()
+    for col in df.columns[2:]:
+        if col.endswith((" paper", " dev")):
+            continue
+        cells = [_cell(v, "value") for v in df[col]]
+        if f"{col} paper" in df.columns:
+            cells = [
+                f"{c} (paper {_cell(p, 'value')}, {_cell(d, 'dev')})" if p is not None else c
+                for c, p, d in zip(cells, df[f"{col} paper"], df[f"{col} dev"], strict=True)
+            ]
+        shown[col] = cells
+    return shown
+
+
 def render(df, fmt: str, note: str = "") -> str:
-    """The table as markdown, csv or latex text."""
+    """The table as markdown, csv or latex text (csv keeps ours, paper and deviation in separate columns)."""
     if fmt == "csv":
         return df.to_csv(index=False, float_format="%.6g")
-    shown = df.copy()
-    for col in shown.columns[2:]:
-        kind = "dev" if col.endswith(" dev") else "value"
-        shown[col] = [_cell(v, kind) for v in shown[col]]
+    shown = _merged(df)
     if fmt == "markdown":
         text = shown.to_markdown(index=False)
         return text + (f"\n\n{note}\n" if note else "\n")
