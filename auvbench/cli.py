@@ -164,10 +164,9 @@ def table(
                 for row in rows:
                     verdict = "holds" if row["proposed_best"] else "does not hold"
                     same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
-                    typer.echo(
-                        f"  {row['case']} {row['indicator']}: {verdict}; {same} "
-                        f"(ours {' < '.join(num[m] for m in row['ours'])}; paper {' < '.join(num[m] for m in row['paper'])})"
-                    )
+                    ours = " < ".join(num[m] for m in row["ours"])
+                    theirs = " < ".join(num[m] for m in row["paper"])
+                    typer.echo(f"  {row['case']} {row['indicator']}: {verdict}; {same} (ours {ours}; paper {theirs})")
     except _user_errors() as exc:
         raise _fail(str(exc)) from None
     typer.echo(f"\nwrote {', '.join(str(p) for p in written.values())}", err=True)

@@ -130,9 +130,9 @@ def test_bad_scenario_is_one_line_exit_2_and_writes_nothing(tmp_path, mutate, me
     [
         (["run", "case2", "--method", "ndo-absk"], "error: unknown method 'ndo-absk' (did you mean 'ndo-absc'?)"),
         (["run", "case9"], "error: unknown scenario 'case9'"),
-        (["run", "case2", "-m", "los-ndobs", "--set", "ndo-absc.guidance.k_alpha=1"], "error: --set ndo-absc.guidance.k_alpha=1: "
-                                                                  "'ndo-absc' is not a selected case or method"),
-        (["run", "case2", "--method", "ndo-absc", "--set", "k_alpha=1"], "error: --set k_alpha=1: expected NAME.KEY=VALUE"),
+        (["run", "case2", "-m", "los-ndobs", "--set", "ndo-absc.guidance.k_alpha=1"],
+         "error: --set ndo-absc.guidance.k_alpha=1: 'ndo-absc' is not a selected case or method"),
+        (["run", "case2", "-m", "ndo-absc", "--set", "k_alpha=1"], "error: --set k_alpha=1: expected NAME.KEY=VALUE"),
         (["run", "case2", "--method", "ndo-absc", "--set", "ndo-absc.guidance.k_alpha=fast"],
          "error: ndo-absc.yaml (with --set): guidance.k_alpha: expected a number, got 'fast'"),
         (["table", "--format", "html"], "error: --format: expected one of markdown, csv, latex, got 'html'"),
