@@ -57,8 +57,9 @@ from auvbench.control.kinematic import filter_rate, relative_speed, virtual_rate
 from auvbench.guidance.alos import alos_adaptation, alos_desired_angles, alos_error_angles, lookahead_distance
 from auvbench.guidance.ilos import ilos_desired_angles, ilos_integral_rates
 from auvbench.guidance.los import los_desired_angles, plain_error_angles
+from auvbench.jit import kernel, loop_kernel
 from auvbench.methods import MethodParams
-from auvbench.paths import frame_angles, frame_rates, path_point, position_error
+from auvbench.paths import frame_angles, frame_axes, frame_rates, path_point, position_error
 from auvbench.vehicle import Vehicle, current_in_body, flow_angles, kinematics, kinetics, model_terms
 
 STATES = (
@@ -94,40 +95,38 @@ N_SIGNALS = len(SIGNALS)
 
 
 class Problem(NamedTuple):
-    """A scenario in the engine's form (plain floats and arrays)."""
+    """A scenario in the engine's form: scalars only (the schedules travel separately, as arrays), so that
+    passing it to the closed loop costs no reference counting."""
 
     plant: Vehicle  # the simulated vehicle
     model: Vehicle  # the controller's nominal model
     path_kind: int
-    path_prm: np.ndarray
+    path_prm: tuple  # the path's parameters (paths.pack_params)
     cf_max: float
     cu_max: float
-    sched: env.ScheduleTable
     y_max: float  # failure limits (SPEC §8)
     z_max: float
     theta_max: float
 
 
-def closed_loop(t, t_piece, X, dX, sig, pr: Problem, mp: MethodParams):
-    """Derivative of the augmented state and the signals at (t, X); schedules use the piece at t_piece."""
+@kernel
+def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
+    """Derivative of the augmented state, and the signals, at state X with environment values E.
+
+    E holds every schedule channel (environment.CHANNELS) at the stage's time; the closed loop itself is
+    time-invariant. The flow angles alpha, beta are output-only and left to :func:`flow_signals`.
+    """
     x, y, z, th, ps = X[IX], X[IY], X[IZ], X[ITH], X[IPS]
     u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
-    tab = pr.sched
-
-    cu = env.schedule_value(tab, env.CUR_U, t, t_piece)
-    cv = env.schedule_value(tab, env.CUR_V, t, t_piece)
-    cw = env.schedule_value(tab, env.CUR_W, t, t_piece)
-    tdu = env.schedule_value(tab, env.DIST_U, t, t_piece)
-    tdv = env.schedule_value(tab, env.DIST_V, t, t_piece)
-    tdw = env.schedule_value(tab, env.DIST_W, t, t_piece)
-    tdq = env.schedule_value(tab, env.DIST_Q, t, t_piece)
-    tdr = env.schedule_value(tab, env.DIST_R, t, t_piece)
+    cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
+    tdu, tdv, tdw, tdq, tdr = E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R]
 
     # Path and errors, eqs (5)-(8).
     px, py, pz, x1, y1, z1, x2, y2, z2 = path_point(pr.path_kind, pr.path_prm, X[IS])
     theta_f, psi_f = frame_angles(x1, y1, z1)
     c_f, c_u, speed = frame_rates(x1, y1, z1, x2, y2, z2)
-    xe, ye, ze = position_error(mp.frame, theta_f, psi_f, x - px, y - py, z - pz)
+    ct_f, st_f, cp_f, sp_f = frame_axes(x1, y1, z1)
+    xe, ye, ze = position_error(mp.frame, ct_f, st_f, cp_f, sp_f, x - px, y - py, z - pz)
 
     # Guidance, eqs (11)-(12), (16) and SPEC §3.
     a_hat, b_hat, yi, zi = X[IAH], X[IBH], X[IYI], X[IZI]
@@ -177,9 +176,7 @@ def closed_loop(t, t_piece, X, dX, sig, pr: Problem, mp: MethodParams):
             md.m5, f3, X[ID3], smooth_sign(r_e, mp.sgn, mp.epsilon), tau_hat_r, r_d_dot, mp.k_r, r_e
         )
     else:
-        Xt = env.schedule_value(tab, env.THR_X, t, t_piece)
-        Mt = env.schedule_value(tab, env.THR_M, t, t_piece)
-        Nt = env.schedule_value(tab, env.THR_N, t, t_piece)
+        Xt, Mt, Nt = E[env.THR_X], E[env.THR_M], E[env.THR_N]
     Xt = min(mp.X_max, max(-mp.X_max, Xt))
     Mt = min(mp.M_max, max(-mp.M_max, Mt))
     Nt = min(mp.N_max, max(-mp.N_max, Nt))
@@ -206,8 +203,6 @@ def closed_loop(t, t_piece, X, dX, sig, pr: Problem, mp: MethodParams):
     else:
         dX[ID1] = dX[ID2] = dX[ID3] = 0.0
 
-    uc, vc, wc = current_in_body(th, ps, cu, cv, cw)
-    alpha, beta = flow_angles(u + uc, v + vc, w + wc)
     sig[S_XE], sig[S_YE], sig[S_ZE] = xe, ye, ze
     sig[S_THF], sig[S_PSF], sig[S_THD], sig[S_PSD] = theta_f, psi_f, theta_d, psi_d
     sig[S_THE], sig[S_PSE], sig[S_DTH], sig[S_DPS] = theta_e, psi_e, d_theta, d_psi
@@ -217,7 +212,13 @@ def closed_loop(t, t_piece, X, dX, sig, pr: Problem, mp: MethodParams):
     sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = tdu, tdv, tdw, tdq, tdr
     sig[S_X], sig[S_M], sig[S_N] = Xt, Mt, Nt
     sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
-    sig[S_AL], sig[S_BE] = alpha, beta
+
+
+@kernel
+def flow_signals(X, E, sig):
+    """The true angle of attack and crab angle of eq. (7) into sig (for stored rows only)."""
+    uc, vc, wc = current_in_body(X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+    sig[S_AL], sig[S_BE] = flow_angles(X[IU] + uc, X[IV] + vc, X[IW] + wc)
 
 
 # --------------------------------------------------------------------------------------------- RK4
@@ -228,6 +229,7 @@ RK4_B = np.array([1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0])
 RK4_C = np.array([0.0, 0.5, 0.5, 1.0])
 
 
+@kernel
 def rk_stage_state(X, K, i, h, Xs):
     """Xs = X + h sum_k A[i, k] K[k]: the state at which stage i of the tableau is evaluated."""
     for j in range(X.shape[0]):
@@ -237,6 +239,7 @@ def rk_stage_state(X, K, i, h, Xs):
         Xs[j] = acc
 
 
+@kernel
 def rk_final_state(X, K, h, out):
     """out = X + h sum_k B[k] K[k]: the state after a step, from its stage derivatives."""
     for j in range(X.shape[0]):
@@ -246,29 +249,37 @@ def rk_final_state(X, K, h, out):
         out[j] = acc
 
 
-def rk_step(t, h, X, K, Xs, sig, pr, mp, out):
-    """One explicit Runge-Kutta step of the closed loop with the tableau (RK4_A, RK4_B, RK4_C).
+@kernel
+def rk_step(t, h, X, K, Xs, E, sig0, sig, pr, tab, piece, mp, out, n_stages):
+    """The first n_stages stages of an explicit Runge-Kutta step of the closed loop, tableau (RK4_A, B, C).
 
-    ``K[0]`` must already hold f(t, X) (the caller evaluated it for the signals at t); ``out`` receives
-    X(t + h). Every stage picks schedule pieces at the step's midpoint, so no step straddles a switch.
+    ``piece`` holds the schedule pieces of this step (those in force at its midpoint, so no step straddles
+    a switch); ``E`` must hold the environment at t on entry, and holds that of the last stage on return.
+    Stage 0's signals (those at (t, X)) go to ``sig0``, the others' to the scratch ``sig``. With every
+    stage evaluated, ``out`` receives X(t + h). The environment is evaluated once per distinct stage time.
     """
-    t_piece = t + 0.5 * h
-    for i in range(1, K.shape[0]):
+    for i in range(n_stages):
+        if i > 0 and RK4_C[i] != RK4_C[i - 1]:
+            env.evaluate_pieces(tab, piece, t + RK4_C[i] * h, E)
         rk_stage_state(X, K, i, h, Xs)
-        closed_loop(t + RK4_C[i] * h, t_piece, Xs, K[i], sig, pr, mp)
-    rk_final_state(X, K, h, out)
+        closed_loop(Xs, E, K[i], sig0 if i == 0 else sig, pr, mp)
+    if n_stages == K.shape[0]:
+        rk_final_state(X, K, h, out)
 
 
-def initialise(X0, pr: Problem, mp: MethodParams):
+def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams):
     """Complete an initial state: filters start at the t = 0 commands, NDO states at -p(x(0)) (SPEC §4-5).
 
-    ``X0`` holds the plant state and zeros; the filter and observer entries are filled in place.
+    ``X0`` holds the plant state and zeros; the filter and observer entries are filled in place. The signals
+    at t = 0 come from a zero-step :func:`simulate`, so no second compiled entry point is needed.
     """
-    dX = np.zeros(N_STATES)
-    sig = np.zeros(N_SIGNALS)
-    closed_loop(0.0, 0.0, X0, dX, sig, pr, mp)
+
+    unlimited = pr._replace(y_max=math.inf, z_max=math.inf, theta_max=math.inf)
+    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][0]
     X0[IXTH], X0[IXPS] = sig[S_THD], sig[S_PSD]
-    closed_loop(0.0, 0.0, X0, dX, sig, pr, mp)  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
+    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][
+        0
+    ]  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
     X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
     X0[IZ1], X0[IZ2], X0[IZ3] = -mp.h_1 * X0[IU], -mp.h_2 * X0[IQ], -mp.h_3 * X0[IR]
 
@@ -290,15 +301,19 @@ FAIL_REASONS = {
 
 #: Accumulators of the metrics (SPEC §8), filled at every step inside the window.
 ACC = ("n", "x_e_abs", "x_e_sq", "y_e_abs", "y_e_sq", "z_e_abs", "z_e_sq", "peak_X", "peak_M", "peak_N")
+N_ACC = len(ACC)
 
 
+@kernel
 def _failure(X, sig, pr: Problem) -> int:
+    # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
+    probe = 0.0
     for j in range(X.shape[0]):
-        if not math.isfinite(X[j]):
-            return FAIL_NONFINITE
+        probe += X[j] * 0.0
     for j in range(sig.shape[0]):
-        if not math.isfinite(sig[j]):
-            return FAIL_NONFINITE
+        probe += sig[j] * 0.0
+    if probe != 0.0:
+        return FAIL_NONFINITE
     if abs(X[ITH]) >= pr.theta_max:
         return FAIL_PITCH
     if abs(sig[S_YE]) > pr.y_max:
@@ -308,7 +323,8 @@ def _failure(X, sig, pr: Problem) -> int:
     return FAIL_NONE
 
 
-def simulate(X0, dt, n_steps, every, n_window, pr: Problem, mp: MethodParams):
+@loop_kernel
+def simulate(X0, dt, n_steps, every, n_window, pr: Problem, tab: env.ScheduleTable, mp: MethodParams):
     """Integrate from t = 0 over n_steps of dt; store every ``every`` steps (and the last); accumulate metrics.
 
     Metrics are accumulated at every step n >= n_window, both ends included, from the signals of the
@@ -322,10 +338,15 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, mp: MethodParams):
     T = np.zeros(n_out)
     XS = np.zeros((n_out, N_STATES))
     SIG = np.zeros((n_out, N_SIGNALS))
-    acc = np.zeros(len(ACC))
-    K = np.zeros((RK4_B.shape[0], N_STATES))
+    acc = np.zeros(N_ACC)
+    n_stages = RK4_B.shape[0]
+    K = np.zeros((n_stages, N_STATES))
     Xs = np.zeros(N_STATES)
+    sig0 = np.zeros(N_SIGNALS)
     sig = np.zeros(N_SIGNALS)
+    E = np.zeros(env.N_CHANNELS)
+    E0 = np.zeros(env.N_CHANNELS)
+    piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     X = X0.copy()
     Xn = np.zeros(N_STATES)
     stored = 0
@@ -333,12 +354,19 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, mp: MethodParams):
     t_fail = math.nan
     for n in range(n_steps + 1):
         t = n * dt
-        closed_loop(t, t + 0.5 * dt, X, K[0], sig, pr, mp)
-        status = _failure(X, sig, pr)
+        # E still holds the environment at the end of the previous step; it is the same at t unless a piece
+        # switches here (the previous step used the pieces at t - dt/2).
+        if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
+            env.select_pieces(tab, t + 0.5 * dt, piece)
+            env.evaluate_pieces(tab, piece, t, E)
+        E0[:] = E
+        rk_step(t, dt, X, K, Xs, E, sig0, sig, pr, tab, piece, mp, Xn, 1 if n == n_steps else n_stages)
+        status = _failure(X, sig0, pr)
         if n % every == 0 or n == n_steps or status != FAIL_NONE:
+            flow_signals(X, E0, sig0)
             T[stored] = t
             XS[stored, :] = X
-            SIG[stored, :] = sig
+            SIG[stored, :] = sig0
             stored += 1
         if status != FAIL_NONE:
             t_fail = t
@@ -346,12 +374,11 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, mp: MethodParams):
         if n >= n_window:
             acc[0] += 1.0
             for a, s in ((1, S_XE), (3, S_YE), (5, S_ZE)):
-                acc[a] += abs(sig[s])
-                acc[a + 1] += sig[s] * sig[s]
+                acc[a] += abs(sig0[s])
+                acc[a + 1] += sig0[s] * sig0[s]
             for a, s in ((7, S_X), (8, S_M), (9, S_N)):
-                acc[a] = max(acc[a], abs(sig[s]))
+                acc[a] = max(acc[a], abs(sig0[s]))
         if n == n_steps:
             break
-        rk_step(t, dt, X, K, Xs, sig, pr, mp, Xn)
         X[:] = Xn
     return T, XS, SIG, acc, stored, status, t_fail

@@ -17,6 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from auvbench.jit import kernel
+
 TERM_CONST = 0
 TERM_SIN = 1
 TERM_COS = 2
@@ -30,6 +32,7 @@ CHANNELS = (
     "thrust.X", "thrust.M", "thrust.N",
 )  # fmt: skip
 CUR_U, CUR_V, CUR_W, DIST_U, DIST_V, DIST_W, DIST_Q, DIST_R, THR_X, THR_M, THR_N = range(len(CHANNELS))
+N_CHANNELS = len(CHANNELS)
 
 
 @dataclass(frozen=True)
@@ -99,23 +102,61 @@ def pack(channels: dict[str, Schedule]) -> ScheduleTable:
     )  # fmt: skip
 
 
+@kernel
+def select_pieces(tab: ScheduleTable, t_piece: float, piece) -> None:
+    """Index of the piece in force at ``t_piece``, per channel, into ``piece`` (int64, N_CHANNELS)."""
+    for channel in range(tab.piece_ptr.shape[0] - 1):
+        first, last = tab.piece_ptr[channel], tab.piece_ptr[channel + 1]
+        k = first
+        for j in range(first + 1, last):
+            if tab.piece_start[j] <= t_piece:
+                k = j
+        piece[channel] = k
+
+
+@kernel
+def evaluate_pieces(tab: ScheduleTable, piece, t: float, out) -> None:
+    """Every channel at time t, each from its selected piece: the sum of the terms (eqs 38-40)."""
+    for channel in range(piece.shape[0]):
+        k = piece[channel]
+        value = 0.0
+        for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
+            kind = tab.term_kind[i]
+            if kind == TERM_CONST:
+                value += tab.term_a[i]
+            elif kind == TERM_SIN:
+                value += tab.term_a[i] * math.sin(tab.term_omega[i] * t + tab.term_phi[i])
+            else:
+                value += tab.term_a[i] * math.cos(tab.term_omega[i] * t + tab.term_phi[i])
+        out[channel] = value
+
+
+@kernel
+def schedule_values(tab: ScheduleTable, t: float, t_piece: float, out) -> None:
+    """Every channel at time t, using the pieces in force at ``t_piece`` (eqs 38-40); out has N_CHANNELS.
+
+    The environment depends on time only, so the engine evaluates it once per distinct stage time, and
+    selects pieces only where one switches.
+    """
+    piece = np.zeros(N_CHANNELS, dtype=np.int64)
+    select_pieces(tab, t_piece, piece)
+    evaluate_pieces(tab, piece, t, out)
+
+
+@kernel
+def switch_between(tab: ScheduleTable, t_a: float, t_b: float) -> bool:
+    """Whether any piece starts in (t_a, t_b]: the pieces in force at t_a and t_b differ somewhere."""
+    for j in range(tab.piece_start.shape[0]):
+        if t_a < tab.piece_start[j] <= t_b:
+            return True
+    return False
+
+
 def schedule_value(tab: ScheduleTable, channel: int, t: float, t_piece: float) -> float:
-    """Value of one channel at time t, using the piece in force at ``t_piece`` (eqs 38-40)."""
-    first, last = tab.piece_ptr[channel], tab.piece_ptr[channel + 1]
-    k = first
-    for j in range(first + 1, last):
-        if tab.piece_start[j] <= t_piece:
-            k = j
-    value = 0.0
-    for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
-        kind = tab.term_kind[i]
-        if kind == TERM_CONST:
-            value += tab.term_a[i]
-        elif kind == TERM_SIN:
-            value += tab.term_a[i] * math.sin(tab.term_omega[i] * t + tab.term_phi[i])
-        else:
-            value += tab.term_a[i] * math.cos(tab.term_omega[i] * t + tab.term_phi[i])
-    return value
+    """One channel's value (a convenience over :func:`schedule_values`, for tests and plots)."""
+    out = np.zeros(N_CHANNELS)
+    schedule_values(tab, t, t_piece, out)
+    return float(out[channel])
 
 
 def switch_times(channels: dict[str, Schedule]) -> list[float]:

@@ -65,7 +65,8 @@ class MethodParams(NamedTuple):
 
 def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
     """The engine record of a validated method; look-ahead distances are scaled by the vehicle length."""
-    g, c = method.guidance_params, method.controller_params
+    g = {k: float(v) for k, v in method.guidance_params.items()}
+    c = {k: (v if isinstance(v, bool) else float(v)) for k, v in method.controller_params.items()}
 
     def lim(key: str) -> float:
         v = method.thrust_limits[key]

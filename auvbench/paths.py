@@ -12,8 +12,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from auvbench.jit import kernel
+
 S_CURVE = 0
 LINE = 1
+#: Path parameters travel as a tuple of this many floats (zero-padded), whatever the path type.
+N_PATH_PRM = 8
+
+
+def pack_params(values) -> tuple:
+    """A path's parameters as the fixed-length float tuple the engine takes."""
+    values = [float(v) for v in values]
+    if len(values) > N_PATH_PRM:
+        raise ValueError(f"a path takes at most {N_PATH_PRM} parameters, got {len(values)}")
+    return tuple(values + [0.0] * (N_PATH_PRM - len(values)))
 
 
 @dataclass(frozen=True)
@@ -42,8 +54,12 @@ PATH_TYPES: dict[str, PathType] = {
 }
 
 
+@kernel
 def path_point(kind: int, prm, s: float):
-    """p(s), p'(s), p''(s) of a path, as nine floats (x, y, z, x', y', z', x'', y'', z'')."""
+    """p(s), p'(s), p''(s) of a path, as nine floats (x, y, z, x', y', z', x'', y'', z'').
+
+    ``prm`` is the path's parameter tuple from :func:`pack_params`, in the order of PATH_TYPES[...].params.
+    """
     if kind == S_CURVE:
         a, half, slope = prm[0], prm[1], prm[2]
         w = math.pi / half
@@ -55,11 +71,13 @@ def path_point(kind: int, prm, s: float):
     return x0 + s * dx, y0 + s * dy, z0 + s * dz, dx, dy, dz, 0.0, 0.0, 0.0
 
 
+@kernel
 def frame_angles(x1: float, y1: float, z1: float):
     """Path-frame pitch and yaw, eq. (5): theta_f = -atan(z'/sqrt(x'^2 + y'^2)), psi_f = atan2(y', x')."""
     return -math.atan(z1 / math.sqrt(x1 * x1 + y1 * y1)), math.atan2(y1, x1)
 
 
+@kernel
 def frame_rates(x1: float, y1: float, z1: float, x2: float, y2: float, z2: float):
     """Rates of the path frame per unit arc length (c_f, c_u) and the speed |p'(s)|, eq. (6) and SPEC §2.
 
@@ -81,14 +99,26 @@ FRAME_PAPER_EQ8 = 1
 FRAMES = {"standard": FRAME_STANDARD, "paper-eq8": FRAME_PAPER_EQ8}
 
 
-def position_error(frame: int, theta_f: float, psi_f: float, dx: float, dy: float, dz: float):
+@kernel
+def frame_axes(x1: float, y1: float, z1: float):
+    """cos and sin of the path-frame angles of eq. (5), straight from p'(s) (no trigonometric calls).
+
+    With h = sqrt(x'^2 + y'^2) and |p'| = sqrt(h^2 + z'^2): cos(theta_f) = h/|p'|, sin(theta_f) = -z'/|p'|,
+    cos(psi_f) = x'/h, sin(psi_f) = y'/h. Returns (cos theta_f, sin theta_f, cos psi_f, sin psi_f).
+    """
+    h = math.sqrt(x1 * x1 + y1 * y1)
+    speed = math.sqrt(h * h + z1 * z1)
+    return h / speed, -z1 / speed, x1 / h, y1 / h
+
+
+@kernel
+def position_error(frame: int, ct: float, st: float, cp: float, sp: float, dx: float, dy: float, dz: float):
     """Along-track, cross-track and vertical errors P_e = R1 (eta1 - eta_d1), eq. (8).
 
-    ``frame`` selects R1: FRAME_STANDARD is (R_z(psi_f) R_y(theta_f))^T, whose first row is the path tangent;
-    FRAME_PAPER_EQ8 is the matrix exactly as eq. (8) prints it (SPEC §2 variant `frame`).
+    (ct, st, cp, sp) are cos and sin of theta_f and psi_f (:func:`frame_axes`). ``frame`` selects R1:
+    FRAME_STANDARD is (R_z(psi_f) R_y(theta_f))^T, whose first row is the path tangent; FRAME_PAPER_EQ8 is the
+    matrix exactly as eq. (8) prints it (SPEC §2 variant `frame`).
     """
-    ct, st = math.cos(theta_f), math.sin(theta_f)
-    cp, sp = math.cos(psi_f), math.sin(psi_f)
     if frame == FRAME_STANDARD:
         xe = cp * ct * dx + sp * ct * dy - st * dz
         ye = -sp * dx + cp * dy
@@ -102,7 +132,8 @@ def position_error(frame: int, theta_f: float, psi_f: float, dx: float, dy: floa
 
 def rotation_matrix(frame: int, theta_f: float, psi_f: float) -> np.ndarray:
     """R1 of eq. (8) as a 3x3 array (for tests and plots; the engine uses :func:`position_error`)."""
-    cols = [position_error(frame, theta_f, psi_f, *e) for e in np.eye(3)]
+    trig = (math.cos(theta_f), math.sin(theta_f), math.cos(psi_f), math.sin(psi_f))
+    cols = [position_error(frame, *trig, *e) for e in np.eye(3)]
     return np.array(cols).T
 
 

@@ -14,34 +14,38 @@ from auvbench import environment as env
 from auvbench.config import Method, Scenario, config_hash
 from auvbench.methods import MethodParams, method_params
 from auvbench.metrics import METRIC_KEYS, from_accumulators
-from auvbench.paths import PATH_TYPES, max_rates
+from auvbench.paths import PATH_TYPES, max_rates, pack_params
+
+
+def build_schedules(scenario: Scenario, method: Method) -> env.ScheduleTable:
+    """Every schedule channel of a run: the scenario's, and the method's open-loop thrust, if any."""
+    return env.pack({**scenario.schedules, **method.thrust})
 
 
 def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
-    """The engine form of a scenario (with the method's open-loop thrust channels, if any)."""
+    """The engine form of a scenario."""
     ptype = PATH_TYPES[scenario.path_type]
-    prm = np.array([scenario.path_params[k] for k in ptype.params], dtype=float)
+    prm = pack_params(scenario.path_params[k] for k in ptype.params)
     cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
     return engine.Problem(
         plant=scenario.plant,
         model=scenario.vehicle,
         path_kind=ptype.code,
         path_prm=prm,
-        cf_max=cf_max,
-        cu_max=cu_max,
-        sched=env.pack({**scenario.schedules, **method.thrust}),
+        cf_max=float(cf_max),
+        cu_max=float(cu_max),
         y_max=scenario.limits["cross_track"],
         z_max=scenario.limits["vertical"],
         theta_max=math.radians(scenario.limits["pitch_deg"]),
     )
 
 
-def initial_state(scenario: Scenario, pr: engine.Problem, mp: MethodParams) -> np.ndarray:
+def initial_state(scenario: Scenario, pr: engine.Problem, tab: env.ScheduleTable, mp: MethodParams) -> np.ndarray:
     """The augmented initial state: the scenario's plant state, s = 0, estimates 0, filters and NDO set."""
     X0 = np.zeros(engine.N_STATES)
     for i, name in enumerate(engine.STATES[:10]):
         X0[i] = scenario.initial[name]
-    engine.initialise(X0, pr, mp)
+    engine.initialise(X0, pr, tab, mp)
     return X0
 
 
@@ -75,13 +79,14 @@ def run(scenario: Scenario, method: Method) -> RunResult:
     """Simulate one (scenario, method) pair with the fixed-step RK4 engine."""
     start = time.perf_counter()
     pr = build_problem(scenario, method)
+    tab = build_schedules(scenario, method)
     mp = method_params(method, scenario.vehicle)
-    X0 = initial_state(scenario, pr, mp)
+    X0 = initial_state(scenario, pr, tab, mp)
     dt = scenario.dt
     n_steps = scenario.n_steps
     every = round(scenario.output_interval / dt)
     n_window = round(scenario.window_start / dt)
-    T, XS, SIG, acc, stored, status, t_fail = engine.simulate(X0, dt, n_steps, every, n_window, pr, mp)
+    T, XS, SIG, acc, stored, status, t_fail = engine.simulate(X0, dt, n_steps, every, n_window, pr, tab, mp)
     wall = time.perf_counter() - start
 
     failed = status != engine.FAIL_NONE

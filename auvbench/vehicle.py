@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+from auvbench.jit import kernel
+
 #: Names of the Table 1 entries, in the order of the paper's table (units in the comments of Vehicle).
 TABLE1_FIELDS = (
     "m", "L", "z_g", "G",
@@ -75,6 +77,7 @@ def table1_of(veh: Vehicle) -> dict[str, float]:
     return {k: getattr(veh, k) for k in TABLE1_FIELDS}
 
 
+@kernel
 def damping(veh: Vehicle, u_r: float, v_r: float, w_r: float, q: float, r: float):
     """Nonlinear damping d1..d5 after eq. (4), on the relative velocities (SPEC §1)."""
     d1 = -veh.X_u - veh.X_uu * abs(u_r)
@@ -85,6 +88,7 @@ def damping(veh: Vehicle, u_r: float, v_r: float, w_r: float, q: float, r: float
     return d1, d2, d3, d4, d5
 
 
+@kernel
 def model_terms(veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, q: float, r: float):
     """The known dynamics f1, f2, f3 of the actuated channels, eq. (21) with SPEC §1's fixes.
 
@@ -103,6 +107,7 @@ def model_terms(veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, 
     return f1, f2, f3
 
 
+@kernel
 def kinematics(
     theta: float, psi: float, u_r: float, v_r: float, w_r: float, q: float, r: float,
     cu: float, cv: float, cw: float,
@@ -120,6 +125,7 @@ def kinematics(
     return xdot, ydot, zdot, q, r / ct
 
 
+@kernel
 def kinetics(
     veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, q: float, r: float,
     X: float, M: float, N: float,
@@ -141,6 +147,7 @@ def kinetics(
     return udot, vdot, wdot, qdot, rdot
 
 
+@kernel
 def current_in_body(theta: float, psi: float, cu: float, cv: float, cw: float):
     """Earth-frame current expressed in the body frame, v_c = J^T(eta) v_f (after eq. 2, with phi = 0)."""
     ct, st = math.cos(theta), math.sin(theta)
@@ -151,6 +158,7 @@ def current_in_body(theta: float, psi: float, cu: float, cv: float, cw: float):
     return uc, vc, wc
 
 
+@kernel
 def flow_angles(u: float, v: float, w: float):
     """True angle of attack and crab angle from the absolute body velocities, eq. (7).
 

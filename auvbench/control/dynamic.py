@@ -5,8 +5,10 @@ from __future__ import annotations
 import math
 
 from auvbench.control import SGN_TANH
+from auvbench.jit import kernel
 
 
+@kernel
 def smooth_sign(x: float, variant: int, eps: float) -> float:
     """sgn of eqs (24), (29), (34): tanh(x/eps) (variant 'tanh', SPEC §5) or the pure sign ('sign')."""
     if variant == SGN_TANH:
@@ -14,11 +16,13 @@ def smooth_sign(x: float, variant: int, eps: float) -> float:
     return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
 
 
+@kernel
 def ndo_estimate(z: float, h: float, x: float) -> float:
     """Disturbance estimate of the NDO, eqs (22)/(27)/(32): tau_hat = z + p, with p = h x."""
     return z + h * x
 
 
+@kernel
 def ndo_rate(z: float, h: float, x: float, f: float, tau: float, m: float) -> float:
     """Internal-state rate of the NDO, eqs (22)/(27)/(32): z' = -h z - h (h x + (f + tau)/m).
 
@@ -28,6 +32,7 @@ def ndo_rate(z: float, h: float, x: float, f: float, tau: float, m: float) -> fl
     return -h * z - h * (h * x + (f + tau) / m)
 
 
+@kernel
 def backstepping_input(
     m: float, f: float, delta_hat: float, sgn_e: float, tau_hat: float, ref_dot: float, k: float, e: float
 ) -> float:
@@ -38,6 +43,7 @@ def backstepping_input(
     return -m * (delta_hat * sgn_e + tau_hat - ref_dot + k * e) - f
 
 
+@kernel
 def adaptive_bound_rate(k_delta: float, e: float) -> float:
     """Rate of the observation-error bound estimate, eqs (24), (29), (34): delta_hat' = k_delta |e|.
 

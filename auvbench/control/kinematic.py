@@ -4,17 +4,22 @@ from __future__ import annotations
 
 import math
 
+from auvbench.jit import kernel
 
+
+@kernel
 def relative_speed(u_r: float, v_r: float, w_r: float) -> float:
     """U_r = |(u_r, v_r, w_r)|, the speed through the water (before eq. 14)."""
     return math.sqrt(u_r * u_r + v_r * v_r + w_r * w_r)
 
 
+@kernel
 def virtual_target_speed(k_b: float, k_1: float, U_r: float, psi_e: float, theta_e: float, xe: float) -> float:
     """Speed of the virtual target along the path, eq. (15): u_F = k_b U_r cos(psi_e) cos(theta_e) + k_1 x_e."""
     return k_b * U_r * math.cos(psi_e) * math.cos(theta_e) + k_1 * xe
 
 
+@kernel
 def virtual_rates(
     k_theta: float,
     k_psi: float,
@@ -30,6 +35,7 @@ def virtual_rates(
     return q_d, r_d
 
 
+@kernel
 def filter_rate(difference: float, T_f: float) -> float:
     """First-order command filter, SPEC §4: xi' = (c - xi)/T_f, which is also the estimate of c'.
 

@@ -5,8 +5,10 @@ from __future__ import annotations
 import math
 
 from auvbench.angles import sat, wrap
+from auvbench.jit import kernel
 
 
+@kernel
 def lookahead_distance(l: float, k_c: float, c: float, c_max: float) -> float:
     """Curvature-adaptive look-ahead distance, eq. (12): l (2.5 - sat(k_c |c| / c_max)).
 
@@ -17,6 +19,7 @@ def lookahead_distance(l: float, k_c: float, c: float, c_max: float) -> float:
     return l * (2.5 - sat(ratio))
 
 
+@kernel
 def alos_desired_angles(
     theta_f: float, psi_f: float, ye: float, ze: float, d_theta: float, d_psi: float, alpha_hat: float, beta_hat: float
 ):
@@ -26,6 +29,7 @@ def alos_desired_angles(
     return theta_d, psi_d
 
 
+@kernel
 def alos_adaptation(ye: float, ze: float, d_theta: float, d_psi: float, theta_e: float, k_alpha: float, k_beta: float):
     """Rates of the angle-of-attack and crab-angle estimates, eq. (16), as printed.
 
@@ -37,6 +41,7 @@ def alos_adaptation(ye: float, ze: float, d_theta: float, d_psi: float, theta_e:
     return alpha_dot, beta_dot
 
 
+@kernel
 def alos_error_angles(theta: float, psi: float, theta_f: float, psi_f: float, alpha_hat: float, beta_hat: float):
     """Estimated error angles of ALOS: theta_e = theta - alpha_hat - theta_f, psi_e = wrap(psi + beta_hat - psi_f).
 

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import math
 
+from auvbench.jit import kernel
 
+
+@kernel
 def ilos_desired_angles(
     theta_f: float,
     psi_f: float,
@@ -22,6 +25,7 @@ def ilos_desired_angles(
     return theta_d, psi_d
 
 
+@kernel
 def ilos_integral_rates(ye: float, ze: float, yi: float, zi: float, delta: float, sigma_y: float, sigma_z: float):
     """Rates of the ILOS integral states: D e / ((e + sigma e_i)^2 + D^2) for e = y_e, z_e (SPEC §3)."""
     ey = ye + sigma_y * yi
@@ -29,6 +33,7 @@ def ilos_integral_rates(ye: float, ze: float, yi: float, zi: float, delta: float
     return delta * ye / (ey * ey + delta * delta), delta * ze / (ez * ez + delta * delta)
 
 
+@kernel
 def ilos_equivalent_angle(integral: float, sigma: float, delta: float) -> float:
     """The ILOS integral term as an angle, atan(sigma e_i / Delta), to set beside ALOS's estimates."""
     return math.atan(sigma * integral / delta)

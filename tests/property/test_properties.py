@@ -10,7 +10,15 @@ from hypothesis.extra.numpy import arrays
 from auvbench.angles import wrap
 from auvbench.guidance.alos import lookahead_distance
 from auvbench.metrics import mae, rmse
-from auvbench.paths import FRAME_PAPER_EQ8, FRAME_STANDARD, S_CURVE, path_point, position_error, rotation_matrix
+from auvbench.paths import (
+    FRAME_PAPER_EQ8,
+    FRAME_STANDARD,
+    S_CURVE,
+    pack_params,
+    path_point,
+    position_error,
+    rotation_matrix,
+)
 
 angle = st.floats(-1e4, 1e4, allow_nan=False)
 small = st.floats(-1.5, 1.5, allow_nan=False)
@@ -52,7 +60,8 @@ def test_frames_are_orthonormal_rotations(theta_f, psi_f, frame):
 
 @given(small, angle, finite, finite, finite)
 def test_position_error_preserves_distance(theta_f, psi_f, dx, dy, dz):
-    e = position_error(FRAME_STANDARD, theta_f, psi_f, dx, dy, dz)
+    trig = (math.cos(theta_f), math.sin(theta_f), math.cos(psi_f), math.sin(psi_f))
+    e = position_error(FRAME_STANDARD, *trig, dx, dy, dz)
     assert math.isclose(math.hypot(*e), math.hypot(dx, dy, dz), rel_tol=1e-12, abs_tol=1e-9)
 
 
@@ -61,7 +70,7 @@ def test_position_error_preserves_distance(theta_f, psi_f, dx, dy, dz):
 def test_standard_frame_first_row_is_the_s_curve_tangent(s):
     from auvbench.paths import frame_angles
 
-    pt = path_point(S_CURVE, np.array([50.0, 50.0, 0.1]), s)
+    pt = path_point(S_CURVE, pack_params((50.0, 50.0, 0.1)), s)
     tangent = np.array(pt[3:6]) / np.linalg.norm(pt[3:6])
     theta_f, psi_f = frame_angles(*pt[3:6])
     np.testing.assert_allclose(rotation_matrix(FRAME_STANDARD, theta_f, psi_f)[0], tangent, atol=1e-12)

@@ -7,18 +7,20 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from auvbench import engine
+from auvbench import environment as env
 from auvbench.config import load_method, load_scenario
 from auvbench.methods import method_params
 from auvbench.metrics import mae, rmse
-from auvbench.runner import build_problem, initial_state, run
+from auvbench.runner import build_problem, build_schedules, initial_state, run
 
 
 def _setup(case="case2", method="ndo-absc", overrides=None):
     sc = load_scenario(case, overrides)
     me = load_method(method)
     pr = build_problem(sc, me)
+    tab = build_schedules(sc, me)
     mp = method_params(me, sc.vehicle)
-    return sc, me, pr, mp, initial_state(sc, pr, mp)
+    return sc, me, pr, tab, mp, initial_state(sc, pr, tab, mp)
 
 
 def test_rk4_tableau_invariants():
@@ -57,11 +59,11 @@ def test_rk4_fourth_order_on_a_known_ode():
 
 
 def test_rk4_fourth_order_on_the_closed_loop():
-    _, _, pr, mp, X0 = _setup()
+    _, _, pr, tab, mp, X0 = _setup()
     T = 2.0
 
     def final(n):
-        T_, XS, *_rest, stored, _, _ = engine.simulate(X0, T / n, n, n, 0, pr, mp)
+        T_, XS, *_rest, stored, _, _ = engine.simulate(X0, T / n, n, n, 0, pr, tab, mp)
         return XS[stored - 1]
 
     ref = final(6400)
@@ -72,15 +74,16 @@ def test_rk4_fourth_order_on_the_closed_loop():
 
 def test_open_loop_plant_agrees_with_dop853():
     """Our RK4 at dt = 0.01 against solve_ivp(DOP853, rtol = atol = 1e-10) on the same right-hand side."""
-    sc, _, pr, mp, X0 = _setup("case1", "open-loop")
-    dX, sig = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS)
+    sc, _, pr, tab, mp, X0 = _setup("case1", "open-loop")
+    dX, sig, E = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS), np.zeros(env.N_CHANNELS)
 
     def f(t, X):
-        engine.closed_loop(t, t, X, dX, sig, pr, mp)
+        env.schedule_values(tab, t, t, E)
+        engine.closed_loop(X, E, dX, sig, pr, mp)
         return dX.copy()
 
     T, n = 60.0, 6000
-    _, XS, *_rest, stored, status, _ = engine.simulate(X0, T / n, n, n, 0, pr._replace(y_max=1e9, z_max=1e9), mp)
+    _, XS, *_rest, stored, status, _ = engine.simulate(X0, T / n, n, n, 0, pr._replace(y_max=1e9, z_max=1e9), tab, mp)
     ref = solve_ivp(f, (0.0, T), X0, method="DOP853", rtol=1e-10, atol=1e-10)
     assert ref.success and status == engine.FAIL_NONE
     np.testing.assert_allclose(XS[stored - 1, :10], ref.y[:10, -1], rtol=0, atol=1e-5)
@@ -88,9 +91,10 @@ def test_open_loop_plant_agrees_with_dop853():
 
 
 def test_initial_state_starts_filters_and_observer_at_rest():
-    _, _, pr, mp, X0 = _setup()
-    dX, sig = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS)
-    engine.closed_loop(0.0, 0.0, X0, dX, sig, pr, mp)
+    _, _, pr, tab, mp, X0 = _setup()
+    dX, sig, E = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS), np.zeros(env.N_CHANNELS)
+    env.schedule_values(tab, 0.0, 0.0, E)
+    engine.closed_loop(X0, E, dX, sig, pr, mp)
     for name in ("theta_d_dot", "psi_d_dot", "q_d_dot", "r_d_dot", "tau_hat_u", "tau_hat_q", "tau_hat_r"):
         assert sig[engine.SIGNALS.index(name)] == pytest.approx(0.0, abs=1e-12), name
     assert X0[:10].tolist() == [2.0, 5.0, 0.0, 0.0, 0.2, 0.15, 0.0, 0.0, 0.0, 0.0]
@@ -127,15 +131,15 @@ def test_a_run_past_its_limits_is_recorded_as_failed_with_its_time():
 
 
 def test_a_non_finite_state_is_a_failure_not_a_crash():
-    _, _, pr, mp, X0 = _setup()
+    _, _, pr, tab, mp, X0 = _setup()
     X0[engine.IU] = math.nan
-    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr, mp)
+    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr, tab, mp)
     assert status == engine.FAIL_NONFINITE and t_fail == 0.0
 
 
 def test_pitch_limit_is_a_failure():
-    _, _, pr, mp, X0 = _setup()
-    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr._replace(theta_max=1e-6), mp)
+    _, _, pr, tab, mp, X0 = _setup()
+    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr._replace(theta_max=1e-6), tab, mp)
     assert status == engine.FAIL_PITCH and t_fail > 0.0
 
 

@@ -12,14 +12,16 @@ from auvbench.paths import (
     PATH_TYPES,
     S_CURVE,
     frame_angles,
+    frame_axes,
     frame_rates,
     max_rates,
+    pack_params,
     path_point,
     position_error,
     rotation_matrix,
 )
 
-S37 = np.array([50.0, 50.0, 0.1])  # eq (37)
+S37 = pack_params((50.0, 50.0, 0.1))  # eq (37)
 
 
 def test_s_curve_is_eq37():
@@ -39,7 +41,7 @@ def test_s_curve_derivatives_match_finite_differences(s):
 
 def test_frame_angles_of_a_straight_line():
     heading, dive = 0.7, 0.2
-    prm = np.array([1.0, 2.0, 3.0, heading, dive])
+    prm = pack_params((1.0, 2.0, 3.0, heading, dive))
     *_, x1, y1, z1, x2, y2, z2 = path_point(LINE, prm, 4.0)
     theta_f, psi_f = frame_angles(x1, y1, z1)
     # eq (5): z down, so a dive (z increasing) is a negative pitch
@@ -91,17 +93,25 @@ def test_paper_eq8_frame_is_the_printed_matrix():
 
 def test_position_error_of_a_point_ahead_left_below():
     # path along x: a point 1 ahead, 2 to starboard (y), 3 below (z) has errors (1, 2, 3)
-    assert position_error(FRAME_STANDARD, 0.0, 0.0, 1.0, 2.0, 3.0) == pytest.approx((1.0, 2.0, 3.0))
+    assert position_error(FRAME_STANDARD, 1.0, 0.0, 1.0, 0.0, 1.0, 2.0, 3.0) == pytest.approx((1.0, 2.0, 3.0))
 
 
 def test_max_rates_of_eq37_and_the_zero_rule():
     cf_max, cu_max = max_rates(S_CURVE, S37, 0.0, 100.0)
     assert cu_max == pytest.approx(50.0 * (math.pi / 50.0) ** 2 / math.sqrt(1.01), rel=1e-9)
     assert cf_max > 0.0
-    assert max_rates(LINE, np.array([0, 0, 0, 0.3, 0.1]), 0.0, 100.0) == (0.0, 0.0)
+    assert max_rates(LINE, pack_params((0.0, 0.0, 0.0, 0.3, 0.1)), 0.0, 100.0) == (0.0, 0.0)
 
 
 def test_path_registry_names_codes_and_defaults():
     assert PATH_TYPES["s-curve"].code == S_CURVE and PATH_TYPES["line"].code == LINE
     for ptype in PATH_TYPES.values():
         assert set(ptype.defaults) == set(ptype.params)
+
+
+@pytest.mark.parametrize("s", [0.0, 10.0, 25.0, 60.0])
+def test_frame_axes_are_cos_and_sin_of_the_eq5_angles(s):
+    _, _, _, x1, y1, z1, *_ = path_point(S_CURVE, S37, s)
+    theta_f, psi_f = frame_angles(x1, y1, z1)
+    expected = (math.cos(theta_f), math.sin(theta_f), math.cos(psi_f), math.sin(psi_f))
+    assert frame_axes(x1, y1, z1) == pytest.approx(expected, rel=1e-15, abs=1e-15)
