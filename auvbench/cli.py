@@ -90,6 +90,7 @@ def run(
     set_: Annotated[
         list[str], typer.Option("--set", help="Override a parameter: NAME.KEY=VALUE (NAME: a case or method).")
     ] = [],  # noqa: B006
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Parallel runs (default: all cores).")] = None,
 ) -> None:
     """Simulate every (case, method) pair and write results/<case>/<method>/."""
     try:
@@ -110,31 +111,30 @@ def run(
 
     from tqdm import tqdm
 
-    from auvbench.results import write_run
-    from auvbench.runner import run as run_one
+    from auvbench.batch import default_jobs, execute
+
+    def provenance(scenario, meth):
+        if not overrides:
+            return None
+        return {"overrides": {k: overrides.get(k, {}) for k in (scenario.name, meth.name)}}
 
     failed = []
     pairs = [(s, m) for s in scenarios for m in methods]
-    with tqdm(pairs, desc="runs", unit="run", disable=None) as bar:
-        for scenario, meth in bar:
-            bar.set_postfix_str(f"{scenario.name}/{meth.name}")
-            result = run_one(scenario, meth)
-            if overrides:
-                result.manifest["overrides"] = {k: overrides.get(k, {}) for k in (scenario.name, meth.name)}
-            write_run(out, result)
-            m = result.metrics
-            if result.failed:
-                failed.append(f"{scenario.name}/{meth.name}")
-                tqdm.write(f"{scenario.name}/{meth.name}: FAILED at t = {m['t_diverged']:.2f} s: {m['failure']}")
+    with tqdm(total=len(pairs), desc="runs", unit="run", disable=None) as bar:
+        for scenario, meth, m, manifest in execute(pairs, out, jobs or default_jobs(), provenance):
+            bar.update()
+            name = f"{scenario.name}/{meth.name}"
+            if m["diverged"]:
+                failed.append(name)
+                tqdm.write(f"{name}: FAILED at t = {m['t_diverged']:.2f} s: {m['failure']}")
             else:
                 tqdm.write(
-                    f"{scenario.name}/{meth.name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
-                    f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m "
-                    f"({result.manifest['wall_time_s']:.2f} s)"
+                    f"{name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
+                    f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m ({manifest['wall_time_s']:.2f} s)"
                 )
     typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
     if failed:
-        typer.echo(f"{len(failed)} run(s) failed: {', '.join(failed)}", err=True)
+        typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
         raise typer.Exit(1)
 
 

@@ -19,14 +19,16 @@ import re
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
 
-from auvbench import environment as env
-from auvbench.paths import PATH_TYPES
-from auvbench.vehicle import TABLE1_FIELDS, Vehicle, make_vehicle, table1_of
+# The model modules are compiled with numba when first imported; this module imports them only where a file
+# is turned into model objects, so that reading descriptions (`auvbench list`) stays instant.
+if TYPE_CHECKING:
+    from auvbench import environment as env
+    from auvbench.vehicle import Vehicle
 
 
 class ConfigError(Exception):
@@ -472,6 +474,8 @@ def apply_overrides(data: dict[str, Any], overrides: dict[str, Any], source: str
 
 def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     """A vehicle file (name or path) as a Vehicle and its resolved entries."""
+    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle
+
     path = locate(ref, "vehicles", "vehicle")
     spec = _validate(VehicleFile, read_yaml(path), path.name)
     table = {k: getattr(spec, k) for k in TABLE1_FIELDS}
@@ -482,6 +486,8 @@ def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
 
 
 def _schedule(pieces: list[PieceSpec], source: str, key: str) -> env.Schedule:
+    from auvbench import environment as env
+
     if not pieces:
         raise ConfigError(f"{source}: {key}: expected at least one piece")
     if pieces[0].start != 0.0:
@@ -528,6 +534,8 @@ def load_scenario(ref: str, overrides: dict[str, Any] | None = None) -> Scenario
         data = apply_overrides(data if isinstance(data, dict) else {}, overrides, source)
         source = f"{source} (with --set)"
     spec: ScenarioFile = _validate(ScenarioFile, data, source)
+    from auvbench.paths import PATH_TYPES
+    from auvbench.vehicle import table1_of
 
     vehicle, vehicle_resolved = load_vehicle(spec.vehicle)
     plant = _perturbed(vehicle, spec.plant, source)
@@ -609,6 +617,8 @@ def default_output_interval(spec: ScenarioFile) -> float:
 
 
 def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
+    from auvbench.vehicle import make_vehicle, table1_of
+
     table = table1_of(vehicle)
     for group, values in (("scale", spec.scale), ("set", spec.set)):
         for key, value in values.items():

@@ -137,16 +137,19 @@ def rotation_matrix(frame: int, theta_f: float, psi_f: float) -> np.ndarray:
     return np.array(cols).T
 
 
+@kernel
 def max_rates(kind: int, prm, s_start: float, s_end: float, n: int = 20001):
-    """c_f,max and c_u,max of eq. (12): max |c_f|, |c_u| over s in [s_start, s_end], sampled densely.
+    """c_f,max and c_u,max of eq. (12): max |c_f|, |c_u| over n samples of s in [s_start, s_end].
 
     A sampled maximum below 1e-12 is round-off of an exactly zero rate (a line; the pitch of a helix) and
     is returned as 0, which :func:`auvbench.guidance.alos.lookahead_distance` treats as "no adaptation".
     """
-    cf_max = cu_max = 0.0
-    for s in np.linspace(s_start, s_end, n):
-        pt = path_point(kind, prm, float(s))
-        cf, cu, _ = frame_rates(*pt[3:])
+    cf_max = 0.0
+    cu_max = 0.0
+    for i in range(n):
+        s = s_start + (s_end - s_start) * i / (n - 1)
+        pt = path_point(kind, prm, s)
+        cf, cu, _ = frame_rates(pt[3], pt[4], pt[5], pt[6], pt[7], pt[8])
         cf_max = max(cf_max, abs(cf))
         cu_max = max(cu_max, abs(cu))
     return (cf_max if cf_max >= 1e-12 else 0.0), (cu_max if cu_max >= 1e-12 else 0.0)

@@ -24,11 +24,14 @@ config_hash        sha256 of the resolved scenario and method configuration (see
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import tempfile
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from auvbench.runner import RunResult
 
@@ -54,10 +57,22 @@ def run_dir(out: Path, scenario: str, method: str) -> Path:
     return Path(out) / scenario / method
 
 
+#: Significant digits of trajectory.csv (the metrics are computed in the engine at full precision).
+CSV_DIGITS = 10
+
+
+def trajectory_csv(result: RunResult) -> str:
+    """The stored trajectory as CSV text: a header row, then one row per stored time."""
+    buf = io.StringIO()
+    np.savetxt(buf, result.table(), fmt=f"%.{CSV_DIGITS}g", delimiter=",", header=",".join(result.columns),
+               comments="")  # fmt: skip
+    return buf.getvalue()
+
+
 def write_run(out: Path, result: RunResult) -> Path:
     """Write one run's trajectory, metrics and manifest; returns its folder."""
     folder = run_dir(out, result.scenario, result.method)
-    atomic_write_text(folder / "trajectory.csv", result.to_pandas().to_csv(index=False, float_format="%.10g"))
+    atomic_write_text(folder / "trajectory.csv", trajectory_csv(result))
     write_json(folder / "metrics.json", result.metrics)
     write_json(folder / "manifest.json", result.manifest)
     return folder

@@ -65,14 +65,20 @@ class RunResult:
     def failed(self) -> bool:
         return bool(self.metrics["diverged"])
 
+    @property
+    def columns(self) -> list[str]:
+        """Column names of the stored trajectory: time, every state, then every signal."""
+        return ["t", *engine.STATES, *engine.SIGNALS]
+
+    def table(self) -> np.ndarray:
+        """The stored trajectory as one (rows, columns) array, in the order of :attr:`columns`."""
+        return np.column_stack([self.t, self.states, self.signals])
+
     def to_pandas(self):
-        """The stored trajectory as a DataFrame: time, every state, then every signal."""
+        """The stored trajectory as a DataFrame with :attr:`columns`."""
         import pandas as pd
 
-        data = {"t": self.t}
-        data.update({name: self.states[:, i] for i, name in enumerate(engine.STATES)})
-        data.update({name: self.signals[:, i] for i, name in enumerate(engine.SIGNALS)})
-        return pd.DataFrame(data)
+        return pd.DataFrame(self.table(), columns=self.columns)
 
 
 def run(scenario: Scenario, method: Method) -> RunResult:

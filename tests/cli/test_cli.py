@@ -154,3 +154,16 @@ def test_schema_command(tmp_path):
     res = invoke("schema", "--out", str(tmp_path))
     assert res.exit_code == 0
     assert json.loads((tmp_path / "auvbench-scenario.schema.json").read_text())["title"] == "ScenarioFile"
+
+
+def test_parallel_runs_equal_serial_runs(tmp_path):
+    args = ["run", "all", "--method", "all", *SHORT]
+    assert invoke(*args, "--out", str(tmp_path / "serial"), "--jobs", "1").exit_code == 0
+    assert invoke(*args, "--out", str(tmp_path / "parallel"), "--jobs", "2").exit_code == 0
+    for path in sorted((tmp_path / "serial").rglob("*")):
+        if path.is_file() and path.name != "manifest.json":  # the manifest records the wall time
+            twin = tmp_path / "parallel" / path.relative_to(tmp_path / "serial")
+            assert path.read_bytes() == twin.read_bytes(), path
+    m1 = json.loads((tmp_path / "serial" / "case2" / "ndo-absc" / "manifest.json").read_text())
+    m2 = json.loads((tmp_path / "parallel" / "case2" / "ndo-absc" / "manifest.json").read_text())
+    assert m1["config_hash"] == m2["config_hash"] and m1["scenario_config"] == m2["scenario_config"]

@@ -1,0 +1,17 @@
+"""Print the metrics of the paper runs of one case as JSON, with whatever engine the environment selects.
+
+Run with AUVBENCH_JIT=0 by test_compiled_matches_interpreted: `python -m tests.regression.interpreted_metrics case1`.
+"""
+
+import json
+import sys
+
+from auvbench import jit
+from auvbench.config import load_method, load_scenario
+from auvbench.methods import PAPER_METHODS
+from auvbench.runner import run
+
+if __name__ == "__main__":
+    case = sys.argv[1]
+    out = {m: run(load_scenario(case), load_method(m)).metrics for m in PAPER_METHODS}
+    print(json.dumps({"jit": jit.ENABLED, "metrics": out}))

@@ -1,0 +1,50 @@
+"""The compiled engine and the interpreted one (the same source, AUVBENCH_JIT=0) give the same metrics."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from auvbench import jit
+from auvbench.methods import PAPER_METHODS
+from auvbench.metrics import METRIC_KEYS
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def interpreted():
+    """The 8 paper runs interpreted, one subprocess per case, both at once (about a minute of CPU each)."""
+    env = {**os.environ, "AUVBENCH_JIT": "0"}
+    procs = {
+        case: subprocess.Popen(
+            [sys.executable, "-m", "tests.regression.interpreted_metrics", case],
+            cwd=ROOT,
+            env=env,
+            stdout=subprocess.PIPE,
+            text=True,
+        )  # fmt: skip
+        for case in ("case1", "case2")
+    }
+    out = {}
+    for case, proc in procs.items():
+        stdout, _ = proc.communicate(timeout=900)
+        assert proc.returncode == 0
+        doc = json.loads(stdout)
+        assert doc["jit"] is False
+        out[case] = doc["metrics"]
+    return out
+
+
+@pytest.mark.skipif(not jit.ENABLED, reason="this session runs interpreted already")
+@pytest.mark.parametrize("case", ["case1", "case2"])
+@pytest.mark.parametrize("method", PAPER_METHODS)
+def test_compiled_matches_interpreted(paper_runs, interpreted, case, method):
+    compiled = paper_runs[(case, method)].metrics
+    ref = interpreted[case][method]
+    assert compiled["n_samples"] == ref["n_samples"] and compiled["diverged"] is ref["diverged"] is False
+    for key in METRIC_KEYS:
+        assert compiled[key] == pytest.approx(ref[key], rel=1e-9, abs=0.0), key
