@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run test regen lint
+.PHONY: install run test regen lint bench
 
 install:
 	$(PYTHON) -m pip install -q -e '.[dev]'
@@ -20,3 +20,7 @@ regen: install
 lint:
 	ruff check .
 	ruff format --check .
+
+# Speed, measured (never asserted in a test): prints a table and writes results/bench.json.
+bench: install
+	$(PYTHON) -m auvbench.bench

@@ -50,11 +50,11 @@ if ENABLED:
 
     def kernel(fn):
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
-        return numba.njit(cache=True, nogil=True, inline="always")(fn)
+        return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
 
     def loop_kernel(fn):
         """Compile a loop-level function (closed loop, RK4 step, main loop) with numba, not inlined."""
-        return numba.njit(cache=True, nogil=True)(fn)
+        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
 
 else:
 

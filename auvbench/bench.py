@@ -1,0 +1,237 @@
+"""`make bench`: how fast the engine is, measured, never asserted. Writes results/bench.json.
+
+Every figure is the median of several repeats, with the min and max, on this machine's cores:
+
+- us per RK4 step per paper method (one warm 300 s case-2 run, the loop only);
+- the cost of a run against its number of steps (1x, 2x, 4x);
+- the 8-run study end to end (`auvbench run all --method all`, from process start to results written, warm);
+- the cold compile (an empty cache) of the first run;
+- runs/s for a batch of perturbed case-2 runs on all cores, compiled and interpreted (AUVBENCH_JIT=0);
+- the start-up of `auvbench --help` and `auvbench list`, and the memory a 300 s run allocates.
+
+Usage: python -m auvbench.bench [--repeats 5] [--batch 200] [--interpreted-runs 4] [--quick] [--out results]
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from auvbench import __version__, engine, jit
+from auvbench.batch import default_jobs
+from auvbench.config import load_method, load_scenario
+from auvbench.methods import PAPER_METHODS, method_params
+from auvbench.metrics import from_accumulators
+from auvbench.runner import build_problem, build_schedules, initial_state
+
+
+def stats(samples) -> dict[str, float]:
+    a = np.asarray(samples, dtype=float)
+    return {"median": float(np.median(a)), "min": float(a.min()), "max": float(a.max()), "n": int(a.size)}
+
+
+def _inputs(case: str, method: str, overrides=None):
+    sc, me = load_scenario(case, overrides), load_method(method)
+    pr, tab, mp = build_problem(sc, me), build_schedules(sc, me), method_params(me, sc.vehicle)
+    return sc, pr, tab, mp, initial_state(sc, pr, tab, mp)
+
+
+def _time_simulate(sc, pr, tab, mp, X0) -> float:
+    every = round(sc.output_interval / sc.dt)
+    t0 = time.perf_counter()
+    engine.simulate(X0, sc.dt, sc.n_steps, every, 0, pr, tab, mp)
+    return time.perf_counter() - t0
+
+
+def per_step(repeats: int) -> dict[str, dict[str, float]]:
+    """us per RK4 step of a warm 300 s case-2 run, per method."""
+    out = {}
+    for method in PAPER_METHODS:
+        sc, pr, tab, mp, X0 = _inputs("case2", method)
+        _time_simulate(sc, pr, tab, mp, X0)  # warm: compile or load the cache
+        out[method] = stats([_time_simulate(sc, pr, tab, mp, X0) / sc.n_steps * 1e6 for _ in range(repeats)])
+    return out
+
+
+def scaling(repeats: int) -> dict[str, dict[str, float]]:
+    """Wall time of one run at 1x, 2x, 4x its steps (300, 600, 1200 s of case 2)."""
+    out = {}
+    for k in (1, 2, 4):
+        sc, pr, tab, mp, X0 = _inputs("case2", "ndo-absc", {"duration": 300.0 * k})
+        _time_simulate(sc, pr, tab, mp, X0)
+        s = stats([_time_simulate(sc, pr, tab, mp, X0) for _ in range(repeats)])
+        s["us_per_step_median"] = s["median"] / sc.n_steps * 1e6
+        out[f"{k}x ({sc.n_steps} steps)"] = s
+    return out
+
+
+def _wall(cmd: list[str], env=None) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    return time.perf_counter() - t0
+
+
+def study_end_to_end(repeats: int) -> dict[str, float]:
+    """`auvbench run all --method all` from process start to results written (warm cache)."""
+    exe = shutil.which("auvbench") or "auvbench"
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [exe, "run", "all", "--method", "all", "--out", tmp]
+        _wall(cmd)  # warm the cache
+        return stats([_wall(cmd) for _ in range(repeats)])
+
+
+_ONE_RUN = (
+    "from auvbench.config import load_scenario, load_method; from auvbench.runner import run; "
+    "run(load_scenario('case2', {'duration': 1.0}), load_method('ndo-absc'))"
+)
+
+
+def cold_compile(repeats: int) -> dict[str, float]:
+    """Time of a 1 s run in a new process with an empty cache, minus the same with a warm cache."""
+    cold, warm = [], []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory() as tmp:
+            env = {**os.environ, "AUVBENCH_CACHE_DIR": tmp}
+            cold.append(_wall([sys.executable, "-c", _ONE_RUN], env))
+            warm.append(_wall([sys.executable, "-c", _ONE_RUN], env))
+    out = stats(np.array(cold) - np.median(warm))
+    out["warm_process_median"] = float(np.median(warm))
+    return out
+
+
+@functools.lru_cache(maxsize=4)
+def _batch_inputs(duration: float):
+    return _inputs("case2", "ndo-absc", {"duration": duration})
+
+
+def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
+    """One case-2 run with seeded random currents, disturbances and start (the batch's unit of work).
+
+    The configuration is read once per worker; each run draws its own factors from (seed, i).
+    """
+    rng = np.random.default_rng([seed, i])
+    sc, pr, tab, mp, _ = _batch_inputs(duration)
+    tab = tab._replace(term_a=tab.term_a * rng.uniform(0.5, 1.5, tab.term_a.shape))
+    X0 = np.zeros(engine.N_STATES)
+    for j, name in enumerate(engine.STATES[:10]):
+        X0[j] = sc.initial[name]
+    X0[engine.IX] += rng.normal(0.0, 1.0)
+    X0[engine.IY] += rng.normal(0.0, 1.0)
+    X0[engine.IPS] += rng.uniform(-0.2, 0.2)
+    engine.initialise(X0, pr, tab, mp)
+    every = round(sc.output_interval / sc.dt)
+    res = engine.simulate(X0, sc.dt, sc.n_steps, every, 0, pr, tab, mp)
+    return from_accumulators(res[3])["y_e_rmse"]
+
+
+def batch(n: int, jobs: int, duration: float = 300.0, seed: int = 1) -> float:
+    """Wall time of n perturbed case-2 runs on `jobs` workers (threads compiled, processes interpreted)."""
+    pool = ThreadPoolExecutor(jobs) if jit.ENABLED else ProcessPoolExecutor(jobs)
+    with pool:
+        warm = [1.0] * jobs  # 1 s runs: compile or load the cache, read the configuration, in every worker
+        list(pool.map(_perturbed_run, range(jobs), [seed] * jobs, warm))
+        list(pool.map(_perturbed_run, range(jobs), [seed] * jobs, [duration] * jobs))
+        t0 = time.perf_counter()
+        list(pool.map(_perturbed_run, range(n), [seed] * n, [duration] * n))
+        return time.perf_counter() - t0
+
+
+def batch_rate(n: int, jobs: int, repeats: int, duration: float = 300.0) -> dict[str, float]:
+    walls = [batch(n, jobs, duration) for _ in range(repeats)]
+    out = stats([n / w for w in walls])
+    out["runs"], out["jobs"], out["duration_s"], out["wall_s_median"] = n, jobs, duration, float(np.median(walls))
+    return out
+
+
+def interpreted_rate(n: int, jobs: int, repeats: int, duration: float = 300.0) -> dict[str, float]:
+    """The same batch through the interpreted engine (a subprocess with AUVBENCH_JIT=0)."""
+    code = (
+        "import json; from auvbench.bench import batch_rate; "
+        f"print(json.dumps(batch_rate({n}, {jobs}, {repeats}, {duration})))"
+    )
+    env = {**os.environ, "AUVBENCH_JIT": "0"}
+    done = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True, env=env)
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def startup(repeats: int) -> dict[str, dict[str, float]]:
+    exe = shutil.which("auvbench") or "auvbench"
+    return {cmd: stats([_wall([exe, cmd]) for _ in range(repeats)]) for cmd in ("--help", "list")}
+
+
+def memory() -> dict[str, float]:
+    """Bytes a 300 s run keeps: its stored trajectory (the loop itself allocates a few small arrays)."""
+    sc, pr, tab, mp, X0 = _inputs("case2", "ndo-absc")
+    T, XS, SIG, _, stored, *_ = engine.simulate(
+        X0, sc.dt, sc.n_steps, round(sc.output_interval / sc.dt), 0, pr, tab, mp
+    )
+    return {"stored_rows": int(stored), "allocated_MB": (T.nbytes + XS.nbytes + SIG.nbytes) / 1e6}
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--batch", type=int, default=200)
+    ap.add_argument("--interpreted-runs", type=int, default=4, help="runs of the batch timed interpreted")
+    ap.add_argument("--quick", action="store_true", help="tiny sizes, no cold compile (checks the bench runs)")
+    ap.add_argument("--out", type=Path, default=Path("results"))
+    args = ap.parse_args(argv)
+    if not jit.ENABLED:
+        raise SystemExit("bench: run it compiled (unset AUVBENCH_JIT); it times the interpreted engine itself")
+    reps, jobs, duration = args.repeats, default_jobs(), 300.0
+    if args.quick:
+        reps, args.batch, args.interpreted_runs, duration = 1, 4, 2, 2.0
+    print(f"auvbench {__version__} bench on {jobs} core(s), {platform.processor() or platform.machine()}")
+    doc = {
+        "auvbench_version": __version__,
+        "cores": jobs,
+        "python": platform.python_version(),
+        "repeats": reps,
+        "note": "medians of the repeats, with min and max; speed is measured here, never asserted in a test",
+    }
+    doc["us_per_rk4_step"] = per_step(reps)
+    for m, s in doc["us_per_rk4_step"].items():
+        print(f"  {m:<11} {s['median']:.3f} us/RK4 step (min {s['min']:.3f}, max {s['max']:.3f})")
+    doc["scaling"] = scaling(reps)
+    for k, s in doc["scaling"].items():
+        print(f"  run at {k}: {s['median']:.4f} s, {s['us_per_step_median']:.3f} us/step")
+    doc["memory"] = memory()
+    print(f"  a 300 s run stores {doc['memory']['stored_rows']} rows in {doc['memory']['allocated_MB']:.2f} MB")
+    doc["study_8_runs_s"] = study_end_to_end(1 if args.quick else reps)
+    print(f"  auvbench run all --method all: {doc['study_8_runs_s']['median']:.2f} s end to end")
+    if not args.quick:
+        doc["cold_compile_s"] = cold_compile(reps)
+        print(f"  cold compile: {doc['cold_compile_s']['median']:.1f} s")
+    doc["batch_compiled"] = batch_rate(args.batch, jobs, reps, duration)
+    print(f"  batch of {args.batch} perturbed case-2 runs: {doc['batch_compiled']['median']:.1f} runs/s")
+    doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)
+    ratio = doc["batch_compiled"]["median"] / doc["batch_interpreted"]["median"]
+    doc["compiled_over_interpreted"] = ratio
+    print(
+        f"  interpreted ({args.interpreted_runs} runs of the batch): "
+        f"{doc['batch_interpreted']['median']:.3f} runs/s; compiled is {ratio:.0f}x faster"
+    )
+    doc["startup_s"] = startup(reps)
+    for cmd, s in doc["startup_s"].items():
+        print(f"  auvbench {cmd}: {s['median']:.2f} s")
+    path = args.out / ("bench-quick.json" if args.quick else "bench.json")
+    from auvbench.results import write_json
+
+    write_json(path, doc)
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,20 @@
+"""The benchmark runs end to end in its quick mode and writes its record (speed itself is never asserted)."""
+
+import json
+
+from auvbench.bench import main, stats
+
+
+def test_stats_median_min_max():
+    assert stats([3.0, 1.0, 2.0]) == {"median": 2.0, "min": 1.0, "max": 3.0, "n": 3}
+
+
+def test_quick_bench_writes_its_record(tmp_path, capsys):
+    main(["--quick", "--out", str(tmp_path)])
+    doc = json.loads((tmp_path / "bench-quick.json").read_text())
+    for key in ("us_per_rk4_step", "scaling", "memory", "study_8_runs_s", "batch_compiled", "batch_interpreted",
+                "compiled_over_interpreted", "startup_s", "cores"):  # fmt: skip
+        assert key in doc
+    assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
+    assert doc["memory"]["stored_rows"] == 3001
+    assert "us/RK4 step" in capsys.readouterr().out
