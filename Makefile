@@ -7,8 +7,9 @@ install:
 	$(PYTHON) -m pip install -q -e '.[dev]'
 
 run: install
-	auvbench run all --method all
+	auvbench run all --method all --figures
 	auvbench table --paper
+	auvbench report
 
 test: install
 	$(PYTHON) -m pytest -q

@@ -91,6 +91,7 @@ def run(
         list[str], typer.Option("--set", help="Override a parameter: NAME.KEY=VALUE (NAME: a case or method).")
     ] = [],  # noqa: B006
     jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Parallel runs (default: all cores).")] = None,
+    figures: Annotated[bool, typer.Option("--figures", help="Also draw the figures of each case (PNG).")] = False,
 ) -> None:
     """Simulate every (case, method) pair and write results/<case>/<method>/."""
     try:
@@ -133,6 +134,11 @@ def run(
                     f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m ({manifest['wall_time_s']:.2f} s)"
                 )
     typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
+    if figures:
+        from auvbench.report import plot_cases
+
+        drawn = plot_cases(out, [s.name for s in scenarios], [m.name for m in methods])
+        typer.echo(f"drew {len(drawn)} figure file(s) under {out}/<case>/figures/")
     if failed:
         typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
         raise typer.Exit(1)
@@ -170,6 +176,63 @@ def table(
     except _user_errors() as exc:
         raise _fail(str(exc)) from None
     typer.echo(f"\nwrote {', '.join(str(p) for p in written.values())}", err=True)
+
+
+@app.command()
+def plot(
+    cases: Annotated[list[str], typer.Argument(help="Case names under the results folder; 'all' means every one.")],
+    method: Annotated[
+        list[str], typer.Option("--method", "-m", help="'all' (every stored method) or names; repeat or use commas.")
+    ] = ["all"],  # noqa: B006
+    out: OutOption = Path("results"),
+    format: Annotated[
+        list[str], typer.Option("--format", "-f", help="png (print resolution), pdf or svg; repeatable.")
+    ] = ["png"],  # noqa: B006
+) -> None:
+    """Draw the paper's figures of each case from stored results into results/<case>/figures/."""
+    from auvbench.figures import FORMATS
+
+    formats = _split(format)
+    bad = [f for f in formats if f not in FORMATS]
+    if bad:
+        raise _fail(f"--format: expected png, pdf or svg, got {bad[0]!r}")
+    try:
+        from auvbench.report import plot_cases
+        from auvbench.results import stored_runs
+
+        stored = stored_runs(out)
+        names = _split(cases)
+        chosen = sorted(stored) if "all" in names else names
+        missing = [c for c in chosen if c not in stored]
+        if missing or not chosen:
+            known = ", ".join(sorted(stored)) or "none"
+            raise UserError(f"{out}: no stored runs for case '{(missing or ['all'])[0]}' (stored: {known})")
+        methods = _split(method)
+        wanted = None if "all" in methods else methods
+        for case in chosen:
+            absent = [m for m in wanted or [] if m not in stored[case]]
+            if absent:
+                raise UserError(
+                    f"{out}/{case}: no stored run of method '{absent[0]}' (stored: {', '.join(stored[case])})"
+                )
+        drawn = plot_cases(out, chosen, wanted, formats)
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    for path in drawn:
+        typer.echo(f"wrote {path}")
+
+
+@app.command()
+def report(out: OutOption = Path("results")) -> None:
+    """Write results/report.md and a self-contained results/report.html from the stored results."""
+    try:
+        from auvbench.report import write_report
+
+        written = write_report(out)
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    for path in written:
+        typer.echo(f"wrote {path}")
 
 
 @app.command("list")

@@ -186,3 +186,274 @@ def orderings(out: Path) -> list[dict[str, Any]]:
                 }
             )
     return rows
+
+
+# --------------------------------------------------------------------------------------------- figures
+
+
+def desired_path(manifest: dict[str, Any], s_max: float, n: int = 2000):
+    """The desired path p(s) for s in [0, s_max], from a run's resolved scenario, as (x, y, z) arrays."""
+    import numpy as np
+
+    from auvbench.paths import PATH_TYPES, pack_params, path_point
+
+    p = manifest["scenario_config"]["path"]
+    ptype = PATH_TYPES[p["type"]]
+    prm = pack_params(p[k] for k in ptype.params)
+    pts = np.array([path_point(ptype.code, prm, float(s))[:3] for s in np.linspace(0.0, s_max, n)])
+    return pts[:, 0], pts[:, 1], pts[:, 2]
+
+
+def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
+    """What the figures need beyond the trajectories: the desired path, and each ILOS method's gains."""
+    from auvbench.results import read_manifest
+
+    manifests = {m: read_manifest(out, case, m) for m in trajs}
+    first = next(iter(manifests.values()))
+    s_max = max(float(df["s"].max()) for df in trajs.values())
+    ilos = {}
+    for m, man in manifests.items():
+        g = man["method_config"]["guidance"]
+        if g["type"] == "ilos":
+            length = man["scenario_config"]["vehicle"]["L"]
+            ilos[m] = (g["sigma_y"], g["sigma_z"], g["lookahead"] * length)
+    return {"desired": desired_path(first, s_max), "ilos": ilos}
+
+
+def load_case(out: Path, case: str, methods: list[str] | None = None) -> dict:
+    """Stored trajectories of one case, {method: DataFrame}, for the selected (or every stored) method."""
+    from auvbench.results import read_trajectory, stored_runs
+
+    available = stored_runs(out).get(case, [])
+    if not available:
+        raise ResultsError(f"{out}/{case}: no stored runs; run `auvbench run {case}` first")
+    chosen = _ordered(set(available), PAPER_METHODS) if methods is None else methods
+    return {m: read_trajectory(out, case, m) for m in chosen}
+
+
+def plot_cases(out: Path, cases: list[str], methods: list[str] | None = None, formats=("png",)) -> list[Path]:
+    """Draw every figure of each case from stored results into <out>/<case>/figures/."""
+    from auvbench import figures
+
+    written = []
+    for case in cases:
+        trajs = load_case(out, case, methods)
+        ctx = figure_context(out, case, trajs)
+        written += figures.draw_case(trajs, case, Path(out) / case / "figures", formats, ctx)
+    return written
+
+
+# ---------------------------------------------------------------------------------------------- claims
+
+
+def _cells(by_key, case: str, key: str) -> dict[str, float] | None:
+    recs = {m: by_key.get((case, m)) for m in PAPER_METHODS}
+    if any(r is None or r.get("diverged") for r in recs.values()):
+        return None
+    return {m: r[key] for m, r in recs.items()}
+
+
+def claims(out: Path) -> list[dict[str, Any]]:
+    """The paper's claims about Tables 2-3 and Figs 12/18, each checked against our stored results.
+
+    Every entry: the claim (with where the paper makes it), whether it held, and the evidence.
+    """
+    import numpy as np
+
+    from auvbench.methods import PAPER_NUMERALS as num
+
+    _, _, by_key = collect(out)
+    rows: list[dict[str, Any]] = []
+    for case in PAPER_VALUES:
+        for key, lab in INDICATORS:
+            cells = _cells(by_key, case, key)
+            if cells is None:
+                continue
+            ranking = sorted(cells, key=cells.get)
+            rows.append({
+                "claim": f"{case}: the proposed method (IV) has the smallest {lab} (Tables 2-3)",
+                "held": ranking[0] == "ndo-absc",
+                "evidence": "ours: " + " < ".join(f"{num[m]} {cells[m]:.4f}" for m in ranking),
+            })  # fmt: skip
+    for key, lab in INDICATORS:
+        cells = _cells(by_key, "case1", key)
+        if cells is None:
+            continue
+        ranking = sorted(cells, key=cells.get)
+        rows.append({
+            "claim": f"case1: method II (LOS) has the worst {lab} (text after Table 2)",
+            "held": ranking[-1] == "los-ndobs",
+            "evidence": f"worst is {num[ranking[-1]]} ({cells[ranking[-1]]:.4f})",
+        })  # fmt: skip
+        rows.append({
+            "claim": f"case1: method III (ILOS) is the closest to the proposed method in {lab} (text after Table 2)",
+            "held": ranking[:2] == ["ndo-absc", "ilos-ndobs"],
+            "evidence": "ours: " + " < ".join(num[m] for m in ranking),
+        })  # fmt: skip
+    for key, lab in INDICATORS:
+        c1, c2 = _cells(by_key, "case1", key), _cells(by_key, "case2", key)
+        if c1 is None or c2 is None:
+            continue
+        rise = {m: c2[m] - c1[m] for m in PAPER_METHODS}
+        smallest = min(rise, key=rise.get)
+        rows.append({
+            "claim": f"case2 vs case1: the proposed method's {lab} grows least under time-varying currents (Sec. IV-B)",
+            "held": smallest == "ndo-absc",
+            "evidence": ", ".join(f"{num[m]} {rise[m]:+.4f}" for m in PAPER_METHODS),
+        })  # fmt: skip
+    for case in PAPER_VALUES:
+        try:
+            from auvbench.results import read_trajectory
+
+            df = read_trajectory(out, case, "ndo-absc")
+        except ResultsError:
+            continue
+        late = df[df["t"] >= 10.0]
+        parts, worst = [], 0.0
+        for c in "uqr":
+            err = np.sqrt(np.mean((late[f"tau_hat_{c}"] - late[f"tau_{c}"]) ** 2))
+            ref = np.sqrt(np.mean(late[f"tau_{c}"] ** 2))
+            worst = max(worst, err / ref)
+            parts.append(f"tau_d{c}: {err / ref:.1%}")
+        rows.append({
+            "claim": f"{case}: the NDO estimates the disturbances well (Figs 12, 18); criterion: RMS estimation "
+                     "error below 20 % of the disturbance's RMS after t = 10 s",
+            "held": bool(worst < 0.2),
+            "evidence": "IV, relative RMS error " + ", ".join(parts),
+        })  # fmt: skip
+    return rows
+
+
+# ---------------------------------------------------------------------------------------------- report
+
+
+def _provenance(out: Path, case: str):
+    """Per method: config hash, SPEC variants, window and step, peak inputs (a DataFrame)."""
+    import pandas as pd
+
+    _, methods, by_key = collect(out)
+    rows = []
+    for m in methods:
+        r = by_key.get((case, m))
+        if r is None:
+            continue
+        peaks = "-" if r.get("diverged") else f"{r['peak_X']:.1f} / {r['peak_M']:.1f} / {r['peak_N']:.1f}"
+        rows.append({
+            "method": method_label(m),
+            "config hash": r["config_hash"][:12],
+            "frame": r["frame"],
+            "sgn": r["sgn"],
+            "window (s)": f"[{r['window_start']:g}, {r['window_end']:g}]",
+            "dt (s)": f"{r['dt']:g}",
+            "peak X / M / N (N, N m)": peaks,
+            "status": f"failed at {r['t_diverged']:.2f} s" if r.get("diverged") else "ok",
+        })  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def report_blocks(out: Path) -> list[tuple[str, Any]]:
+    """The report as a list of blocks: ("h1"|"h2"|"h3"|"p", text), ("list", [text]), ("table", df),
+    ("image", (relative path, caption)). Rendered to markdown and to self-contained HTML."""
+    from auvbench import __version__
+    from auvbench.figures import FIGURES
+
+    cases, _, _ = collect(out)
+    held = claims(out)
+    n_held = sum(c["held"] for c in held)
+    blocks: list[tuple[str, Any]] = [
+        ("h1", "auvbench report: the NDO-ABSC comparison study, reproduced"),
+        ("p", f"Generated by auvbench {__version__} from the stored results under `{out}/` (`auvbench report`). "
+              "Every number and figure below is read from those files; the paper's values are Tables 2-3."),
+        ("h2", "Which of the paper's claims held"),
+        ("p", f"{n_held} of {len(held)} checks held."),
+        ("list", [f"{'HELD' if c['held'] else 'NOT HELD'}: {c['claim']}. {c['evidence']}." for c in held]),
+    ]  # fmt: skip
+    table = metrics_table(out, paper=True)
+    for case in cases:
+        blocks.append(("h2", case))
+        blocks.append(("h3", "Metrics beside the paper (ours (paper, deviation))"))
+        blocks.append(("table", _merged(table[table["case"] == case])))
+        blocks.append(("p", window_note(out)))
+        blocks.append(("h3", "Configuration and variants"))
+        blocks.append(("table", _provenance(out, case)))
+        blocks.append(("h3", "Figures"))
+        for name, (what, f1, f2) in FIGURES.items():
+            path = Path(case) / "figures" / f"{name}.png"
+            paper_fig = f1 if case == "case1" else f2 if case == "case2" else "-"
+            caption = f"{what}" + (f" (paper's Fig. {paper_fig})" if paper_fig != "-" else "")
+            blocks.append(("image", (path.as_posix(), caption)))
+    return blocks
+
+
+def _md(blocks) -> str:
+    out = []
+    for kind, value in blocks:
+        if kind in ("h1", "h2", "h3"):
+            out.append("#" * int(kind[1]) + " " + value)
+        elif kind == "p":
+            out.append(value)
+        elif kind == "list":
+            out.append("\n".join(f"- {item}" for item in value))
+        elif kind == "table":
+            out.append(value.to_markdown(index=False))
+        elif kind == "image":
+            path, caption = value
+            out.append(f"![{caption}]({path})\n\n*{caption}*")
+    return "\n\n".join(out) + "\n"
+
+
+def _html(blocks, root: Path) -> str:
+    import base64
+    import html
+
+    body = []
+    for kind, value in blocks:
+        if kind in ("h1", "h2", "h3"):
+            body.append(f"<{kind}>{html.escape(value)}</{kind}>")
+        elif kind == "p":
+            body.append(f"<p>{html.escape(value)}</p>")
+        elif kind == "list":
+            body.append("<ul>" + "".join(f"<li>{html.escape(i)}</li>" for i in value) + "</ul>")
+        elif kind == "table":
+            body.append(value.to_html(index=False, border=0, classes="t"))
+        elif kind == "image":
+            path, caption = value
+            data = base64.b64encode(_screen_png(root / path)).decode()
+            body.append(f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{data}">'
+                        f"<figcaption>{html.escape(caption)}</figcaption></figure>")  # fmt: skip
+    style = ("body{font-family:sans-serif;max-width:62rem;margin:2rem auto;padding:0 1rem;line-height:1.4}"
+             "table.t{border-collapse:collapse;font-size:.85rem}table.t td,table.t th{border:1px solid #ccc;"
+             "padding:.2rem .5rem}img{max-width:100%}figcaption{font-style:italic;font-size:.9rem}")  # fmt: skip
+    return (f"<!doctype html><html><head><meta charset='utf-8'><title>auvbench report</title><style>{style}"
+            f"</style></head><body>{''.join(body)}</body></html>\n")  # fmt: skip
+
+
+def _screen_png(path: Path, factor: int = 3) -> bytes:
+    """A print-resolution PNG reduced for the screen (keeps report.html a few MB, not tens)."""
+    import io
+
+    from PIL import Image  # a dependency of matplotlib
+
+    with Image.open(path) as img:
+        buf = io.BytesIO()
+        img.reduce(factor).save(buf, format="PNG", optimize=True)
+    return buf.getvalue()
+
+
+def write_report(out: Path) -> list[Path]:
+    """results/report.md (figures linked) and results/report.html (figures embedded), drawing missing PNGs."""
+    cases, _, _ = collect(out)
+    missing = [c for c in cases if not all((Path(out) / c / "figures" / f"{n}.png").is_file() for n in _figure_names())]
+    if missing:
+        plot_cases(out, missing)
+    blocks = report_blocks(out)
+    md, html_path = Path(out) / "report.md", Path(out) / "report.html"
+    atomic_write_text(md, _md(blocks))
+    atomic_write_text(html_path, _html(blocks, Path(out)))
+    return [md, html_path]
+
+
+def _figure_names():
+    from auvbench.figures import FIGURES
+
+    return list(FIGURES)

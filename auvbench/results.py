@@ -27,7 +27,7 @@ from __future__ import annotations
 import io
 import json
 import os
-import tempfile
+import secrets
 from pathlib import Path
 from typing import Any
 
@@ -36,17 +36,25 @@ import numpy as np
 from auvbench.runner import RunResult
 
 
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write text to path through a temporary file in the same folder and an atomic rename."""
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write bytes to path through a temporary file in the same folder and an atomic rename.
+
+    The temporary file is created with the default permissions (the umask applies), unlike mkstemp's 0600.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
+        with open(tmp, "xb") as fh:
+            fh.write(data)
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write text (UTF-8) to path atomically."""
+    atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def write_json(path: Path, obj: Any) -> None:
@@ -87,6 +95,23 @@ def read_metrics(out: Path) -> list[dict[str, Any]]:
         except (OSError, json.JSONDecodeError) as exc:
             raise ResultsError(f"{path}: not a readable metrics file ({exc})") from None
     return records
+
+
+def read_manifest(out: Path, scenario: str, method: str) -> dict[str, Any]:
+    """The manifest of one run."""
+    path = run_dir(out, scenario, method) / "manifest.json"
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ResultsError(f"{path}: not a readable manifest ({exc})") from None
+
+
+def stored_runs(out: Path) -> dict[str, list[str]]:
+    """Cases and, per case, the methods with a stored trajectory under out."""
+    runs: dict[str, list[str]] = {}
+    for path in sorted(Path(out).glob("*/*/trajectory.csv")):
+        runs.setdefault(path.parent.parent.name, []).append(path.parent.name)
+    return runs
 
 
 def read_trajectory(out: Path, scenario: str, method: str):
