@@ -159,7 +159,7 @@ def _angle_pairs(trajs: dict, case: str, actual: str, desired: str, name: str):
         ax.set_title(label(m), fontsize=8, loc="left")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t (s)")
-    fig.suptitle(f"{case}: {name} against the desired {name}", fontsize=10)
+    fig.suptitle(f"{case}: {name} against its command {desired}", fontsize=10)
     _legend(fig, axes)
     return fig
 
