@@ -235,12 +235,95 @@ def report(out: OutOption = Path("results")) -> None:
         typer.echo(f"wrote {path}")
 
 
+SchedulerOption = Annotated[
+    str | None,
+    typer.Option("--scheduler", envvar="AUVBENCH_SCHEDULER",
+                 help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes."),
+]  # fmt: skip
+
+
+def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
+    try:
+        from auvbench.config import load_study, parse_sweep
+
+        study = load_study(study_ref, runs=n, seed=seed)
+        if kind == "sweep":
+            grid = dict(parse_sweep(p) for p in params) if params else dict(study.sweep)
+            if not grid:
+                raise UserError(f"{study.name}: no sweep: give --param NAME=LO:HI:N or a `sweep:` section")
+        else:
+            grid = {}
+        if scheduler:
+            try:
+                import dask.distributed  # noqa: F401
+            except ImportError:
+                raise UserError("--scheduler needs dask: pip install 'auvbench[dask]'") from None
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    from auvbench.batch import default_jobs
+    from auvbench.study import run_study
+
+    try:
+        record = run_study(study, out, kind, grid, jobs or default_jobs(), scheduler)
+    except OSError as exc:  # e.g. the scheduler cannot be reached
+        raise _fail(f"{scheduler or 'executor'}: {exc}") from None
+    rate = record["simulations_per_s"]
+    typer.echo(
+        f"{record['simulations']} simulations in {record['wall_time_s']:.1f} s"
+        + (f" ({rate:.1f}/s)" if rate else "")
+        + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
+    )
+    typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")
+    failed = _study_failures(record["folder"], record["runs_table"])
+    if failed:
+        typer.echo(f"{failed} simulation(s) failed (recorded with their conditions)", err=True)
+
+
+def _study_failures(folder: str, table: str) -> int:
+    import pandas as pd
+
+    path = Path(folder) / table
+    df = pd.read_parquet(path) if table.endswith(".parquet") else pd.read_csv(path)
+    return int(df["diverged"].astype(bool).sum())
+
+
+@app.command()
+def montecarlo(
+    study: Annotated[str, typer.Argument(help="A study name (scenarios/studies/) or a path.")],
+    n: Annotated[int | None, typer.Option("--n", min=1, help="Runs per method (default: the study's).")] = None,
+    seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
+    out: OutOption = Path("results"),
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    scheduler: SchedulerOption = None,
+) -> None:
+    """Run every method on the same N random conditions; write per-run metrics, a summary and figures."""
+    _study_command(study, n, seed, out, jobs, scheduler, "montecarlo")
+
+
+@app.command()
+def sweep(
+    study: Annotated[str, typer.Argument(help="A study name (scenarios/studies/) or a path.")],
+    param: Annotated[
+        list[str], typer.Option("--param", "-p", help="NAME=LO:HI:N, e.g. current.scale=0.5:2.0:7; repeat for a grid.")
+    ] = [],  # noqa: B006
+    n: Annotated[
+        int | None, typer.Option("--n", min=1, help="Runs per point and method (default: the study's).")
+    ] = None,
+    seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
+    out: OutOption = Path("results"),
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    scheduler: SchedulerOption = None,
+) -> None:
+    """Metrics against swept parameters, one line per method (a band where the study draws conditions)."""
+    _study_command(study, n, seed, out, jobs, scheduler, "sweep", param)
+
+
 @app.command("list")
 def list_() -> None:
     """Show the bundled scenarios and methods, one line each."""
     from auvbench.config import bundled_names, describe
 
-    for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles")):
+    for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles"), ("studies", "studies")):
         typer.echo(f"{title}:")
         names = bundled_names(kind)
         width = max(len(n) for n in names)

@@ -373,6 +373,8 @@ def describe(ref: str, kind: str) -> str:
 def _loc(parts: tuple[Any, ...]) -> str:
     out = ""
     for p in parts:
+        if isinstance(p, str) and p.endswith("Spec") and p[:1].isupper():
+            continue  # pydantic names the union member it tried (UniformSpec | NormalSpec): not a key
         out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
     return out
 
@@ -703,3 +705,185 @@ def json_schema() -> dict[str, Any]:
         "method": MethodFile.model_json_schema(),
         "vehicle": VehicleFile.model_json_schema(),
     }
+
+
+# ------------------------------------------------------------------------------------------- studies
+
+
+class UniformSpec(_Strict):
+    uniform: Annotated[list[float], Field(min_length=2, max_length=2)]
+
+
+class NormalSpec(_Strict):
+    normal: Annotated[list[float], Field(min_length=2, max_length=2)]  # [mean, std]
+
+
+Distribution = UniformSpec | NormalSpec
+
+
+class ChannelDraws(_Strict):
+    """Per-run random factors of one group of schedule channels, drawn independently per channel."""
+
+    amplitude_scale: Distribution | None = None  # multiplies every term's a
+    omega_scale: Distribution | None = None  # multiplies every sinusoid's omega
+    phase_offset: Distribution | None = None  # rad, added to every sinusoid's phi
+    channels: list[str] | None = None  # which channels (default: every channel with terms)
+
+
+class PlantDraws(_Strict):
+    scale: Distribution  # one independent factor per listed Table 1 entry
+    keys: list[str] | None = None  # default: hydrodynamic coefficients, mass and inertia
+
+
+class DrawsSpec(_Strict):
+    current: ChannelDraws | None = None
+    disturbance: ChannelDraws | None = None
+    plant: PlantDraws | None = None
+    initial: dict[str, Distribution] = {}  # additive offsets of initial-state entries
+
+
+class StudyFile(_Strict):
+    description: str
+    scenario: str
+    methods: Annotated[list[str], Field(min_length=1)]
+    reference: str = "ndo-absc"
+    runs: Annotated[int, Field(ge=1)]
+    seed: Annotated[int, Field(ge=0)]
+    chunk_size: Annotated[int, Field(ge=1)] = 10
+    draws: DrawsSpec = DrawsSpec()
+    sweep: dict[str, Annotated[list[float], Field(min_length=3, max_length=3)]] = {}  # name: [lo, hi, n]
+
+
+#: Sweepable knobs of `auvbench sweep --param NAME=lo:hi:n` and a study's `sweep:` section.
+SWEEP_PARAMS = {
+    "current.scale": "multiplies every current amplitude",
+    "current.omega_scale": "multiplies every current frequency",
+    "disturbance.scale": "multiplies every disturbance amplitude",
+    "plant.scale": "multiplies every drawn plant entry (hydrodynamics, mass, inertia) of the plant",
+}
+
+#: Table 1 entries a plant draw perturbs by default: hydrodynamic coefficients, mass and inertia.
+PLANT_DRAW_KEYS = (
+    "m", "X_u", "Y_v", "Z_w", "M_q", "N_r", "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot",
+    "X_uu", "Y_vv", "Z_ww", "M_qq", "N_rr", "I_yy", "I_zz",
+)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated study: base scenario, methods, and the per-run random conditions."""
+
+    name: str
+    source: str
+    description: str
+    scenario: Scenario
+    methods: tuple[Method, ...]
+    reference: str
+    runs: int
+    seed: int
+    chunk_size: int
+    draws: dict[str, Any]  # the resolved `draws` section (plain data)
+    sweep: dict[str, tuple[float, float, int]]
+    resolved: dict[str, Any]
+
+
+def parse_sweep(text: str, source: str = "--param") -> tuple[str, tuple[float, float, int]]:
+    """`current.scale=0.5:2.0:7` -> ("current.scale", (0.5, 2.0, 7)), checked against SWEEP_PARAMS."""
+    name, sep, rng = text.partition("=")
+    parts = rng.split(":")
+    if not sep or len(parts) != 3:
+        raise ConfigError(f"{source} {text}: expected NAME=LO:HI:N, e.g. current.scale=0.5:2.0:7")
+    _check_sweep_name(name, source)
+    try:
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise ConfigError(f"{source} {text}: expected numbers LO:HI and an integer N") from None
+    if n < 2 or not (math.isfinite(lo) and math.isfinite(hi)):
+        raise ConfigError(f"{source} {text}: expected finite LO, HI and N >= 2")
+    return name, (lo, hi, n)
+
+
+def _check_sweep_name(name: str, source: str) -> None:
+    if name not in SWEEP_PARAMS:
+        hint = difflib.get_close_matches(name, list(SWEEP_PARAMS), n=1)
+        did = f" (did you mean '{hint[0]}'?)" if hint else ""
+        raise ConfigError(f"{source}: {name}: not a sweepable parameter{did}; known: {', '.join(SWEEP_PARAMS)}")
+
+
+def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> Study:
+    """Load and validate a study file (bundled name in scenarios/studies/ or a path)."""
+    from auvbench import environment as env
+    from auvbench.vehicle import TABLE1_FIELDS
+
+    path = locate(ref, "studies", "study")
+    source = path.name
+    spec: StudyFile = _validate(StudyFile, read_yaml(path), source)
+    try:
+        scenario = load_scenario(spec.scenario)
+        methods = tuple(load_method(m) for m in spec.methods)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
+    names = [m.name for m in methods]
+    if len(set(names)) != len(names):
+        raise ConfigError(f"{source}: methods: a method is listed twice")
+    if spec.reference not in names:
+        raise ConfigError(f"{source}: reference: expected one of the study's methods ({', '.join(names)}), "
+                          f"got {spec.reference!r}")  # fmt: skip
+    draws = spec.draws.model_dump(exclude_none=True)
+    for group, prefix in (("current", "current"), ("disturbance", "disturbance")):
+        chans = draws.get(group, {}).get("channels")
+        for i, ch in enumerate(chans or []):
+            if f"{prefix}.{ch}" not in env.CHANNELS:
+                raise ConfigError(f"{source}: draws.{group}.channels[{i}]: unknown channel {ch!r}")
+    if "plant" in draws:
+        for i, key in enumerate(draws["plant"].get("keys") or []):
+            if key not in TABLE1_FIELDS:
+                raise ConfigError(f"{source}: draws.plant.keys[{i}]: not a Table 1 parameter: {key!r}")
+    for key in draws.get("initial", {}):
+        if key not in scenario.initial:
+            raise ConfigError(f"{source}: draws.initial.{key}: not an initial-state entry "
+                              f"(known: {', '.join(scenario.initial)})")  # fmt: skip
+    for group, dist_key in _distributions(draws):
+        dist = _dig(draws, group)
+        lo_hi = dist.get("uniform")
+        if lo_hi is not None and not lo_hi[0] <= lo_hi[1]:
+            raise ConfigError(f"{source}: draws.{dist_key}.uniform: expected [low, high] with low <= high")
+        mean_std = dist.get("normal")
+        if mean_std is not None and mean_std[1] < 0:
+            raise ConfigError(f"{source}: draws.{dist_key}.normal: expected [mean, std] with std >= 0")
+    sweep = {}
+    for name, (lo, hi, n) in spec.sweep.items():
+        _check_sweep_name(name, f"{source}: sweep")
+        if n != int(n) or n < 2:
+            raise ConfigError(f"{source}: sweep.{name}: expected [low, high, n] with an integer n >= 2")
+        sweep[name] = (lo, hi, int(n))
+    runs = spec.runs if runs is None else runs
+    seed = spec.seed if seed is None else seed
+    resolved = {
+        "study": path.stem, "description": spec.description, "scenario": scenario.resolved,
+        "methods": [m.resolved for m in methods], "reference": spec.reference, "runs": runs, "seed": seed,
+        "chunk_size": spec.chunk_size, "draws": draws, "sweep": {k: list(v) for k, v in sweep.items()},
+    }  # fmt: skip
+    return Study(
+        name=path.stem, source=str(path), description=spec.description, scenario=scenario, methods=methods,
+        reference=spec.reference, runs=runs, seed=seed, chunk_size=spec.chunk_size, draws=draws, sweep=sweep,
+        resolved=resolved,
+    )  # fmt: skip
+
+
+def _distributions(draws: dict[str, Any]):
+    """(path tuple, dotted name) of every distribution in a resolved draws section, in a fixed order."""
+    for group in ("current", "disturbance"):
+        for key in ("amplitude_scale", "omega_scale", "phase_offset"):
+            if key in draws.get(group, {}):
+                yield (group, key), f"{group}.{key}"
+    if "plant" in draws:
+        yield ("plant", "scale"), "plant.scale"
+    for key in draws.get("initial", {}):
+        yield ("initial", key), f"initial.{key}"
+
+
+def _dig(d: dict[str, Any], keys: tuple[str, ...]) -> dict[str, Any]:
+    for k in keys:
+        d = d[k]
+    return d

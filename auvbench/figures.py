@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from auvbench.methods import PAPER_LABELS, PAPER_METHODS  # noqa: E402
+from auvbench.methods import PAPER_LABELS, PAPER_METHODS, PAPER_NUMERALS  # noqa: E402
 
 #: Okabe-Ito colours (distinguishable with colour-blindness), one style per paper method.
 METHOD_STYLE = {
@@ -280,3 +280,79 @@ def draw_case(trajs: dict, case: str, folder: Path, formats=("png",), ctx: dict 
         finally:
             plt.close(fig)
     return written
+
+
+# ------------------------------------------------------------------------------------ Monte Carlo figures
+
+METRIC_LABELS = {
+    "x_e_mae": "x_e MAE (m)", "x_e_rmse": "x_e RMSE (m)", "y_e_mae": "y_e MAE (m)", "y_e_rmse": "y_e RMSE (m)",
+    "z_e_mae": "z_e MAE (m)", "z_e_rmse": "z_e RMSE (m)", "peak_X": "peak |X_tau| (N)",
+    "peak_M": "peak |M_tau| (N m)", "peak_N": "peak |N_tau| (N m)",
+}  # fmt: skip
+
+
+def _grid(n: int, ncols: int = 3, size=(3.0, 2.5)):
+    nrows = -(-n // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(size[0] * ncols, 0.8 + size[1] * nrows), squeeze=False,
+                             layout="constrained")  # fmt: skip
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    return fig, axes.ravel()[:n]
+
+
+def fig_mc_boxes(df, metrics, methods, title: str):
+    """Box plots of each metric, one box per method, over the runs that did not fail."""
+    fig, axes = _grid(len(metrics))
+    for ax, metric in zip(axes, metrics, strict=True):
+        data = [df[(df["method"] == m) & ~df["diverged"].astype(bool)][metric].to_numpy() for m in methods]
+        boxes = ax.boxplot(data, patch_artist=True, showfliers=True, widths=0.6,
+                           flierprops={"markersize": 2, "alpha": 0.5})  # fmt: skip
+        for patch, m in zip(boxes["boxes"], methods, strict=True):
+            patch.set_facecolor(style(m)["color"])
+            patch.set_alpha(0.6)
+        ax.set_xticks(range(1, len(methods) + 1), [PAPER_NUMERALS.get(m, m) for m in methods])
+        ax.set_ylabel(METRIC_LABELS.get(metric, metric))
+        ax.grid(alpha=0.3, axis="y")
+    fig.suptitle(title, fontsize=10)
+    return fig
+
+
+def fig_mc_ecdf(df, metrics, methods, title: str):
+    """Empirical CDFs of each metric, one line per method (failed runs count as +inf, so a curve that
+    stops below 1 shows the failure rate)."""
+    fig, axes = _grid(len(metrics))
+    for ax, metric in zip(axes, metrics, strict=True):
+        for m in methods:
+            g = df[df["method"] == m]
+            v = np.where(g["diverged"].astype(bool), np.inf, g[metric].to_numpy(dtype=float))
+            v = np.sort(v)
+            y = np.arange(1, v.size + 1) / v.size
+            finite = np.isfinite(v)
+            ax.step(v[finite], y[finite], where="post", label=label(m), **style(m))
+        ax.set_xlabel(METRIC_LABELS.get(metric, metric))
+        ax.set_ylabel("fraction of runs")
+        ax.set_ylim(0, 1.02)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    _legend(fig, axes)
+    return fig
+
+
+def fig_sweep(df, metrics, methods, param: str, title: str, band: bool):
+    """Each metric against a swept parameter: the median over the runs per method, and where the study
+    draws random conditions, a band from the 10th to the 90th percentile."""
+    fig, axes = _grid(len(metrics))
+    for ax, metric in zip(axes, metrics, strict=True):
+        for m in methods:
+            g = df[(df["method"] == m) & ~df["diverged"].astype(bool)].groupby(param)[metric]
+            x = np.array(sorted(g.groups))
+            ax.plot(x, g.median().reindex(x).to_numpy(), marker="o", markersize=3, label=label(m), **style(m))
+            if band:
+                lo, hi = g.quantile(0.1).reindex(x).to_numpy(), g.quantile(0.9).reindex(x).to_numpy()
+                ax.fill_between(x, lo, hi, color=style(m)["color"], alpha=0.15, linewidth=0)
+        ax.set_xlabel(param)
+        ax.set_ylabel(METRIC_LABELS.get(metric, metric))
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    _legend(fig, axes)
+    return fig

@@ -40,11 +40,14 @@ def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
     )
 
 
-def initial_state(scenario: Scenario, pr: engine.Problem, tab: env.ScheduleTable, mp: MethodParams) -> np.ndarray:
-    """The augmented initial state: the scenario's plant state, s = 0, estimates 0, filters and NDO set."""
+def initial_state(
+    scenario: Scenario, pr: engine.Problem, tab: env.ScheduleTable, mp: MethodParams, offsets=None
+) -> np.ndarray:
+    """The augmented initial state: the scenario's plant state (plus any offsets by state name), s = 0,
+    estimates 0, filters and NDO set."""
     X0 = np.zeros(engine.N_STATES)
     for i, name in enumerate(engine.STATES[:10]):
-        X0[i] = scenario.initial[name]
+        X0[i] = scenario.initial[name] + (offsets or {}).get(name, 0.0)
     engine.initialise(X0, pr, tab, mp)
     return X0
 

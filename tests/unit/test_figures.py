@@ -180,7 +180,7 @@ def test_report_links_resolve_and_html_embeds_images(out):
     assert "config hash" in md and "standard" in md
     html = (out / "report.html").read_text()
     assert html.count("data:image/png;base64,") == len(links)
-    assert "src=\"case" not in html  # self-contained: no file references
+    assert 'src="case' not in html  # self-contained: no file references
 
 
 def test_report_without_results(tmp_path):
