@@ -264,7 +264,7 @@ def save(fig, path_stem: Path, formats) -> list[Path]:
     for fmt in formats:
         buf = io.BytesIO()
         fig.savefig(buf, format=fmt, dpi=PNG_DPI if fmt == "png" else None)
-        path = path_stem.with_suffix(f".{fmt}")
+        path = path_stem.with_name(f"{path_stem.name}.{fmt}")
         atomic_write_bytes(path, buf.getvalue())
         written.append(path)
     return written

@@ -68,7 +68,10 @@ def wilson(failures: int, n: int) -> tuple[float, float]:
     denom = 1.0 + Z95**2 / n
     centre = (p + Z95**2 / (2 * n)) / denom
     half = Z95 * math.sqrt(p * (1 - p) / n + Z95**2 / (4 * n * n)) / denom
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    # at 0 (or n) failures the bound is exactly 0 (or 1); the formula leaves round-off there
+    low = 0.0 if failures == 0 else max(0.0, centre - half)
+    high = 1.0 if failures == n else min(1.0, centre + half)
+    return (low, high)
 
 
 def summarize(values, failed, seed: int = 0) -> dict[str, float]:
