@@ -59,8 +59,9 @@ def _sample(rng: np.random.Generator, dist: dict[str, list[float]]) -> float:
 
 
 def _channels_with_terms(study: Study, group: str) -> list[str]:
+    """The channels of a group that the scenario drives (any term with a non-zero amplitude)."""
     return [name.split(".", 1)[1] for name, sched in study.scenario.schedules.items()
-            if name.startswith(group + ".") and any(p.terms for p in sched)]  # fmt: skip
+            if name.startswith(group + ".") and any(t.a != 0.0 for p in sched for t in p.terms)]  # fmt: skip
 
 
 def draw_conditions(study: Study, run: int) -> dict[str, float]:
