@@ -318,6 +318,97 @@ def sweep(
     _study_command(study, n, seed, out, jobs, scheduler, "sweep", param)
 
 
+def _methods_arg(refs: list[str], overrides=None):
+    from auvbench.config import load_method
+    from auvbench.methods import PAPER_METHODS
+
+    names = [m for ref in _split(refs) for m in (PAPER_METHODS if ref == "all" else (ref,))]
+    return [load_method(r, overrides) for r in dict.fromkeys(names)]
+
+
+@app.command()
+def tune(
+    methods: Annotated[list[str], typer.Argument(help="Method names or paths; 'all' means the paper's four.")],
+    study: Annotated[str, typer.Option("--study", help="The study whose draws are the training set.")],
+    budget: Annotated[int, typer.Option("--budget", min=1, help="Simulations per method (the same for all).")],
+    seed: Annotated[int, typer.Option("--seed", min=0, help="Seed of the search.")] = 0,
+    train: Annotated[
+        int | None, typer.Option("--train", min=1, help="Training draws (default: the study's runs).")
+    ] = None,
+    heldout: Annotated[int, typer.Option("--heldout", min=0, help="Held-out draws to judge the tuned gains on.")] = 200,
+    heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
+    out: OutOption = Path("results"),
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+) -> None:
+    """Tune each method with the same simulation budget on training draws; judge it on held-out draws."""
+    try:
+        from auvbench.config import load_study
+
+        st = load_study(study, runs=train)
+        meths = _methods_arg(methods)
+        for m in meths:
+            if not m.search:
+                raise UserError(f"{m.name}: its method file declares no search space (a `search:` section)")
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    from auvbench.batch import default_jobs
+    from auvbench.tuning import tune_all
+
+    try:
+        summary = tune_all(st, meths, budget, seed, out, jobs or default_jobs(), heldout,
+                           st.seed + 1000 if heldout_seed is None else heldout_seed)  # fmt: skip
+    except ValueError as exc:
+        raise _fail(str(exc)) from None
+    for r in summary["tuned"]:
+        typer.echo(f"{r['method']}: objective {r['default_objective']:.4f} -> {r['objective']:.4f} "
+                   f"({r['simulations']} simulations) -> {r['file']}")  # fmt: skip
+    typer.echo(f"wrote {out}/tuned/summary.md")
+
+
+@app.command()
+def calibrate(
+    methods: Annotated[list[str], typer.Argument(help="Method names or paths; 'all' means the paper's four.")],
+    to: Annotated[str, typer.Option("--to", help="What to calibrate to: 'paper' (Tables 2-3).")] = "paper",
+    budget: Annotated[int, typer.Option("--budget", min=1, help="Simulations per method.")] = 1600,
+    seed: Annotated[int, typer.Option("--seed", min=0, help="Seed of the search.")] = 0,
+    frame: Annotated[str | None, typer.Option("--frame", help="Variant frame: standard or paper-eq8.")] = None,
+    window_start: Annotated[float | None, typer.Option("--window-start", help="Metrics window start (s).")] = None,
+    cases: Annotated[str, typer.Option("--cases", help="The two scenarios, comma-separated.")] = "case1,case2",
+    out: OutOption = Path("results"),
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+) -> None:
+    """Gains that bring each method's 8 metrics closest to the paper's Tables 2-3 (a fidelity probe)."""
+    if to != "paper":
+        raise _fail(f"--to: expected 'paper', got {to!r}")
+    try:
+        from auvbench.config import load_scenario
+        from auvbench.methods import PAPER_METHODS
+
+        overrides = {"variants.frame": frame} if frame else None
+        meths = _methods_arg(methods, overrides)
+        for m in meths:
+            if m.name not in PAPER_METHODS:
+                raise UserError(
+                    f"{m.name}: only the paper's methods have published values ({', '.join(PAPER_METHODS)})"
+                )
+            if not m.search:
+                raise UserError(f"{m.name}: its method file declares no search space (a `search:` section)")
+        sc_over = {"metrics": {"window_start": window_start}} if window_start is not None else None
+        scenarios = tuple(load_scenario(c, sc_over) for c in _split([cases]))
+    except _user_errors() as exc:
+        raise _fail(str(exc)) from None
+    from auvbench.batch import default_jobs
+    from auvbench.tuning import calibrate_all
+
+    try:
+        s = calibrate_all(meths, scenarios, budget, seed, out, jobs or default_jobs())
+    except ValueError as exc:
+        raise _fail(str(exc)) from None
+    w = s["within"]
+    typer.echo(f"{s['n_cells']} cells: {w['10%']} within 10 %, {w['15%']} within 15 %, {w['25%']} within 25 %")
+    typer.echo(f"wrote {out}/calibration.md, {out}/calibration.json, {out}/calibrated/*.yaml")
+
+
 @app.command("list")
 def list_() -> None:
     """Show the bundled scenarios and methods, one line each."""

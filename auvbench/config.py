@@ -16,7 +16,7 @@ import hashlib
 import json
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Literal
@@ -215,16 +215,34 @@ class ThrustLimitsSpec(_Strict):
     N: Annotated[float, Field(gt=0.0)] | None = None
 
 
+class SearchParam(_Strict):
+    """One tunable gain (or several tied to one value): where it lives, its bounds and its scale."""
+
+    keys: Annotated[list[str], Field(min_length=1)]  # e.g. [controller.h_1, controller.h_2, controller.h_3]
+    bounds: Annotated[list[float], Field(min_length=2, max_length=2)]
+    scale: Literal["linear", "log"] = "linear"
+
+
 class MethodFile(_Strict):
     description: str
+    name: str | None = None  # defaults to the file's stem
     guidance: GuidanceSpec
     controller: ControllerSpec
     variants: VariantsSpec = VariantsSpec()
     thrust_limits: ThrustLimitsSpec = ThrustLimitsSpec()
+    search: dict[str, SearchParam] = {}  # the search space of `auvbench tune` and `auvbench calibrate`
+    provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
+
+
+class ActuatorLimitsSpec(_Strict):
+    X: Annotated[float, Field(gt=0.0)]
+    M: Annotated[float, Field(gt=0.0)]
+    N: Annotated[float, Field(gt=0.0)]
 
 
 class VehicleFile(_Strict):
     description: str
+    actuator_limits: ActuatorLimitsSpec | None = None  # what the vehicle can deliver (N, N m); not a saturation
     m: float
     L: float
     z_g: float
@@ -320,6 +338,18 @@ class Method:
     thrust_limits: dict[str, float | None]
     thrust: dict[str, env.Schedule]  # open-loop thrust channels ("thrust.X", ...), empty otherwise
     resolved: dict[str, Any]
+    search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
+
+    def with_params(self, values: dict[str, float]) -> Method:
+        """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
+        g, c = dict(self.guidance_params), dict(self.controller_params)
+        for name, value in values.items():
+            for key in self.search[name]["keys"]:
+                section, param = key.split(".", 1)
+                (g if section == "guidance" else c)[param] = float(value)
+        resolved = {**self.resolved, "guidance": {**self.resolved["guidance"], **g},
+                    "controller": {**self.resolved["controller"], **c}}  # fmt: skip
+        return replace(self, guidance_params=g, controller_params=c, resolved=resolved)
 
 
 def config_hash(*resolved: dict[str, Any]) -> str:
@@ -481,7 +511,8 @@ def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     path = locate(ref, "vehicles", "vehicle")
     spec = _validate(VehicleFile, read_yaml(path), path.name)
     table = {k: getattr(spec, k) for k in TABLE1_FIELDS}
-    return make_vehicle(**table), {"name": path.stem, **table}
+    limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
+    return make_vehicle(**table), {"name": path.stem, **table, "actuator_limits": limits}
 
 
 # ---------------------------------------------------------------------------------------- schedules
@@ -665,8 +696,22 @@ def load_method(ref: str, overrides: dict[str, Any] | None = None) -> Method:
             raise ConfigError(f"{source}: guidance.type: an 'open-loop' controller takes guidance 'none'")
 
     limits = spec.thrust_limits.model_dump()
+    search = {}
+    for sname, sp in spec.search.items():
+        lo, hi = sp.bounds
+        if not lo < hi or (sp.scale == "log" and lo <= 0.0):
+            raise ConfigError(f"{source}: search.{sname}.bounds: expected [low, high] with low < high "
+                              f"(and low > 0 on a log scale), got [{lo}, {hi}]")  # fmt: skip
+        for i, key in enumerate(sp.keys):
+            section, _, param = key.partition(".")
+            pool = {"guidance": gparams, "controller": cparams}.get(section)
+            if pool is None or param not in pool or isinstance(pool[param], bool):
+                raise ConfigError(f"{source}: search.{sname}.keys[{i}]: {key!r} is not a numeric guidance.* or "
+                                  f"controller.* parameter of this method")  # fmt: skip
+        search[sname] = {"keys": list(sp.keys), "bounds": [lo, hi], "scale": sp.scale}
+    name = spec.name or path.stem
     resolved = {
-        "method": path.stem,
+        "method": name,
         "description": spec.description,
         "guidance": {"type": gtype, **gparams},
         "controller": {
@@ -676,11 +721,12 @@ def load_method(ref: str, overrides: dict[str, Any] | None = None) -> Method:
         },
         "variants": spec.variants.model_dump(),
         "thrust_limits": limits,
+        **({"provenance": spec.provenance} if spec.provenance else {}),
     }
     return Method(
-        name=path.stem, source=str(path), description=spec.description, guidance=gtype, guidance_params=gparams,
+        name=name, source=str(path), description=spec.description, guidance=gtype, guidance_params=gparams,
         controller=ctype, controller_params=cparams, frame=spec.variants.frame, sgn=spec.variants.sgn,
-        thrust_limits=limits, thrust=thrust, resolved=resolved,
+        thrust_limits=limits, thrust=thrust, resolved=resolved, search=search,
     )  # fmt: skip
 
 
@@ -742,6 +788,14 @@ class DrawsSpec(_Strict):
     initial: dict[str, Distribution] = {}  # additive offsets of initial-state entries
 
 
+class ObjectiveSpec(_Strict):
+    """The tuning objective: mean over the training draws of the sum of `metrics`, plus penalties."""
+
+    metrics: Annotated[list[str], Field(min_length=1)] = ["y_e_rmse", "z_e_rmse"]
+    divergence_penalty: Annotated[float, Field(ge=0.0)] = 10.0  # added per failed draw (its metrics count as 0)
+    torque_penalty: Annotated[float, Field(ge=0.0)] = 1.0  # per unit of relative excess of a peak over the limit
+
+
 class StudyFile(_Strict):
     description: str
     scenario: str
@@ -752,6 +806,7 @@ class StudyFile(_Strict):
     chunk_size: Annotated[int, Field(ge=1)] = 10
     draws: DrawsSpec = DrawsSpec()
     sweep: dict[str, Annotated[list[float], Field(min_length=3, max_length=3)]] = {}  # name: [lo, hi, n]
+    objective: ObjectiveSpec = ObjectiveSpec()  # for `auvbench tune`
 
 
 #: Sweepable knobs of `auvbench sweep --param NAME=lo:hi:n` and a study's `sweep:` section.
@@ -785,6 +840,7 @@ class Study:
     draws: dict[str, Any]  # the resolved `draws` section (plain data)
     sweep: dict[str, tuple[float, float, int]]
     resolved: dict[str, Any]
+    objective: dict[str, Any] = field(default_factory=dict)
 
 
 def parse_sweep(text: str, source: str = "--param") -> tuple[str, tuple[float, float, int]]:
@@ -863,11 +919,18 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
         "study": path.stem, "description": spec.description, "scenario": scenario.resolved,
         "methods": [m.resolved for m in methods], "reference": spec.reference, "runs": runs, "seed": seed,
         "chunk_size": spec.chunk_size, "draws": draws, "sweep": {k: list(v) for k, v in sweep.items()},
+        "objective": spec.objective.model_dump(),
     }  # fmt: skip
+    from auvbench.metrics import METRIC_KEYS
+
+    for i, metric in enumerate(spec.objective.metrics):
+        if metric not in METRIC_KEYS:
+            raise ConfigError(f"{source}: objective.metrics[{i}]: expected one of {', '.join(METRIC_KEYS)}, "
+                              f"got {metric!r}")  # fmt: skip
     return Study(
         name=path.stem, source=str(path), description=spec.description, scenario=scenario, methods=methods,
         reference=spec.reference, runs=runs, seed=seed, chunk_size=spec.chunk_size, draws=draws, sweep=sweep,
-        resolved=resolved,
+        resolved=resolved, objective=spec.objective.model_dump(),
     )  # fmt: skip
 
 
@@ -887,3 +950,24 @@ def _dig(d: dict[str, Any], keys: tuple[str, ...]) -> dict[str, Any]:
     for k in keys:
         d = d[k]
     return d
+
+
+def write_method_file(method: Method, path: Path, name: str, provenance: dict[str, Any], description: str) -> Path:
+    """Write a method file (loadable by load_method) with the method's resolved gains and a provenance record."""
+    from auvbench.results import atomic_write_text
+
+    g = {"type": method.guidance, **method.guidance_params}
+    c = {"type": method.controller, **method.controller_params}
+    doc: dict[str, Any] = {
+        "description": description,
+        "name": name,
+        "guidance": g,
+        "controller": c,
+        "variants": {"frame": method.frame, "sgn": method.sgn},
+        "thrust_limits": method.thrust_limits,
+        "search": method.search,
+        "provenance": provenance,
+    }
+    text = "# Written by auvbench; the provenance section says how these gains were found.\n"
+    atomic_write_text(Path(path), text + yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))
+    return Path(path)

@@ -1,0 +1,415 @@
+"""Equal-budget tuning on training draws, held-out evaluation, and calibration to the published tables.
+
+Both searches are scipy's ``differential_evolution`` over a method's declared search space (log-scaled
+gains are searched in log10), with a population of fixed size, a fixed seed, no polishing and
+``updating='deferred'``, so one generation is one batch of independent evaluations that runs on all cores.
+Every evaluation is cached on disk after each generation; rerunning the same command replays the
+deterministic search from the cache, so an interrupted search resumes where it stopped.
+
+Budgets are counted in simulations: a tuning evaluation runs the study's training draws (``runs`` of the
+study); a calibration evaluation runs case 1 and case 2. With population P and draws R, a budget B gives
+``B // (P R)`` generations: every method spends exactly the same number of simulations.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from auvbench import engine
+from auvbench.config import Method, Scenario, Study, config_hash
+from auvbench.metrics import from_accumulators
+from auvbench.study import draw_conditions, perturbed_inputs
+
+POPULATION = 16
+CALIBRATION_PENALTY = 25.0  # added to the calibration objective per failed case (a log-ratio of e^5)
+
+
+def decode(method: Method, x) -> dict[str, float]:
+    """Search-space vector -> {parameter: value} (log-scaled entries are log10 in x)."""
+    out = {}
+    for xi, (name, sp) in zip(x, method.search.items(), strict=True):
+        out[name] = float(10.0**xi) if sp["scale"] == "log" else float(xi)
+    return out
+
+
+def search_bounds(method: Method) -> list[tuple[float, float]]:
+    return [
+        (math.log10(sp["bounds"][0]), math.log10(sp["bounds"][1])) if sp["scale"] == "log" else tuple(sp["bounds"])
+        for sp in method.search.values()
+    ]
+
+
+def _simulate(study_or_none, scenario: Scenario, method: Method, conditions=None) -> dict[str, Any]:
+    """One run (perturbed by study conditions, or nominal) -> metrics dict with 'diverged'."""
+    from auvbench.methods import method_params
+    from auvbench.runner import build_problem, build_schedules, initial_state
+
+    if study_or_none is not None:
+        pr, tab, mp, X0 = perturbed_inputs(study_or_none, method, conditions, {})
+    else:
+        pr, tab = build_problem(scenario, method), build_schedules(scenario, method)
+        mp = method_params(method, scenario.vehicle)
+        X0 = initial_state(scenario, pr, tab, mp)
+    n_window = round(scenario.window_start / scenario.dt)
+    res = engine.simulate(X0, scenario.dt, scenario.n_steps, scenario.n_steps, n_window, pr, tab, mp)
+    if res[5] != engine.FAIL_NONE:
+        return {"diverged": True}
+    return {"diverged": False, **from_accumulators(res[3])}
+
+
+def objective_value(records: list[dict[str, Any]], objective: dict[str, Any], limits: dict[str, float] | None):
+    """Mean over draws of sum(objective metrics), plus penalties (see config.ObjectiveSpec).
+
+    A failed draw contributes `divergence_penalty` instead of its metrics; a surviving draw adds
+    `torque_penalty` x the sum over X, M, N of max(0, peak / limit - 1) when the vehicle declares limits.
+    """
+    total = 0.0
+    for rec in records:
+        if rec["diverged"]:
+            total += objective["divergence_penalty"]
+            continue
+        total += sum(rec[m] for m in objective["metrics"])
+        if limits:
+            excess = sum(max(0.0, rec[f"peak_{ch}"] / limits[ch] - 1.0) for ch in ("X", "M", "N"))
+            total += objective["torque_penalty"] * excess
+    return total / len(records)
+
+
+@dataclass(frozen=True)
+class TuningObjective:
+    """f(x) for one method on the training draws of a study (picklable, for process pools)."""
+
+    study: Study
+    method: Method
+
+    def __call__(self, x) -> float:
+        m = self.method.with_params(decode(self.method, x))
+        recs = [_simulate(self.study, self.study.scenario, m, draw_conditions(self.study, i))
+                for i in range(self.study.runs)]  # fmt: skip
+        limits = self.study.scenario.resolved["vehicle"].get("actuator_limits")
+        return objective_value(recs, self.study.objective, limits)
+
+
+def log_ratio_loss(ours: dict[str, dict[str, float]], method: str) -> float:
+    """Sum over the 8 published cells of log(ours / paper)^2 (a failed case costs CALIBRATION_PENALTY)."""
+    from auvbench.report import INDICATORS, paper_value
+
+    loss = 0.0
+    for case, rec in ours.items():
+        if rec["diverged"]:
+            loss += CALIBRATION_PENALTY
+            continue
+        for key, _ in INDICATORS:
+            loss += math.log(max(rec[key], 1e-12) / paper_value(case, method, key)) ** 2
+    return loss
+
+
+@dataclass(frozen=True)
+class CalibrationObjective:
+    """f(x) for one method: how far its 8 metrics (cases 1 and 2) are from the paper's."""
+
+    scenarios: tuple[Scenario, ...]
+    method: Method
+    paper_name: str
+
+    def __call__(self, x) -> float:
+        m = self.method.with_params(decode(self.method, x))
+        ours = {sc.name: _simulate(None, sc, m) for sc in self.scenarios}
+        return log_ratio_loss(ours, self.paper_name)
+
+
+class CachedMap:
+    """The `workers` of differential_evolution: evaluates a generation on a pool, caching every value.
+
+    The cache (x as exact hex floats -> value) is saved atomically after each generation, so rerunning the
+    deterministic search replays cached generations instantly.
+    """
+
+    def __init__(self, path: Path, jobs: int, bar=None, sims_per_eval: int = 1):
+        self.path, self.jobs, self.bar, self.sims_per_eval = path, jobs, bar, sims_per_eval
+        self.cache: dict[str, float] = json.loads(path.read_text()) if path.is_file() else {}
+        self.evaluations = 0
+        self.best = math.inf
+        self._pool = None
+
+    @staticmethod
+    def key(x) -> str:
+        return ",".join(float(v).hex() for v in x)
+
+    def __call__(self, func, iterable):
+        xs = [np.asarray(x, dtype=float) for x in iterable]
+        missing = [x for x in xs if self.key(x) not in self.cache]
+        if missing:
+            values = self._map(func, missing)
+            for x, v in zip(missing, values, strict=True):
+                self.cache[self.key(x)] = float(v)
+            from auvbench.results import atomic_write_text
+
+            atomic_write_text(self.path, json.dumps(self.cache))
+        out = [self.cache[self.key(x)] for x in xs]
+        self.evaluations += len(xs)
+        self.best = min(self.best, *out)
+        if self.bar is not None:
+            self.bar.update(len(xs) * self.sims_per_eval)
+            self.bar.set_postfix_str(f"best {self.best:.4g}")
+        return out
+
+    def _map(self, func, xs):
+        if self.jobs <= 1:
+            return [func(x) for x in xs]
+        if self._pool is None:
+            from auvbench.study import _local_pool
+
+            self._pool = _local_pool(self.jobs)
+        return list(self._pool.map(func, xs))
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.shutdown()
+
+
+def run_search(func, method: Method, budget: int, sims_per_eval: int, seed: int, checkpoint: Path, jobs: int,
+               desc: str) -> dict[str, Any]:  # fmt: skip
+    """differential_evolution within `budget` simulations; returns the best values and the exact counts."""
+    from scipy.optimize import differential_evolution
+    from scipy.stats import qmc
+    from tqdm import tqdm
+
+    bounds = search_bounds(method)
+    generations = budget // (POPULATION * sims_per_eval)
+    if generations < 1:
+        raise ValueError(f"budget {budget} is below one generation ({POPULATION * sims_per_eval} simulations)")
+    lo, hi = np.array([b[0] for b in bounds]), np.array([b[1] for b in bounds])
+    init = qmc.scale(qmc.LatinHypercube(d=len(bounds), seed=seed).random(POPULATION), lo, hi)
+    used = generations * POPULATION * sims_per_eval
+    with tqdm(total=used, desc=desc, unit="sim", disable=None) as bar:
+        mapper = CachedMap(checkpoint, jobs, bar, sims_per_eval)
+        try:
+            res = differential_evolution(func, bounds, init=init, maxiter=generations - 1, seed=seed, polish=False,
+                                         updating="deferred", workers=mapper, tol=0.0, atol=0.0)  # fmt: skip
+        finally:
+            mapper.close()
+    values = decode(method, res.x)
+    at_bound = [name for (name, sp), xi, (b0, b1) in zip(method.search.items(), res.x, bounds, strict=True)
+                if min(xi - b0, b1 - xi) <= 0.01 * (b1 - b0)]  # fmt: skip
+    return {
+        "values": values, "objective": float(res.fun), "simulations": mapper.evaluations * sims_per_eval,
+        "evaluations": mapper.evaluations, "generations": generations, "population": POPULATION,
+        "budget": budget, "seed": seed, "at_bound": at_bound,
+    }  # fmt: skip
+
+
+def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: int) -> dict[str, Any]:
+    """Tune one method on the study's training draws; writes <out>/tuned/<method>.yaml."""
+    from auvbench import __version__
+    from auvbench.config import write_method_file
+
+    if not method.search:
+        raise ValueError(f"{method.name}: its method file declares no search space")
+    study_hash = config_hash(study.resolved)
+    folder = Path(out) / "tuned"
+    checkpoint = (
+        folder / "checkpoints" / f"{method.name}-{config_hash(study.resolved, method.resolved, budget, seed)[:12]}.json"
+    )  # noqa: E501
+    checkpoint.parent.mkdir(parents=True, exist_ok=True)
+    func = TuningObjective(study, method)
+    found = run_search(func, method, budget, study.runs, seed, checkpoint, jobs, f"tune {method.name}")
+    default = func(_encode(method))
+    tuned = method.with_params(found["values"])
+    provenance = {
+        "made_by": "auvbench tune", "tuned_from": method.name, "study": study.name, "study_hash": study_hash,
+        "training_draws": study.runs, "training_seed": study.seed, "search_seed": seed, "budget": budget,
+        "simulations": found["simulations"], "objective": study.objective, "objective_value": found["objective"],
+        "default_objective_value": default, "gains_at_bounds": found["at_bound"], "auvbench_version": __version__,
+    }  # fmt: skip
+    path = write_method_file(tuned, folder / f"{method.name}.yaml", f"{method.name}-tuned", provenance,
+                             f"{method.description} -- tuned by auvbench tune on {study.name}")  # fmt: skip
+    return {**found, "method": method.name, "file": str(path), "default_objective": default, "provenance": provenance}
+
+
+def _encode(method: Method) -> np.ndarray:
+    """The method's current gains as a search-space vector (first key of each entry)."""
+    x = []
+    for sp in method.search.values():
+        section, param = sp["keys"][0].split(".", 1)
+        v = (method.guidance_params if section == "guidance" else method.controller_params)[param]
+        x.append(math.log10(v) if sp["scale"] == "log" else v)
+    return np.array(x)
+
+
+def calibrate(method: Method, scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int,
+              paper_name: str | None = None) -> dict[str, Any]:  # fmt: skip
+    """Gains bringing a method's 8 metrics closest to the paper's; writes <out>/calibrated/<method>.yaml."""
+    from auvbench import __version__
+    from auvbench.config import write_method_file
+
+    paper_name = paper_name or method.name
+    folder = Path(out) / "calibrated"
+    key = config_hash([s.resolved for s in scenarios], method.resolved, budget, seed)[:12]
+    checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
+    checkpoint.parent.mkdir(parents=True, exist_ok=True)
+    func = CalibrationObjective(tuple(scenarios), method, paper_name)
+    found = run_search(func, method, budget, len(scenarios), seed, checkpoint, jobs, f"calibrate {method.name}")
+    calibrated = method.with_params(found["values"])
+    cells = {sc.name: _simulate(None, sc, calibrated) for sc in scenarios}
+    provenance = {
+        "made_by": "auvbench calibrate --to paper", "calibrated_from": method.name, "budget": budget,
+        "simulations": found["simulations"], "search_seed": seed, "loss": found["objective"],
+        "scenarios": [s.name for s in scenarios], "gains_at_bounds": found["at_bound"], "auvbench_version": __version__,
+    }  # fmt: skip
+    path = write_method_file(calibrated, folder / f"{method.name}.yaml", f"{method.name}-calibrated", provenance,
+                             f"{method.description} -- calibrated to the paper's Tables 2-3")  # fmt: skip
+    return {**found, "method": method.name, "paper_name": paper_name, "file": str(path), "cells": cells}
+
+
+# ---------------------------------------------------------------------------------------- orchestration
+
+RANK_METRICS = ("y_e_mae", "y_e_rmse", "z_e_mae", "z_e_rmse")
+
+
+def tune_all(study: Study, methods: list[Method], budget: int, seed: int, out: Path, jobs: int,
+             heldout_runs: int, heldout_seed: int) -> dict[str, Any]:  # fmt: skip
+    """Tune every method with the same budget, then judge default and tuned gains on held-out draws."""
+    from dataclasses import replace
+
+    from auvbench.config import load_method
+    from auvbench.results import atomic_write_text, write_json
+
+    records = [tune(study, m, budget, seed, out, jobs) for m in methods]
+    summary: dict[str, Any] = {"study": study.name, "budget": budget, "seed": seed, "tuned": records}
+    if heldout_runs > 0:
+        if heldout_seed == study.seed:
+            raise ValueError("the held-out seed must differ from the training seed")
+        tuned = [load_method(r["file"]) for r in records]
+        evaluation = replace(study, methods=tuple(methods) + tuple(tuned), runs=heldout_runs, seed=heldout_seed,
+                             reference=tuned[-1].name,
+                             resolved={**study.resolved, "methods": [m.resolved for m in (*methods, *tuned)],
+                                       "runs": heldout_runs, "seed": heldout_seed,
+                                       "reference": tuned[-1].name})  # fmt: skip
+        from auvbench.study import collect, plan, run_study, study_folder
+
+        record = run_study(evaluation, out, "heldout", {}, jobs)
+        df = collect(study_folder(out, evaluation, "heldout", {}), plan(evaluation, {}))
+        summary["heldout"] = heldout_table(df, evaluation, [m.name for m in methods], [m.name for m in tuned])
+        summary["heldout_folder"] = record["folder"]
+    write_json(Path(out) / "tuned" / "summary.json", summary)
+    atomic_write_text(Path(out) / "tuned" / "summary.md", tuning_markdown(summary))
+    return summary
+
+
+def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> dict[str, Any]:
+    """Default vs tuned on the held-out draws: mean [CI] per metric, failure rate, peak |N|, rankings."""
+    from auvbench.stats import summarize
+
+    rows = {}
+    for name in (*defaults, *tuned):
+        g = df[df["method"] == name]
+        failed = g["diverged"].astype(bool).to_numpy()
+        rows[name] = {m: summarize(g[m].to_numpy(), failed, seed=study.seed) for m in (*RANK_METRICS, "peak_N")}
+    rank = {}
+    for metric in RANK_METRICS:
+        rank[metric] = {
+            "default": sorted(defaults, key=lambda n: rows[n][metric]["mean"]),
+            "tuned": sorted(tuned, key=lambda n: rows[n][metric]["mean"]),
+        }
+    return {"runs": study.runs, "seed": study.seed, "stats": rows, "rankings": rank}
+
+
+def tuning_markdown(summary: dict[str, Any]) -> str:
+    lines = [f"# Equal-budget tuning on {summary['study']}", "",
+             f"Budget: {summary['budget']} simulations per method (differential evolution, population "
+             f"{POPULATION}, seed {summary['seed']}).", "",
+             "| method | simulations | objective default -> tuned | gains at a bound | tuned gains |",
+             "|---|---|---|---|---|"]  # fmt: skip
+    for r in summary["tuned"]:
+        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
+        lines.append(f"| {r['method']} | {r['simulations']} | {r['default_objective']:.4f} -> {r['objective']:.4f} | "
+                     f"{', '.join(r['at_bound']) or '-'} | {gains} |")  # fmt: skip
+    h = summary.get("heldout")
+    if h:
+        lines += ["", f"## Held-out evaluation: {h['runs']} draws, seed {h['seed']} (mean [95 % CI])", "",
+                  "| method | " + " | ".join(RANK_METRICS) + " | failed | peak N median |",
+                  "|---|" + "---|" * (len(RANK_METRICS) + 2)]  # fmt: skip
+        for name, st in h["stats"].items():
+            cells = [
+                f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]" for m in RANK_METRICS
+            ]
+            lines.append(f"| {name} | " + " | ".join(cells) +
+                         f" | {st['y_e_rmse']['failure_rate']:.1%} | {st['peak_N']['median']:.0f} |")  # fmt: skip
+        lines += ["", "Rankings by mean (best first):", ""]
+        for metric, rk in h["rankings"].items():
+            lines.append(f"- {metric}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}")
+    return "\n".join(lines) + "\n"
+
+
+def calibrate_all(methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path,
+                  jobs: int) -> dict[str, Any]:  # fmt: skip
+    """Calibrate each method to the paper; report cells, tolerances, orderings, bounds and peak torques."""
+    from auvbench.report import INDICATORS, PAPER_VALUES, paper_value
+    from auvbench.results import atomic_write_text, write_json
+
+    records = [calibrate(m, scenarios, budget, seed, out, jobs) for m in methods]
+    cells = []
+    for r in records:
+        for case, rec in r["cells"].items():
+            for key, label in INDICATORS:
+                ref = paper_value(case, r["paper_name"], key)
+                ours = None if rec["diverged"] else rec[key]
+                rel = None if ours is None or ref is None else ours / ref - 1.0
+                cells.append({"method": r["method"], "case": case, "indicator": label, "key": key, "ours": ours,
+                              "paper": ref, "rel_error": rel})  # fmt: skip
+    rels = [abs(c["rel_error"]) for c in cells if c["rel_error"] is not None]
+    within = {f"{int(t * 100)}%": sum(v <= t for v in rels) for t in (0.10, 0.15, 0.25)}
+    orderings = []
+    names = {r["paper_name"]: r for r in records}
+    if set(PAPER_VALUES["case1"]) <= set(names):
+        for case in PAPER_VALUES:
+            for i, (key, label) in enumerate(INDICATORS):
+                if any(names[m]["cells"][case]["diverged"] for m in names):
+                    continue
+                ours = sorted(PAPER_VALUES[case], key=lambda m: names[m]["cells"][case][key])
+                theirs = sorted(PAPER_VALUES[case], key=lambda m: PAPER_VALUES[case][m][i])
+                orderings.append({"case": case, "indicator": label, "ours": ours, "paper": theirs,
+                                  "holds": ours == theirs})  # fmt: skip
+    summary = {"budget": budget, "seed": seed, "scenarios": [s.name for s in scenarios], "records": records,
+               "cells": cells, "n_cells": len(cells), "within": within, "orderings": orderings}  # fmt: skip
+    write_json(Path(out) / "calibration.json", summary)
+    atomic_write_text(Path(out) / "calibration.md", calibration_markdown(summary))
+    return summary
+
+
+def calibration_markdown(s: dict[str, Any]) -> str:
+    lines = ["# Calibration to the paper's Tables 2-3", "",
+             f"Per method, differential evolution ({s['budget']} simulations, seed {s['seed']}) minimising the sum of "
+             "squared log-ratios of its 8 cells to the paper's. Within 10 / 15 / 25 %: "
+             f"{s['within']['10%']} / {s['within']['15%']} / {s['within']['25%']} of {s['n_cells']} cells.", "",
+             "| method | case | indicator | ours | paper | error |", "|---|---|---|---|---|---|"]  # fmt: skip
+    for c in s["cells"]:
+        ours = "failed" if c["ours"] is None else f"{c['ours']:.4f}"
+        err = "-" if c["rel_error"] is None else f"{c['rel_error']:+.1%}"
+        lines.append(f"| {c['method']} | {c['case']} | {c['indicator']} | {ours} | {c['paper']:.4f} | {err} |")
+    lines += [
+        "",
+        "| method | loss | gains at a bound | peak X / M / N (case 1; case 2) | gains |",
+        "|---|---|---|---|---|",
+    ]
+    for r in s["records"]:
+        peaks = "; ".join("failed" if c["diverged"] else f"{c['peak_X']:.0f} / {c['peak_M']:.1f} / {c['peak_N']:.0f}"
+                          for c in r["cells"].values())  # fmt: skip
+        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
+        lines.append(
+            f"| {r['method']} | {r['objective']:.4f} | {', '.join(r['at_bound']) or '-'} | {peaks} | {gains} |"
+        )
+    if s["orderings"]:
+        held = sum(o["holds"] for o in s["orderings"])
+        lines += ["", f"The paper's full ranking holds in {held} of {len(s['orderings'])} cells:", ""]
+        for o in s["orderings"]:
+            lines.append(f"- {o['case']} {o['indicator']}: {'holds' if o['holds'] else 'differs'} "
+                         f"(ours {' < '.join(o['ours'])}; paper {' < '.join(o['paper'])})")  # fmt: skip
+    return "\n".join(lines) + "\n"
