@@ -368,6 +368,7 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
         ("p", f"{n_held} of {len(held)} checks held."),
         ("list", [f"{'HELD' if c['held'] else 'NOT HELD'}: {c['claim']}. {c['evidence']}." for c in held]),
     ]  # fmt: skip
+    blocks += tuning_blocks(out)
     table = metrics_table(out, paper=True)
     for case in cases:
         blocks.append(("h2", case))
@@ -521,3 +522,80 @@ def study_markdown(record: dict, summary, pairs, study) -> str:
                     f"p = {r['wilcoxon_p']:.2g}" for _, r in pr.iterrows()))  # fmt: skip
                 lines.append("")
     return "\n".join(lines) + "\n"
+
+
+def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
+    """'How the ranking depends on tuning': default, calibrated and equal-budget-tuned rankings side by side."""
+    import json
+
+    import pandas as pd
+
+    from auvbench.methods import PAPER_NUMERALS as num
+
+    cal_path, tuned_path = Path(out) / "calibration.json", Path(out) / "tuned" / "summary.json"
+    if not cal_path.is_file() and not tuned_path.is_file():
+        return []
+    blocks: list[tuple[str, Any]] = [("h2", "How the ranking depends on tuning")]
+    _, _, by_key = collect(out)
+    cal = json.loads(cal_path.read_text()) if cal_path.is_file() else None
+    rows = []
+    for case in PAPER_VALUES:
+        for i, (key, label) in enumerate(INDICATORS):
+            row = {
+                "case": case,
+                "indicator": label,
+                "paper": " < ".join(num[m] for m in sorted(PAPER_METHODS, key=lambda m: PAPER_VALUES[case][m][i])),
+            }
+            cells = _cells(by_key, case, key)
+            row["default gains"] = " < ".join(num[m] for m in sorted(cells, key=cells.get)) if cells else "-"
+            if cal:
+                got = {c["method"]: c["ours"] for c in cal["cells"] if c["case"] == case and c["key"] == key}
+                ok = len(got) == 4 and all(v is not None for v in got.values())
+                row["calibrated to the paper"] = " < ".join(num[m] for m in sorted(got, key=got.get)) if ok else "-"
+            rows.append(row)  # fmt: skip
+    blocks.append(
+        ("p", "Rankings best first (I ALOS+BS, II LOS+NDOBS, III ILOS+NDOBS, IV NDO-ABSC) on the paper's cases.")
+    )
+    blocks.append(("table", pd.DataFrame(rows)))
+    if cal:
+        w = cal["within"]
+        held = sum(o["holds"] for o in cal["orderings"])
+        blocks.append(
+            (
+                "p",
+                f"Calibration ({cal['budget']} simulations per method): {w['10%']} / {w['15%']} / {w['25%']} "
+                f"of {cal['n_cells']} cells within 10 / 15 / 25 % of the paper; the paper's full ranking "
+                f"holds in {held} of {len(cal['orderings'])} cells. Gains at a bound and peak torques:",
+            )
+        )
+        blocks.append(("table", pd.DataFrame([{
+            "method": r["method"], "gains at a bound": ", ".join(r["at_bound"]) or "-",
+            "peak X / M / N, case 1": _peaks(r["cells"].get("case1")),
+            "peak X / M / N, case 2": _peaks(r["cells"].get("case2"))} for r in cal["records"]])))  # fmt: skip
+    if tuned_path.is_file():
+        t = json.loads(tuned_path.read_text())
+        h = t.get("heldout")
+        blocks.append(
+            (
+                "p",
+                f"Equal-budget tuning on {t['study']}: {t['budget']} simulations per method; judged on "
+                f"{h['runs'] if h else 0} held-out draws (seed {h['seed'] if h else '-'}).",
+            )
+        )
+        if h:
+            trows = []
+            for name, st in h["stats"].items():
+                trows.append({"method": name, **{m: f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, "
+                                                     f"{st[m]['mean_ci_high']:.4f}]" for m in ("y_e_rmse", "z_e_rmse")},
+                              "failed": f"{st['y_e_rmse']['failure_rate']:.1%}",
+                              "peak N median (N m)": f"{st['peak_N']['median']:.0f}"})  # fmt: skip
+            blocks.append(("table", pd.DataFrame(trows)))
+            blocks.append(("list", [f"{m}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}"
+                                    for m, rk in h["rankings"].items()]))  # fmt: skip
+    return blocks
+
+
+def _peaks(rec) -> str:
+    if not rec or rec.get("diverged"):
+        return "failed"
+    return f"{rec['peak_X']:.0f} / {rec['peak_M']:.1f} / {rec['peak_N']:.0f}"

@@ -1,0 +1,56 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
+  sliding-mode control -- calibrated to the paper''s Tables 2-3'
+name: ilos-ndobs-calibrated
+guidance: {type: ilos, lookahead: 1.5487535212608181, sigma_y: 0.06518680186489247,
+  sigma_z: 0.06518680186489247}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9024860199172516,
+  k_psi: 1.4438999447989387, k_u: 1.0, k_q: 1.5662526859467574, k_r: 3.7850147629470463,
+  h_1: 0.567763504098166, h_2: 0.567763504098166, h_3: 0.567763504098166, k_delta_1: 0.00021288044200587372,
+  k_delta_2: 0.00021288044200587372, k_delta_3: 0.00021288044200587372, epsilon: 0.05,
+  T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh}
+thrust_limits: {X: null, M: null, N: null}
+search:
+  lookahead:
+    keys: [guidance.lookahead]
+    bounds: [1.0, 5.0]
+    scale: linear
+  sigma:
+    keys: [guidance.sigma_y, guidance.sigma_z]
+    bounds: [0.05, 2.0]
+    scale: log
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+  h:
+    keys: [controller.h_1, controller.h_2, controller.h_3]
+    bounds: [0.5, 20.0]
+    scale: log
+provenance:
+  made_by: auvbench calibrate --to paper
+  calibrated_from: ilos-ndobs
+  budget: 1600
+  simulations: 1600
+  search_seed: 0
+  loss: 0.0901711501303328
+  scenarios: [case1, case2]
+  gains_at_bounds: []
+  auvbench_version: 0.1.0

@@ -1,0 +1,59 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
+  observer -- tuned by auvbench tune on tuning-case2'
+name: alos-bs-tuned
+guidance: {type: alos, k_alpha: 0.5737227655947682, k_beta: 0.07357630592230469, k_ct: 1.0,
+  k_cu: 1.0}
+controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 2.3992553296731423,
+  k_psi: 4.1194439554795625, k_u: 1.0, k_q: 1.6455847685213971, k_r: 0.2045729765813732,
+  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.009762392192663826, k_delta_2: 0.009762392192663826,
+  k_delta_3: 0.009762392192663826, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh}
+thrust_limits: {X: null, M: null, N: null}
+search:
+  k_alpha:
+    keys: [guidance.k_alpha]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_beta:
+    keys: [guidance.k_beta]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: alos-bs
+  study: tuning-case2
+  study_hash: 2b2219532badcf0c51025a255ece2cec5582156530fd991b126662771a7422e9
+  training_draws: 4
+  training_seed: 11
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 0.890934117000459
+  default_objective_value: 8.146264594497001
+  gains_at_bounds: [k_r]
+  auvbench_version: 0.1.0
