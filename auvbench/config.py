@@ -202,6 +202,8 @@ class ControllerSpec(_Strict):
     T_f: Annotated[float, Field(gt=0.0)] | None = None
     u_d: float | None = None
     thrust: ThrustSpec | None = None
+    entry: str | None = None  # python controllers: "package.module:factory"
+    params: dict[str, float | int | bool | str | list[float]] | None = None  # passed to the factory
 
 
 class VariantsSpec(_Strict):
@@ -290,6 +292,9 @@ BACKSTEPPING_DEFAULTS: dict[str, float | bool] = {
 CONTROLLER_PARAMS: dict[str, dict[str, Any]] = {
     "backstepping": BACKSTEPPING_DEFAULTS,
     "open-loop": {"thrust": None, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
+    # a user's law (auvbench.plugins): the benchmark still moves the virtual target (k_b, k_1 of eq 15) and
+    # runs the chosen guidance and command filters (T_f); the law turns them into X, M, N
+    "python": {"entry": None, "params": {}, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
 }
 
 
@@ -385,10 +390,27 @@ def locate(ref: str, kind: str, what: str) -> Path:
     path = _bundled(kind) / f"{ref}.yaml"
     if path.is_file():
         return path
-    known = bundled_names(kind)
+    if kind == "methods":
+        from auvbench.plugins import entry_point_methods
+
+        registered = entry_point_methods()
+        if ref in registered:
+            try:
+                return Path(registered[ref].load()())
+            except Exception as exc:  # noqa: BLE001 - an installed plugin's failure, in one line
+                raise ConfigError(
+                    f"method '{ref}' (entry point auvbench.methods): {type(exc).__name__}: {exc}"
+                ) from None
+    known = bundled_names(kind) + (sorted(_registered_names()) if kind == "methods" else [])
     hint = difflib.get_close_matches(ref, known, n=1)
     did = f" (did you mean '{hint[0]}'?)" if hint else ""
     raise ConfigError(f"unknown {what} '{ref}'{did}; known: {', '.join(known)}, or a path to a .yaml file")
+
+
+def _registered_names() -> list[str]:
+    from auvbench.plugins import entry_point_methods
+
+    return list(entry_point_methods())
 
 
 def describe(ref: str, kind: str) -> str:
@@ -558,11 +580,20 @@ def _is_multiple(value: float, step: float) -> bool:
 # ---------------------------------------------------------------------------------------- scenarios
 
 
-def load_scenario(ref: str, overrides: dict[str, Any] | None = None) -> Scenario:
-    """Load and validate a scenario (bundled name or path), with optional `--set` overrides."""
-    path = locate(ref, "", "scenario")
-    source = path.name
-    data = read_yaml(path)
+def _source(ref: Any, kind: str, what: str) -> tuple[Any, str, Path]:
+    """(raw data, source name for messages, path) of a name, a path, or an already-parsed mapping."""
+    if isinstance(ref, dict):
+        name = str(ref.get("name", f"custom-{what}"))
+        return copy.deepcopy(ref), f"<{what} mapping>", Path(f"{name}.yaml")
+    path = locate(str(ref), kind, what)
+    return read_yaml(path), path.name, path
+
+
+def load_scenario(ref: str | Path | dict, overrides: dict[str, Any] | None = None) -> Scenario:
+    """Load and validate a scenario (bundled name, path, or a mapping), with optional `--set` overrides."""
+    data, source, path = _source(ref, "", "scenario")
+    if isinstance(ref, dict):
+        data.pop("name", None)  # a mapping may carry its name (the results folder); files take their stem
     if overrides:
         data = apply_overrides(data if isinstance(data, dict) else {}, overrides, source)
         source = f"{source} (with --set)"
@@ -666,11 +697,9 @@ def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
 # ------------------------------------------------------------------------------------------ methods
 
 
-def load_method(ref: str, overrides: dict[str, Any] | None = None) -> Method:
-    """Load and validate a method (bundled name or path), with optional `--set` overrides."""
-    path = locate(ref, "methods", "method")
-    source = path.name
-    data = read_yaml(path)
+def load_method(ref: str | Path | dict, overrides: dict[str, Any] | None = None) -> Method:
+    """Load and validate a method (bundled name, path, entry-point name, or a mapping), with `--set` overrides."""
+    data, source, path = _source(ref, "methods", "method")
     if overrides:
         data = apply_overrides(data if isinstance(data, dict) else {}, overrides, source)
         source = f"{source} (with --set)"
@@ -694,6 +723,16 @@ def load_method(ref: str, overrides: dict[str, Any] | None = None) -> Method:
             thrust[f"thrust.{ch}"] = _schedule(pieces, source, f"controller.thrust.{ch}")
         if gtype != "none":
             raise ConfigError(f"{source}: guidance.type: an 'open-loop' controller takes guidance 'none'")
+    if ctype == "python":
+        entry = cparams["entry"]
+        if not isinstance(entry, str) or not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", entry):
+            raise ConfigError(f"{source}: controller.entry: expected 'package.module:factory', got {entry!r}")
+        from auvbench.plugins import PluginError, resolve_entry
+
+        try:
+            resolve_entry(entry)  # import it here, at load, so a broken plugin fails before any run
+        except PluginError as exc:
+            raise ConfigError(f"{source}: controller.entry: {exc}") from None
 
     limits = spec.thrust_limits.model_dump()
     search = {}

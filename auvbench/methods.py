@@ -17,7 +17,11 @@ from auvbench.vehicle import Vehicle
 #: Guidance names of method files -> engine codes (SPEC §3).
 GUIDANCE_CODES = {"none": guidance.NONE, "los": guidance.LOS, "ilos": guidance.ILOS, "alos": guidance.ALOS}
 #: Controller names of method files -> engine codes (SPEC §4-5, and the open-loop plant check).
-CONTROLLER_CODES = {"backstepping": control.BACKSTEPPING, "open-loop": control.OPEN_LOOP}
+CONTROLLER_CODES = {
+    "backstepping": control.BACKSTEPPING,
+    "open-loop": control.OPEN_LOOP,
+    "python": control.OPEN_LOOP,
+}  # a python law's inputs enter like an open-loop schedule's
 
 #: The four methods of the paper, in the order of its tables (Method I, II, III, proposed).
 PAPER_METHODS = ("alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc")
@@ -66,7 +70,8 @@ class MethodParams(NamedTuple):
 def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
     """The engine record of a validated method; look-ahead distances are scaled by the vehicle length."""
     g = {k: float(v) for k, v in method.guidance_params.items()}
-    c = {k: (v if isinstance(v, bool) else float(v)) for k, v in method.controller_params.items()}
+    c = {k: (v if isinstance(v, bool) else float(v)) for k, v in method.controller_params.items()
+         if isinstance(v, (int, float))}  # fmt: skip
 
     def lim(key: str) -> float:
         v = method.thrust_limits[key]

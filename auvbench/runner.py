@@ -63,6 +63,8 @@ class RunResult:
     signals: np.ndarray
     metrics: dict[str, Any]
     manifest: dict[str, Any] = field(default_factory=dict)
+    extra_names: tuple[str, ...] = ()  # a user law's own states (columns "law.<name>")
+    extra: np.ndarray | None = None
 
     @property
     def failed(self) -> bool:
@@ -71,11 +73,18 @@ class RunResult:
     @property
     def columns(self) -> list[str]:
         """Column names of the stored trajectory: time, every state, then every signal."""
-        return ["t", *engine.STATES, *engine.SIGNALS]
+        return ["t", *engine.STATES, *engine.SIGNALS, *(f"law.{n}" for n in self.extra_names)]
 
     def table(self) -> np.ndarray:
         """The stored trajectory as one (rows, columns) array, in the order of :attr:`columns`."""
-        return np.column_stack([self.t, self.states, self.signals])
+        parts = [self.t, self.states, self.signals] + ([self.extra] if self.extra_names else [])
+        return np.column_stack(parts)
+
+    def plot(self, kind: str = "errors"):
+        """One figure of this run (a key of auvbench.figures.FIGURES) as a matplotlib Figure."""
+        from auvbench.api import plot_result
+
+        return plot_result(self, kind)
 
     def to_pandas(self):
         """The stored trajectory as a DataFrame with :attr:`columns`."""
@@ -95,7 +104,9 @@ def run(scenario: Scenario, method: Method) -> RunResult:
     n_steps = scenario.n_steps
     every = round(scenario.output_interval / dt)
     n_window = round(scenario.window_start / dt)
-    T, XS, SIG, acc, stored, status, t_fail = engine.simulate(X0, dt, n_steps, every, n_window, pr, tab, mp)
+    T, XS, SIG, acc, stored, status, t_fail, extra = simulate_method(
+        method, scenario.vehicle, X0, dt, n_steps, every, n_window, pr, tab, mp
+    )
     wall = time.perf_counter() - start
 
     failed = status != engine.FAIL_NONE
@@ -130,4 +141,21 @@ def run(scenario: Scenario, method: Method) -> RunResult:
         "scenario_config": scenario.resolved,
         "method_config": method.resolved,
     }
-    return RunResult(scenario.name, method.name, T[:stored], XS[:stored], SIG[:stored], metrics, manifest)
+    names, Z = extra if extra is not None else ((), None)
+    return RunResult(scenario.name, method.name, T[:stored], XS[:stored], SIG[:stored], metrics, manifest, names,
+                     None if Z is None else Z[:stored])  # fmt: skip
+
+
+def simulate_method(method: Method, vehicle, X0, dt, n_steps, every, n_window, pr, tab, mp):
+    """engine.simulate for the built-in controllers; the interpreted loop of auvbench.external for a python law.
+
+    Returns engine.simulate's tuple plus (law state names, their stored values) or None.
+    """
+    if method.controller == "python":
+        from auvbench import external
+        from auvbench.plugins import load_law
+
+        c = method.controller_params
+        law = load_law(c["entry"], c["params"], vehicle)
+        return external.simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp)
+    return (*engine.simulate(X0, dt, n_steps, every, n_window, pr, tab, mp), None)

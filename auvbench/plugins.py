@@ -1,0 +1,69 @@
+"""User-defined control laws: `controller: {type: python, entry: "package.module:factory"}` in a method file,
+or a method file registered by an installed package under the entry-point group ``auvbench.methods``.
+
+The contract (see the README's tutorial, and tests/fixtures/auvbench_pid for a worked example):
+
+``factory(params: dict, vehicle: auvbench.vehicle.Vehicle) -> law``, where ``params`` is the method file's
+``controller.params`` mapping and ``vehicle`` the controller's nominal model (Table 1 and m1..m5). The law:
+
+- ``law.state_names``: a tuple of names of the law's own states (integrators, filters); may be empty;
+- ``law.initial_state(signals) -> sequence``: their values at t = 0 (optional when there are none);
+- ``law(t, x, signals, z) -> (X, M, N, dz)``: the inputs X_tau [N], M_tau, N_tau [N m] and the derivative of
+  its states, from the time t [s], the plant state x (a float array: x, y, z, theta, psi, u_r, v_r, w_r, q, r),
+  the signals of the benchmark at this stage (a dict: errors x_e, y_e, z_e, desired angles theta_d, psi_d and
+  their filtered rates, path angles, ... — engine.SIGNALS) and its states z. It must not keep hidden state
+  between calls (the RK4 stages call it at trial states); everything it integrates goes in z.
+
+The benchmark keeps what makes results comparable: the method file's guidance law gives theta_d and psi_d,
+the virtual target moves by eq. (15), thrust limits apply, and the same metrics, failure checks and files are
+written. Such a law runs interpreted (a Python RK4 loop around the compiled equations).
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+
+class PluginError(Exception):
+    """A user law that cannot be imported or does not follow the contract (one-line message)."""
+
+
+def resolve_entry(entry: str):
+    """The factory named by 'package.module:factory'."""
+    module_name, _, attr = entry.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as exc:  # noqa: BLE001 - a user's import error, reported in one line
+        raise PluginError(f"cannot import {module_name!r}: {type(exc).__name__}: {exc}") from None
+    factory = getattr(module, attr, None)
+    if not callable(factory):
+        raise PluginError(f"{module_name!r} has no callable {attr!r}")
+    return factory
+
+
+def load_law(entry: str, params: dict[str, Any], vehicle):
+    """Build a law from its factory and check the contract; with vehicle None only the import is checked."""
+    factory = resolve_entry(entry)
+    if vehicle is None:
+        return None
+    try:
+        law = factory(dict(params), vehicle)
+    except Exception as exc:  # noqa: BLE001
+        raise PluginError(f"{entry}: the factory failed: {type(exc).__name__}: {exc}") from None
+    if not callable(law):
+        raise PluginError(f"{entry}: the factory must return a callable law(t, x, signals, z)")
+    names = tuple(getattr(law, "state_names", ()))
+    if not all(isinstance(n, str) for n in names):
+        raise PluginError(f"{entry}: law.state_names must be a tuple of strings")
+    return law
+
+
+def entry_point_methods() -> dict[str, Any]:
+    """Method files registered by installed packages: {name: entry point} of the group 'auvbench.methods'.
+
+    An entry point loads to a callable that returns the path of its method file.
+    """
+    from importlib.metadata import entry_points
+
+    return {ep.name: ep for ep in entry_points(group="auvbench.methods")}

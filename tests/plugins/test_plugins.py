@@ -1,0 +1,120 @@
+"""User laws: the example PID plugin through the API and the CLI, entry points, and contract errors."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from auvbench import api
+from auvbench.cli import app
+from auvbench.config import ConfigError, load_method
+
+FIXTURE = Path(__file__).resolve().parents[1] / "fixtures" / "auvbench_pid"
+PID_FILE = FIXTURE / "auvbench_pid" / "pid.yaml"
+
+
+@pytest.fixture(autouse=True)
+def _pid_importable(monkeypatch):
+    monkeypatch.syspath_prepend(str(FIXTURE))
+
+
+def _short(case="case2", duration=20.0):
+    return api.load_scenario(case, {"duration": duration})
+
+
+def test_pid_runs_through_the_api_with_its_states():
+    res = api.run(_short(), str(PID_FILE))
+    assert res.method == "pid" and not res.failed
+    df = res.to_pandas()
+    assert {"law.int_u", "law.int_theta", "law.int_psi", "y_e", "N_tau"} <= set(df.columns)
+    # the law's surge integrator integrates u_d - u_r: it grows while the vehicle accelerates from 0.15 m/s
+    assert df["law.int_u"].iloc[50] > 0.0
+    assert res.metrics["y_e_rmse"] > 0.0 and res.metrics["peak_N"] > 0.0
+    fig = res.plot("errors")
+    assert len(fig.axes) == 3
+
+
+def test_pid_inputs_are_what_the_law_computes():
+    from auvbench_pid.law import make
+
+    res = api.run(_short(duration=2.0), str(PID_FILE))
+    df = res.to_pandas()
+    law = make(load_method(str(PID_FILE)).controller_params["params"], None)
+    row = df.iloc[7]
+    x = row[["x", "y", "z", "theta", "psi", "u_r", "v_r", "w_r", "q", "r"]].to_numpy(dtype=float)
+    X, M, N, _ = law(row["t"], x, row.to_dict(), [row["law.int_u"], row["law.int_theta"], row["law.int_psi"]])
+    assert (row["X_tau"], row["M_tau"], row["N_tau"]) == pytest.approx((X, M, N), rel=1e-8, abs=1e-6)
+
+
+def test_thrust_limits_apply_to_a_user_law(tmp_path):
+    data = yaml.safe_load(PID_FILE.read_text())
+    data["thrust_limits"] = {"X": 20.0, "M": 2.0, "N": 5.0}
+    res = api.run(_short(duration=10.0), data)
+    assert res.metrics["peak_X"] <= 20.0 + 1e-12 and res.metrics["peak_N"] <= 5.0 + 1e-12
+    assert res.metrics["peak_X"] == pytest.approx(20.0)  # the start-up surge command is clipped
+
+
+def test_cli_compares_the_plugin_with_the_four(tmp_path):
+    res = CliRunner().invoke(app, ["run", "case2", "--method", f"all,{PID_FILE}", "--out", str(tmp_path),
+                                   "--set", "case2.duration=10.0"])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    assert json.loads((tmp_path / "case2" / "pid" / "metrics.json").read_text())["diverged"] is False
+    table = CliRunner().invoke(app, ["table", "--out", str(tmp_path), "--paper"])
+    assert table.exit_code == 0 and "pid" in table.output.splitlines()[0]
+    plot = CliRunner().invoke(app, ["plot", "case2", "--out", str(tmp_path)])
+    assert plot.exit_code == 0, plot.output
+
+
+def test_entry_point_registration(monkeypatch):
+    import auvbench.plugins as plugins
+
+    class EP:
+        name = "pid"
+
+        def load(self):
+            from auvbench_pid import method_file
+
+            return method_file
+
+    monkeypatch.setattr(plugins, "entry_point_methods", lambda: {"pid": EP()})
+    assert load_method("pid").name == "pid"
+    with pytest.raises(ConfigError, match="known: .*pid"):
+        load_method("pdi")
+
+
+@pytest.mark.parametrize(
+    "entry,message",
+    [
+        ("nowhere.law:make", "controller.entry: cannot import 'nowhere.law'"),
+        ("auvbench_pid.law:nothing", "controller.entry: 'auvbench_pid.law' has no callable 'nothing'"),
+        ("not an entry", "controller.entry: expected 'package.module:factory'"),
+    ],
+)
+def test_bad_entries_fail_at_load(tmp_path, entry, message):
+    data = yaml.safe_load(PID_FILE.read_text())
+    data["controller"]["entry"] = entry
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError) as exc:
+        load_method(str(path))
+    assert message in str(exc.value)
+
+
+def test_a_factory_that_rejects_its_params_is_a_clear_error():
+    from auvbench.plugins import PluginError
+
+    data = yaml.safe_load(PID_FILE.read_text())
+    del data["controller"]["params"]["kp_psi"]
+    with pytest.raises(PluginError, match="the factory failed: ValueError: missing gains"):
+        api.run(_short(duration=1.0), data)
+
+
+def test_api_accepts_mappings_and_run_many_keeps_order():
+    sc = {"name": "straight", "description": "a line", "path": {"type": "line", "s_range": [0.0, 100.0]},
+          "initial": {"x": 0.0, "y": 2.0, "z": 1.0, "theta": 0.0, "psi": 0.1, "u_r": 1.0, "v_r": 0.0, "w_r": 0.0,
+                      "q": 0.0, "r": 0.0}, "duration": 20.0, "dt": 0.01}  # fmt: skip
+    results = api.run_many(sc, ["los-ndobs", "ndo-absc"], jobs=2)
+    assert [r.method for r in results] == ["los-ndobs", "ndo-absc"] and results[0].scenario == "straight"
+    assert api.run(sc, "los-ndobs").metrics == results[0].metrics
