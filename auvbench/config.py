@@ -87,10 +87,14 @@ def _number_to_schedule(value: Any) -> Any:
 
 
 class TermSpec(_Strict):
-    kind: Literal["const", "sin", "cos"]
+    kind: Literal["const", "sin", "cos", "gauss-markov"]
     a: float
     omega: float | None = None
     phi: float | None = None
+    tau: Annotated[float, Field(gt=0.0)] | None = None  # gauss-markov: correlation time (s)
+    bound: Annotated[float, Field(gt=0.0)] | None = None  # gauss-markov: |value| <= bound
+    seed: Annotated[int, Field(ge=0)] | None = None  # gauss-markov
+    step: Annotated[float, Field(gt=0.0)] | None = None  # gauss-markov: sampling grid (s), default 0.1
 
 
 class PieceSpec(_Strict):
@@ -177,6 +181,7 @@ class GuidanceSpec(_Strict):
     k_beta: float | None = None
     k_ct: float | None = None
     k_cu: float | None = None
+    projection: Annotated[float, Field(gt=0.0)] | None = None
     lookahead: Annotated[float, Field(gt=0.0)] | None = None
     sigma_y: float | None = None
     sigma_z: float | None = None
@@ -275,7 +280,8 @@ GUIDANCE_PARAMS: dict[str, dict[str, float]] = {
     "none": {},
     "los": {"lookahead": 2.5},
     "ilos": {"lookahead": 2.5, "sigma_y": 0.3, "sigma_z": 0.3},
-    "alos": {"k_alpha": 0.5, "k_beta": 0.5, "k_ct": 1.0, "k_cu": 1.0},
+    # projection: bound (rad) of the ALOS estimates, off (inf) by default so the paper's law stays as printed
+    "alos": {"k_alpha": 0.5, "k_beta": 0.5, "k_ct": 1.0, "k_cu": 1.0, "projection": None},
 }
 
 #: SPEC §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none).
@@ -556,20 +562,38 @@ def _schedule(pieces: list[PieceSpec], source: str, key: str) -> env.Schedule:
             )
         terms = []
         for j, t in enumerate(piece.terms):
-            if t.kind == "const" and (t.omega is not None or t.phi is not None):
-                raise ConfigError(f"{source}: {key}[{i}].terms[{j}]: a 'const' term takes only 'a'")
-            if t.kind != "const" and t.omega is None:
-                raise ConfigError(f"{source}: {key}[{i}].terms[{j}].omega: missing required key")
+            where = f"{source}: {key}[{i}].terms[{j}]"
+            gm_keys = [k for k in ("tau", "bound", "seed", "step") if getattr(t, k) is not None]
+            if t.kind == "const" and (t.omega is not None or t.phi is not None or gm_keys):
+                raise ConfigError(f"{where}: a 'const' term takes only 'a'")
+            if t.kind in ("sin", "cos"):
+                if t.omega is None:
+                    raise ConfigError(f"{where}.omega: missing required key")
+                if gm_keys:
+                    raise ConfigError(f"{where}.{gm_keys[0]}: only a 'gauss-markov' term takes it")
+            if t.kind == "gauss-markov":
+                if t.omega is not None or t.phi is not None:
+                    raise ConfigError(f"{where}: a 'gauss-markov' term takes a, tau, bound, seed, step")
+                if t.tau is None:
+                    raise ConfigError(f"{where}.tau: missing required key")
+                if t.a <= 0.0:
+                    raise ConfigError(f"{where}.a: expected the process's standard deviation > 0, got {t.a}")
+                terms.append(env.Term(t.kind, t.a, 0.0, 0.0, t.tau, t.bound if t.bound is not None else math.inf,
+                                      t.seed or 0, t.step or 0.1))  # fmt: skip
+                continue
             terms.append(env.Term(t.kind, t.a, t.omega or 0.0, t.phi or 0.0))
         out.append(env.Piece(piece.start, tuple(terms)))
     return tuple(out)
 
 
 def _schedule_dump(sched: env.Schedule) -> list[dict[str, Any]]:
-    return [
-        {"start": p.start, "terms": [{"kind": t.kind, "a": t.a, "omega": t.omega, "phi": t.phi} for t in p.terms]}
-        for p in sched
-    ]
+    def term(t):
+        if t.kind == "gauss-markov":
+            bound = None if math.isinf(t.bound) else t.bound
+            return {"kind": t.kind, "a": t.a, "tau": t.tau, "bound": bound, "seed": t.seed, "step": t.step}
+        return {"kind": t.kind, "a": t.a, "omega": t.omega, "phi": t.phi}
+
+    return [{"start": p.start, "terms": [term(t) for t in p.terms]} for p in sched]
 
 
 def _is_multiple(value: float, step: float) -> bool:
@@ -619,6 +643,8 @@ def load_scenario(ref: str | Path | dict, overrides: dict[str, Any] | None = Non
         params[key] = float(value)
     if spec.path.type == "s-curve" and params["half_period"] == 0.0:
         raise ConfigError(f"{source}: path.half_period: expected a non-zero number, got 0")
+    if spec.path.type == "helix" and params["radius"] <= 0.0:
+        raise ConfigError(f"{source}: path.radius: expected a number > 0, got {params['radius']}")
     s0, s1 = spec.path.s_range
     if not s1 > s0:
         raise ConfigError(f"{source}: path.s_range: expected [start, end] with end > start, got [{s0}, {s1}]")
@@ -995,8 +1021,8 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
     """Write a method file (loadable by load_method) with the method's resolved gains and a provenance record."""
     from auvbench.results import atomic_write_text
 
-    g = {"type": method.guidance, **method.guidance_params}
-    c = {"type": method.controller, **method.controller_params}
+    g = {"type": method.guidance, **{k: v for k, v in method.guidance_params.items() if v is not None}}
+    c = {"type": method.controller, **{k: v for k, v in method.controller_params.items() if v is not None}}
     doc: dict[str, Any] = {
         "description": description,
         "name": name,

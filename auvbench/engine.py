@@ -54,7 +54,13 @@ from auvbench.control.dynamic import (
     smooth_sign,
 )
 from auvbench.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
-from auvbench.guidance.alos import alos_adaptation, alos_desired_angles, alos_error_angles, lookahead_distance
+from auvbench.guidance.alos import (
+    alos_adaptation,
+    alos_desired_angles,
+    alos_error_angles,
+    lookahead_distance,
+    projection,
+)
 from auvbench.guidance.ilos import ilos_desired_angles, ilos_integral_rates
 from auvbench.guidance.los import los_desired_angles, plain_error_angles
 from auvbench.jit import kernel, loop_kernel
@@ -138,6 +144,8 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
         theta_d, psi_d = alos_desired_angles(theta_f, psi_f, ye, ze, d_theta, d_psi, a_hat, b_hat)
         theta_e, psi_e = alos_error_angles(th, ps, theta_f, psi_f, a_hat, b_hat)
         a_dot, b_dot = alos_adaptation(ye, ze, d_theta, d_psi, theta_e, mp.k_alpha, mp.k_beta)
+        a_dot = projection(a_hat, a_dot, mp.alos_bound)
+        b_dot = projection(b_hat, b_dot, mp.alos_bound)
     elif mp.guidance == guidance.ILOS:
         theta_d, psi_d = ilos_desired_angles(theta_f, psi_f, ye, ze, yi, zi, mp.delta, mp.sigma_y, mp.sigma_z)
         theta_e, psi_e = plain_error_angles(th, ps, theta_f, psi_f)

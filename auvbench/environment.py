@@ -22,7 +22,8 @@ from auvbench.jit import kernel
 TERM_CONST = 0
 TERM_SIN = 1
 TERM_COS = 2
-TERM_KINDS = {"const": TERM_CONST, "sin": TERM_SIN, "cos": TERM_COS}
+TERM_GM = 3
+TERM_KINDS = {"const": TERM_CONST, "sin": TERM_SIN, "cos": TERM_COS, "gauss-markov": TERM_GM}
 
 #: Channels of the schedule table, in engine order: earth-frame current (m/s), disturbances as
 #: accelerations (eq. 4; m/s^2, rad/s^2), open-loop thrust (N, N m).
@@ -37,12 +38,18 @@ N_CHANNELS = len(CHANNELS)
 
 @dataclass(frozen=True)
 class Term:
-    """One term of a piece: kind 'const' (a), 'sin' (a sin(omega t + phi)) or 'cos' (a cos(omega t + phi))."""
+    """One term of a piece: kind 'const' (a), 'sin' (a sin(omega t + phi)), 'cos' (a cos(omega t + phi)), or
+    'gauss-markov': a zero-mean first-order Gauss-Markov process of stationary std a, correlation time tau,
+    clipped to +-bound, drawn from its seed on a grid of `step` seconds (see :func:`gauss_markov_series`)."""
 
     kind: str
     a: float
     omega: float = 0.0
     phi: float = 0.0
+    tau: float = 0.0
+    bound: float = math.inf
+    seed: int = 0
+    step: float = 0.1
 
 
 @dataclass(frozen=True)
@@ -73,32 +80,66 @@ class ScheduleTable(NamedTuple):
     term_ptr: np.ndarray  # int64 (n_pieces + 1,)
     term_kind: np.ndarray  # int64 (n_terms,)
     term_a: np.ndarray  # float64 (n_terms,)
-    term_omega: np.ndarray
+    term_omega: np.ndarray  # sinusoids: omega; Gauss-Markov: 1 / grid step
     term_phi: np.ndarray
+    term_first: np.ndarray  # int64 (n_terms,): a Gauss-Markov term's first entry in samples
+    samples: np.ndarray  # float64: unit-variance Gauss-Markov series, clipped (bound / a)
 
 
-def pack(channels: dict[str, Schedule]) -> ScheduleTable:
-    """Pack named channel schedules (missing channels are zero) into a :class:`ScheduleTable`."""
+def gauss_markov_series(tau: float, bound_over_std: float, seed: int, step: float, duration: float) -> np.ndarray:
+    """A unit-variance first-order Gauss-Markov (Ornstein-Uhlenbeck) series on a grid of `step` seconds.
+
+    Exact discretisation, started in the stationary distribution: c_0 ~ N(0, 1),
+    c_{k+1} = e^{-step/tau} c_k + sqrt(1 - e^{-2 step/tau}) xi_k, xi_k ~ N(0, 1) from default_rng(seed);
+    then clipped to +-bound_over_std. It covers [0, duration] with one spare point for interpolation.
+    """
+    n = int(math.ceil(duration / step)) + 2
+    rng = np.random.default_rng(seed)
+    phi = math.exp(-step / tau)
+    xi = rng.standard_normal(n)
+    out = np.empty(n)
+    out[0] = xi[0]
+    scale = math.sqrt(1.0 - phi * phi)
+    for k in range(1, n):
+        out[k] = phi * out[k - 1] + scale * xi[k]
+    return np.clip(out, -bound_over_std, bound_over_std)
+
+
+def pack(channels: dict[str, Schedule], duration: float = 0.0) -> ScheduleTable:
+    """Pack named channel schedules (missing channels are zero) into a :class:`ScheduleTable`.
+
+    Gauss-Markov terms are sampled here, over [0, duration].
+    """
     unknown = set(channels) - set(CHANNELS)
     if unknown:
         raise ValueError(f"unknown schedule channels {sorted(unknown)}")
     piece_ptr, starts, term_ptr = [0], [], [0]
-    kinds, amps, omegas, phis = [], [], [], []
+    kinds, amps, omegas, phis, firsts, series = [], [], [], [], [], []
+    n_samples = 0
     for name in CHANNELS:
         for piece in channels.get(name, ZERO):
             starts.append(piece.start)
             for term in piece.terms:
                 kinds.append(TERM_KINDS[term.kind])
                 amps.append(term.a)
-                omegas.append(term.omega)
                 phis.append(term.phi)
+                firsts.append(n_samples)
+                if term.kind == "gauss-markov":
+                    s = gauss_markov_series(term.tau, term.bound / term.a if term.a else math.inf, term.seed,
+                                            term.step, duration)  # fmt: skip
+                    series.append(s)
+                    n_samples += s.shape[0]
+                    omegas.append(1.0 / term.step)
+                else:
+                    omegas.append(term.omega)
             term_ptr.append(len(kinds))
         piece_ptr.append(len(starts))
     i64 = np.int64
+    samples = np.concatenate(series) if series else np.zeros(1)
     return ScheduleTable(
         np.array(piece_ptr, dtype=i64), np.array(starts, dtype=float), np.array(term_ptr, dtype=i64),
         np.array(kinds, dtype=i64), np.array(amps, dtype=float), np.array(omegas, dtype=float),
-        np.array(phis, dtype=float),
+        np.array(phis, dtype=float), np.array(firsts, dtype=i64), samples,
     )  # fmt: skip
 
 
@@ -126,8 +167,14 @@ def evaluate_pieces(tab: ScheduleTable, piece, t: float, out) -> None:
                 value += tab.term_a[i]
             elif kind == TERM_SIN:
                 value += tab.term_a[i] * math.sin(tab.term_omega[i] * t + tab.term_phi[i])
-            else:
+            elif kind == TERM_COS:
                 value += tab.term_a[i] * math.cos(tab.term_omega[i] * t + tab.term_phi[i])
+            else:  # Gauss-Markov: linear interpolation in its sampled series
+                x = t * tab.term_omega[i]
+                j = int(x)
+                frac = x - j
+                j += tab.term_first[i]
+                value += tab.term_a[i] * ((1.0 - frac) * tab.samples[j] + frac * tab.samples[j + 1])
         out[channel] = value
 
 

@@ -43,6 +43,7 @@ class MethodParams(NamedTuple):
     k_beta: float
     k_ct: float
     k_cu: float
+    alos_bound: float  # projection bound of the ALOS estimates [rad]; inf = eq. (16) as printed
     delta: float  # LOS/ILOS constant look-ahead [m]
     sigma_y: float
     sigma_z: float
@@ -69,7 +70,7 @@ class MethodParams(NamedTuple):
 
 def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
     """The engine record of a validated method; look-ahead distances are scaled by the vehicle length."""
-    g = {k: float(v) for k, v in method.guidance_params.items()}
+    g = {k: float(v) for k, v in method.guidance_params.items() if v is not None}
     c = {k: (v if isinstance(v, bool) else float(v)) for k, v in method.controller_params.items()
          if isinstance(v, (int, float))}  # fmt: skip
 
@@ -86,6 +87,7 @@ def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
         l=vehicle.L,
         k_alpha=g.get("k_alpha", 0.0), k_beta=g.get("k_beta", 0.0),
         k_ct=g.get("k_ct", 0.0), k_cu=g.get("k_cu", 0.0),
+        alos_bound=g.get("projection", math.inf),  # None (off) was dropped above
         delta=g.get("lookahead", 2.5) * vehicle.L,
         sigma_y=g.get("sigma_y", 0.0), sigma_z=g.get("sigma_z", 0.0),
         k_b=c.get("k_b", 1.0), k_1=c.get("k_1", 1.0),

@@ -16,6 +16,7 @@ from auvbench.jit import kernel
 
 S_CURVE = 0
 LINE = 1
+HELIX = 2
 #: Path parameters travel as a tuple of this many floats (zero-padded), whatever the path type.
 N_PATH_PRM = 8
 
@@ -51,6 +52,13 @@ PATH_TYPES: dict[str, PathType] = {
         {"x0": 0.0, "y0": 0.0, "z0": 0.0, "heading": 0.0, "dive": 0.0},
         "straight line from (x0, y0, z0), heading and dive angle (rad, dive > 0 goes down), s = arc length",
     ),
+    "helix": PathType(
+        HELIX,
+        ("x0", "y0", "z0", "radius", "pitch", "phase"),
+        {"x0": 0.0, "y0": 0.0, "z0": 0.0, "radius": 20.0, "pitch": 1.0, "phase": 0.0},
+        "helix about the vertical through (x0, y0): radius, pitch = depth gained per radian (m, > 0 dives), "
+        "starting at angle phase; s = arc length",
+    ),
 }
 
 
@@ -65,6 +73,13 @@ def path_point(kind: int, prm, s: float):
         w = math.pi / half
         sn, cs = math.sin(w * s), math.cos(w * s)
         return s, a * sn, slope * s, 1.0, a * w * cs, slope, 0.0, -a * w * w * sn, 0.0
+    if kind == HELIX:
+        x0, y0, z0, rad, pitch, ph = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
+        k = math.sqrt(rad * rad + pitch * pitch)  # arc length per radian
+        phi = ph + s / k
+        cp, sp = math.cos(phi), math.sin(phi)
+        return (x0 + rad * cp, y0 + rad * sp, z0 + pitch * (phi - ph), -rad * sp / k, rad * cp / k, pitch / k,
+                -rad * cp / (k * k), -rad * sp / (k * k), 0.0)  # fmt: skip
     # LINE
     x0, y0, z0, hd, dv = prm[0], prm[1], prm[2], prm[3], prm[4]
     dx, dy, dz = math.cos(dv) * math.cos(hd), math.cos(dv) * math.sin(hd), math.sin(dv)

@@ -19,7 +19,7 @@ from auvbench.paths import PATH_TYPES, max_rates, pack_params
 
 def build_schedules(scenario: Scenario, method: Method) -> env.ScheduleTable:
     """Every schedule channel of a run: the scenario's, and the method's open-loop thrust, if any."""
-    return env.pack({**scenario.schedules, **method.thrust})
+    return env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
 
 
 def build_problem(scenario: Scenario, method: Method) -> engine.Problem:

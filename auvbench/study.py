@@ -101,6 +101,7 @@ def perturbed_inputs(study: Study, method, conditions: dict[str, float], sweep: 
     tab = build_schedules(sc, method)
     chan = _term_channels(tab)
     a, omega, phi = tab.term_a.copy(), tab.term_omega.copy(), tab.term_phi.copy()
+    sinusoid = np.isin(tab.term_kind, [env.TERM_SIN, env.TERM_COS])  # frequency and phase apply to these only
     for name, value in conditions.items():
         group, what, key = name.split(".")
         if group in ("current", "disturbance"):
@@ -108,15 +109,15 @@ def perturbed_inputs(study: Study, method, conditions: dict[str, float], sweep: 
             if key == "amplitude_scale":
                 a[sel] *= value
             elif key == "omega_scale":
-                omega[sel] *= value
+                omega[sel & sinusoid] *= value
             else:
-                phi[sel] += value
+                phi[sel & sinusoid] += value
     for name, value in sweep.items():
         if name in ("current.scale", "disturbance.scale", "current.omega_scale"):
             group = name.split(".")[0]
             sel = np.isin(chan, [i for i, c in enumerate(env.CHANNELS) if c.startswith(group + ".")])
             if name.endswith("omega_scale"):
-                omega[sel] *= value
+                omega[sel & sinusoid] *= value
             else:
                 a[sel] *= value
     tab = tab._replace(term_a=a, term_omega=omega, term_phi=phi)

@@ -48,3 +48,13 @@ def alos_error_angles(theta: float, psi: float, theta_f: float, psi_f: float, al
     SPEC §3: eq. (9)'s theta + alpha - theta_f with the unknown alpha replaced by its estimate -alpha_hat.
     """
     return theta - alpha_hat - theta_f, wrap(psi + beta_hat - psi_f)
+
+
+@kernel
+def projection(estimate: float, rate: float, bound: float) -> float:
+    """Projection of an adaptive law onto [-bound, bound] (Fossen's ALOS, MSS ALOS3D.m): the rate is cut to 0
+    when the estimate is at the bound and the rate would take it further out. bound = inf leaves eq. (16) as
+    printed (the default)."""
+    if (estimate >= bound and rate > 0.0) or (estimate <= -bound and rate < 0.0):
+        return 0.0
+    return rate

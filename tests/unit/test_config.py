@@ -131,7 +131,7 @@ def test_schedule_shape_errors(tmp_path):
         load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
     data = _case2()
     data["current"]["u"][0]["terms"][0]["kind"] = "tan"
-    assert "current.u[0].terms[0].kind: expected 'const', 'sin' or 'cos', got 'tan'" in _error(
+    assert "current.u[0].terms[0].kind: expected 'const', 'sin', 'cos' or 'gauss-markov', got 'tan'" in _error(
         load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
     data = _case2()
     del data["current"]["u"][0]["terms"][0]["omega"]
@@ -179,3 +179,21 @@ def test_json_schema_exports():
     schemas = json_schema()
     assert set(schemas) == {"scenario", "method", "vehicle"}
     assert "duration" in schemas["scenario"]["properties"]
+
+
+def test_gauss_markov_terms_are_validated(tmp_path):
+    def with_term(term):
+        data = _case2()
+        data["current"]["u"] = [{"start": 0.0, "terms": [term]}]
+        return _write(tmp_path, "s.yaml", data)
+
+    ok = load_scenario(with_term({"kind": "gauss-markov", "a": 0.1, "tau": 20.0, "bound": 0.3, "seed": 4}))
+    term = ok.schedules["current.u"][0].terms[0]
+    assert (term.tau, term.bound, term.seed, term.step) == (20.0, 0.3, 4, 0.1)
+    assert "terms[0].tau: missing required key" in _error(load_scenario, with_term({"kind": "gauss-markov", "a": 0.1}))
+    assert "terms[0].tau: only a 'gauss-markov' term takes it" in _error(
+        load_scenario, with_term({"kind": "sin", "a": 0.1, "omega": 0.2, "tau": 3.0}))  # fmt: skip
+    assert "a 'gauss-markov' term takes a, tau, bound, seed, step" in _error(
+        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": 3.0, "omega": 1.0}))  # fmt: skip
+    assert "terms[0].tau: expected a number > 0.0" in _error(
+        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": -3.0}))  # fmt: skip

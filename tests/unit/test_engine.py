@@ -154,3 +154,13 @@ def test_state_and_signal_tables_are_consistent():
     assert len(engine.STATES) == engine.N_STATES == 25
     assert len(set(engine.STATES + engine.SIGNALS)) == engine.N_STATES + engine.N_SIGNALS
     assert engine.STATES[engine.ID3] == "delta_hat_3" and engine.SIGNALS[engine.S_BE] == "beta"
+
+
+def test_alos_projection_bounds_the_estimates_on_the_helix():
+    sc = load_scenario("helix-dive", {"duration": 60.0})
+    free = run(sc, load_method("ndo-absc")).to_pandas()
+    bound = 0.1
+    held = run(sc, load_method("ndo-absc", {"guidance.projection": bound})).to_pandas()
+    assert free["beta_hat"].abs().max() > bound  # eq (16) as printed winds up while circling
+    assert held["beta_hat"].abs().max() <= bound + 1e-3  # one RK4 step may overshoot by rate x dt
+    assert held["alpha_hat"].abs().max() <= bound + 1e-3

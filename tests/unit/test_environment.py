@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from auvbench import environment as env
@@ -53,3 +54,28 @@ def test_switch_times_and_unknown_channel():
 
 def _table_schedule():
     return (env.Piece(0.0, ()), env.Piece(100.0, ()), env.Piece(200.0, ()))
+
+
+def test_gauss_markov_series_matches_its_analytic_statistics():
+    tau, step = 10.0, 0.1
+    s = env.gauss_markov_series(tau, math.inf, seed=3, step=step, duration=100_000.0)
+    # stationary variance 1; about duration / (2 tau) = 5,000 independent samples -> 2 % standard error
+    assert np.var(s) == pytest.approx(1.0, rel=0.06)
+    assert abs(np.mean(s)) < 0.05
+    lag = round(tau / step)
+    rho = np.corrcoef(s[:-lag], s[lag:])[0, 1]
+    assert rho == pytest.approx(math.exp(-1.0), abs=0.03)  # autocorrelation e^(-|dt|/tau)
+
+
+def test_gauss_markov_is_bounded_reproducible_and_interpolated():
+    term = env.Term("gauss-markov", 0.2, tau=5.0, bound=0.25, seed=11, step=0.5)
+    tab = env.pack({"current.u": (env.Piece(0.0, (term,)),)}, duration=200.0)
+    values = [env.schedule_value(tab, env.CUR_U, t, t) for t in np.arange(0.0, 200.0, 0.25)]
+    assert max(abs(v) for v in values) <= 0.25 + 1e-15
+    series = 0.2 * env.gauss_markov_series(5.0, 0.25 / 0.2, 11, 0.5, 200.0)
+    assert env.schedule_value(tab, env.CUR_U, 10.0, 10.0) == pytest.approx(series[20])
+    assert env.schedule_value(tab, env.CUR_U, 10.25, 10.25) == pytest.approx(0.5 * (series[20] + series[21]))
+    again = env.pack({"current.u": (env.Piece(0.0, (term,)),)}, duration=200.0)
+    assert np.array_equal(again.samples, tab.samples)
+    other = env.pack({"current.u": (env.Piece(0.0, (env.Term("gauss-markov", 0.2, tau=5.0, seed=12),)),)}, 200.0)
+    assert not np.array_equal(other.samples, tab.samples)

@@ -58,3 +58,13 @@ def test_ilos_desired_angles_and_rates():
     assert yi_dot == pytest.approx(4.0 * 2.0 / (2.9**2 + 16.0))
     assert zi_dot == pytest.approx(4.0 * 1.0 / (0.5**2 + 16.0))
     assert ilos_equivalent_angle(2.0, 0.3, 4.0) == pytest.approx(math.atan(0.15))
+
+
+def test_projection_keeps_the_alos_estimates_inside_their_bound():
+    from auvbench.guidance.alos import projection
+
+    assert projection(0.1, 0.5, 0.2) == 0.5  # inside: eq (16) unchanged
+    assert projection(0.2, 0.5, 0.2) == 0.0  # at the bound, pushing out: stopped
+    assert projection(0.2, -0.5, 0.2) == -0.5  # at the bound, coming back: free
+    assert projection(-0.25, -0.1, 0.2) == 0.0 and projection(-0.25, 0.1, 0.2) == 0.1
+    assert projection(5.0, 1.0, float("inf")) == 1.0  # off by default

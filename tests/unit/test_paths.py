@@ -115,3 +115,37 @@ def test_frame_axes_are_cos_and_sin_of_the_eq5_angles(s):
     theta_f, psi_f = frame_angles(x1, y1, z1)
     expected = (math.cos(theta_f), math.sin(theta_f), math.cos(psi_f), math.sin(psi_f))
     assert frame_axes(x1, y1, z1) == pytest.approx(expected, rel=1e-15, abs=1e-15)
+
+
+def _curvature(pt):
+    d1, d2 = np.array(pt[3:6]), np.array(pt[6:9])
+    return np.linalg.norm(np.cross(d1, d2)) / np.linalg.norm(d1) ** 3
+
+
+@pytest.mark.parametrize("radius,pitch", [(20.0, 1.0), (5.0, 3.0), (10.0, -2.0)])
+def test_helix_is_arc_length_with_curvature_r_over_r2_plus_c2(radius, pitch):
+    from auvbench.paths import HELIX
+
+    prm = pack_params((1.0, 2.0, 3.0, radius, pitch, 0.3))
+    for s in (0.0, 7.0, 40.0):
+        pt = path_point(HELIX, prm, s)
+        assert np.linalg.norm(pt[3:6]) == pytest.approx(1.0)
+        assert _curvature(pt) == pytest.approx(radius / (radius**2 + pitch**2))
+        h = 1e-5
+        lo, hi = np.array(path_point(HELIX, prm, s - h)), np.array(path_point(HELIX, prm, s + h))
+        np.testing.assert_allclose(pt[3:6], (hi[:3] - lo[:3]) / (2 * h), atol=1e-8)
+        np.testing.assert_allclose(pt[6:9], (hi[3:6] - lo[3:6]) / (2 * h), atol=1e-7)
+    cf_max, cu_max = max_rates(HELIX, prm, 0.0, 200.0)
+    assert cf_max == 0.0  # the pitch channel of a helix has no rate: the zero-curvature rule applies
+    assert cu_max == pytest.approx(1.0 / math.sqrt(radius**2 + pitch**2))
+
+
+@pytest.mark.parametrize("s", [0.0, 3.0, 31.0])
+def test_helix_frames_are_orthonormal(s):
+    from auvbench.paths import HELIX
+
+    pt = path_point(HELIX, pack_params((0.0, 0.0, 0.0, 15.0, 2.0, 0.0)), s)
+    theta_f, psi_f = frame_angles(*pt[3:6])
+    R = rotation_matrix(FRAME_STANDARD, theta_f, psi_f)
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(R[0], pt[3:6], atol=1e-12)  # the tangent
