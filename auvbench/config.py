@@ -317,7 +317,7 @@ class Scenario:
     vehicle: Vehicle  # the controller's nominal model
     plant: Vehicle  # the simulated vehicle (differs from `vehicle` under model uncertainty)
     path_type: str
-    path_params: dict[str, float]
+    path_params: dict[str, Any]  # the type's numbers; a waypoint path also has "points"
     s_range: Annotated[list[float], Field(min_length=2, max_length=2)]
     schedules: dict[str, env.Schedule]
     initial: dict[str, float]
@@ -633,7 +633,17 @@ def load_scenario(ref: str | Path | dict, overrides: dict[str, Any] | None = Non
         known = ", ".join(PATH_TYPES)
         raise ConfigError(f"{source}: path.type: expected one of {known}, got {_show(spec.path.type)}")
     params = dict(ptype.defaults)
-    for key, value in (spec.path.model_extra or {}).items():
+    extra = dict(spec.path.model_extra or {})
+    points = extra.pop("points", None) if spec.path.type == "waypoints" else None
+    if spec.path.type == "waypoints":
+        ok = isinstance(points, list) and len(points) >= 3 and all(
+            isinstance(p, list) and len(p) == 3 and all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                                        for v in p) for p in points)  # fmt: skip
+        if not ok:
+            raise ConfigError(f"{source}: path.points: expected at least 3 waypoints [x, y, z], got {_show(points)}")
+        if any(a == b for a, b in zip(points, points[1:], strict=False)):
+            raise ConfigError(f"{source}: path.points: two consecutive waypoints are the same")
+    for key, value in extra.items():
         if key not in ptype.params:
             hint = difflib.get_close_matches(key, ptype.params, n=1)
             did = f" (did you mean '{hint[0]}'?)" if hint else ""
@@ -683,7 +693,7 @@ def load_scenario(ref: str | Path | dict, overrides: dict[str, Any] | None = Non
         "description": spec.description,
         "vehicle": vehicle_resolved,
         "plant": table1_of(plant),
-        "path": {"type": spec.path.type, **params, "s_range": [s0, s1]},
+        "path": {"type": spec.path.type, **params, **({"points": points} if points else {}), "s_range": [s0, s1]},
         "schedules": {k: _schedule_dump(v) for k, v in schedules.items()},
         "initial": spec.initial.model_dump(),
         "duration": spec.duration,
@@ -694,7 +704,8 @@ def load_scenario(ref: str | Path | dict, overrides: dict[str, Any] | None = Non
     }
     return Scenario(
         name=path.stem, source=str(path), description=spec.description, vehicle=vehicle, plant=plant,
-        path_type=spec.path.type, path_params=params, s_range=(s0, s1), schedules=schedules,
+        path_type=spec.path.type, path_params={**params, **({"points": points} if points else {})},
+        s_range=(s0, s1), schedules=schedules,
         initial=spec.initial.model_dump(), duration=spec.duration, dt=dt, output_interval=out_dt,
         window_start=spec.metrics.window_start, limits=limits, resolved=resolved,
     )  # fmt: skip

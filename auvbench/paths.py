@@ -17,16 +17,39 @@ from auvbench.jit import kernel
 S_CURVE = 0
 LINE = 1
 HELIX = 2
-#: Path parameters travel as a tuple of this many floats (zero-padded), whatever the path type.
+WAYPOINTS = 3
+#: Path parameters travel as a tuple of this many floats (zero-padded), then one spline table, whatever the
+#: path type: a (segments, 13) array of [s_i, 4 x-coefficients, 4 y-, 4 z-] (zeros for analytic paths).
 N_PATH_PRM = 8
 
 
-def pack_params(values) -> tuple:
-    """A path's parameters as the fixed-length float tuple the engine takes."""
+def pack_params(values, table=None) -> tuple:
+    """A path's parameters as the fixed-shape tuple the engine takes (floats, then the spline table)."""
     values = [float(v) for v in values]
     if len(values) > N_PATH_PRM:
         raise ValueError(f"a path takes at most {N_PATH_PRM} parameters, got {len(values)}")
-    return tuple(values + [0.0] * (N_PATH_PRM - len(values)))
+    tab = np.zeros((1, 13)) if table is None else np.ascontiguousarray(table, dtype=float)
+    return (*values, *([0.0] * (N_PATH_PRM - len(values))), tab)
+
+
+def path_tuple(path_type: str, params: dict) -> tuple:
+    """The engine's parameter tuple of a path from its resolved parameters (a waypoint path's spline built here)."""
+    ptype = PATH_TYPES[path_type]
+    table = spline_table(params["points"])[0] if path_type == "waypoints" else None
+    return pack_params([params[k] for k in ptype.params], table)
+
+
+def spline_table(points) -> tuple[np.ndarray, float]:
+    """Cubic spline through waypoints (scipy CubicSpline, natural ends), parameterised by cumulative chord
+    length; returns its (segments, 13) table and the parameter at the last waypoint."""
+    from scipy.interpolate import CubicSpline
+
+    pts = np.asarray(points, dtype=float)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+    cs = CubicSpline(s, pts, bc_type="natural")
+    c = cs.c  # (4, segments, 3): p(s) = sum_m c[m] (s - s_i)^(3 - m)
+    table = np.column_stack([s[:-1], c[:, :, 0].T, c[:, :, 1].T, c[:, :, 2].T])
+    return table, float(s[-1])
 
 
 @dataclass(frozen=True)
@@ -52,6 +75,12 @@ PATH_TYPES: dict[str, PathType] = {
         {"x0": 0.0, "y0": 0.0, "z0": 0.0, "heading": 0.0, "dive": 0.0},
         "straight line from (x0, y0, z0), heading and dive angle (rad, dive > 0 goes down), s = arc length",
     ),
+    "waypoints": PathType(
+        WAYPOINTS,
+        (),
+        {},
+        "cubic spline (natural ends) through `points: [[x, y, z], ...]`, s = cumulative chord length",
+    ),
     "helix": PathType(
         HELIX,
         ("x0", "y0", "z0", "radius", "pitch", "phase"),
@@ -60,6 +89,12 @@ PATH_TYPES: dict[str, PathType] = {
         "starting at angle phase; s = arc length",
     ),
 }
+
+
+@kernel
+def _cubic(c0: float, c1: float, c2: float, c3: float, d: float):
+    """Value, first and second derivative of c0 d^3 + c1 d^2 + c2 d + c3 (one spline segment, one axis)."""
+    return ((c0 * d + c1) * d + c2) * d + c3, (3.0 * c0 * d + 2.0 * c1) * d + c2, 6.0 * c0 * d + 2.0 * c1
 
 
 @kernel
@@ -73,6 +108,14 @@ def path_point(kind: int, prm, s: float):
         w = math.pi / half
         sn, cs = math.sin(w * s), math.cos(w * s)
         return s, a * sn, slope * s, 1.0, a * w * cs, slope, 0.0, -a * w * w * sn, 0.0
+    if kind == WAYPOINTS:
+        tab = prm[N_PATH_PRM]
+        i = max(0, min(tab.shape[0] - 1, np.searchsorted(tab[:, 0], s, side="right") - 1))
+        d = s - tab[i, 0]  # beyond the last waypoint the last cubic is extrapolated
+        x, x1, x2 = _cubic(tab[i, 1], tab[i, 2], tab[i, 3], tab[i, 4], d)
+        y, y1, y2 = _cubic(tab[i, 5], tab[i, 6], tab[i, 7], tab[i, 8], d)
+        z, z1, z2 = _cubic(tab[i, 9], tab[i, 10], tab[i, 11], tab[i, 12], d)
+        return x, y, z, x1, y1, z1, x2, y2, z2
     if kind == HELIX:
         x0, y0, z0, rad, pitch, ph = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
         k = math.sqrt(rad * rad + pitch * pitch)  # arc length per radian

@@ -195,11 +195,11 @@ def desired_path(manifest: dict[str, Any], s_max: float, n: int = 2000):
     """The desired path p(s) for s in [0, s_max], from a run's resolved scenario, as (x, y, z) arrays."""
     import numpy as np
 
-    from auvbench.paths import PATH_TYPES, pack_params, path_point
+    from auvbench.paths import PATH_TYPES, path_point, path_tuple
 
     p = manifest["scenario_config"]["path"]
     ptype = PATH_TYPES[p["type"]]
-    prm = pack_params(p[k] for k in ptype.params)
+    prm = path_tuple(p["type"], p)
     pts = np.array([path_point(ptype.code, prm, float(s))[:3] for s in np.linspace(0.0, s_max, n)])
     return pts[:, 0], pts[:, 1], pts[:, 2]
 

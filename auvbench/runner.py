@@ -14,7 +14,7 @@ from auvbench import environment as env
 from auvbench.config import Method, Scenario, config_hash
 from auvbench.methods import MethodParams, method_params
 from auvbench.metrics import METRIC_KEYS, from_accumulators
-from auvbench.paths import PATH_TYPES, max_rates, pack_params
+from auvbench.paths import PATH_TYPES, max_rates, path_tuple
 
 
 def build_schedules(scenario: Scenario, method: Method) -> env.ScheduleTable:
@@ -25,7 +25,7 @@ def build_schedules(scenario: Scenario, method: Method) -> env.ScheduleTable:
 def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
     """The engine form of a scenario."""
     ptype = PATH_TYPES[scenario.path_type]
-    prm = pack_params(scenario.path_params[k] for k in ptype.params)
+    prm = path_tuple(scenario.path_type, scenario.path_params)
     cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
     return engine.Problem(
         plant=scenario.plant,

@@ -167,3 +167,21 @@ def test_parallel_runs_equal_serial_runs(tmp_path):
     m1 = json.loads((tmp_path / "serial" / "case2" / "ndo-absc" / "manifest.json").read_text())
     m2 = json.loads((tmp_path / "parallel" / "case2" / "ndo-absc" / "manifest.json").read_text())
     assert m1["config_hash"] == m2["config_hash"] and m1["scenario_config"] == m2["scenario_config"]
+
+
+@pytest.mark.parametrize("scenario", ["helix-dive", "waypoints-case1", "gauss-markov-case2"])
+def test_new_scenarios_pass_through_run_table_plot_and_montecarlo(tmp_path, scenario):
+    out = str(tmp_path / "o")
+    res = invoke("run", scenario, "--method", "all", "--out", out, "--set", f"{scenario}.duration=8.0")
+    assert res.exit_code == 0, res.output
+    assert invoke("table", "--out", out).exit_code == 0
+    assert invoke("plot", scenario, "--out", out).exit_code == 0
+    assert (tmp_path / "o" / scenario / "figures" / "path-3d.png").is_file()
+    short = yaml.safe_load((ROOT / f"{scenario}.yaml").read_text())
+    short["duration"] = 8.0
+    (tmp_path / f"{scenario}.yaml").write_text(yaml.safe_dump(short))
+    study = yaml.safe_load((ROOT / "studies" / "robustness-case2.yaml").read_text())
+    study.update(scenario=str(tmp_path / f"{scenario}.yaml"), runs=2, chunk_size=2)
+    (tmp_path / "study.yaml").write_text(yaml.safe_dump(study))
+    res = invoke("montecarlo", str(tmp_path / "study.yaml"), "--out", out, "--jobs", "1")
+    assert res.exit_code == 0, res.output

@@ -149,3 +149,25 @@ def test_helix_frames_are_orthonormal(s):
     R = rotation_matrix(FRAME_STANDARD, theta_f, psi_f)
     np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
     np.testing.assert_allclose(R[0], pt[3:6], atol=1e-12)  # the tangent
+
+
+def test_waypoint_spline_passes_through_its_points_with_analytic_derivatives():
+    from auvbench.paths import WAYPOINTS, path_tuple, spline_table
+
+    pts = [[0.0, 0.0, 0.0], [30.0, 10.0, 2.0], [60.0, -5.0, 6.0], [90.0, 0.0, 8.0]]
+    prm = path_tuple("waypoints", {"points": pts})
+    _, s_end = spline_table(pts)
+    knots = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1))])
+    assert s_end == pytest.approx(knots[-1])
+    for s, p in zip(knots, pts, strict=True):
+        np.testing.assert_allclose(path_point(WAYPOINTS, prm, float(s))[:3], p, atol=1e-9)
+    for s in (5.0, 33.3, 71.0):
+        pt = np.array(path_point(WAYPOINTS, prm, s))
+        h = 1e-5
+        lo, hi = np.array(path_point(WAYPOINTS, prm, s - h)), np.array(path_point(WAYPOINTS, prm, s + h))
+        np.testing.assert_allclose(pt[3:6], (hi[:3] - lo[:3]) / (2 * h), atol=1e-7)
+        np.testing.assert_allclose(pt[6:9], (hi[3:6] - lo[3:6]) / (2 * h), atol=1e-6)
+        theta_f, psi_f = frame_angles(*pt[3:6])
+        R = rotation_matrix(FRAME_STANDARD, theta_f, psi_f)
+        np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(path_point(WAYPOINTS, prm, 0.0)[6:9], 0.0, atol=1e-12)  # natural ends
