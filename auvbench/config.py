@@ -237,6 +237,8 @@ class MethodFile(_Strict):
     controller: ControllerSpec
     variants: VariantsSpec = VariantsSpec()
     thrust_limits: ThrustLimitsSpec = ThrustLimitsSpec()
+    thrust_rates: ThrustLimitsSpec = ThrustLimitsSpec()  # N/s, N m/s: rate limits of the applied inputs
+    actuator_time_constant: Annotated[float, Field(gt=0.0)] = 0.05  # s, of a rate-limited actuator
     search: dict[str, SearchParam] = {}  # the search space of `auvbench tune` and `auvbench calibrate`
     provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
 
@@ -350,6 +352,8 @@ class Method:
     thrust: dict[str, env.Schedule]  # open-loop thrust channels ("thrust.X", ...), empty otherwise
     resolved: dict[str, Any]
     search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
+    thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
+    actuator_time_constant: float = 0.05
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
@@ -797,12 +801,18 @@ def load_method(ref: str | Path | dict, overrides: dict[str, Any] | None = None)
         },
         "variants": spec.variants.model_dump(),
         "thrust_limits": limits,
+        **(
+            {"thrust_rates": spec.thrust_rates.model_dump(), "actuator_time_constant": spec.actuator_time_constant}
+            if any(v is not None for v in spec.thrust_rates.model_dump().values())
+            else {}
+        ),
         **({"provenance": spec.provenance} if spec.provenance else {}),
     }
     return Method(
         name=name, source=str(path), description=spec.description, guidance=gtype, guidance_params=gparams,
         controller=ctype, controller_params=cparams, frame=spec.variants.frame, sgn=spec.variants.sgn,
         thrust_limits=limits, thrust=thrust, resolved=resolved, search=search,
+        thrust_rates=spec.thrust_rates.model_dump(), actuator_time_constant=spec.actuator_time_constant,
     )  # fmt: skip
 
 
@@ -1041,6 +1051,8 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
         "controller": c,
         "variants": {"frame": method.frame, "sgn": method.sgn},
         "thrust_limits": method.thrust_limits,
+        "thrust_rates": method.thrust_rates,
+        "actuator_time_constant": method.actuator_time_constant,
         "search": method.search,
         "provenance": provenance,
     }

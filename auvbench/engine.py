@@ -33,6 +33,9 @@ Augmented state X (index | symbol | unit | meaning):
 22  delta_hat_1 m/s^2    adaptive bound of the surge observation error, eq. (24)
 23  delta_hat_2 rad/s^2  adaptive bound, pitch, eq. (29)
 24  delta_hat_3 rad/s^2  adaptive bound, yaw, eq. (34)
+25  X_act       N        input applied by a rate-limited actuator (only with thrust_rates; else unused)
+26  M_act       N m      likewise, pitch moment
+27  N_act       N m      likewise, yaw moment
 ==  ==========  =======  =====================================================================
 """
 
@@ -46,6 +49,7 @@ import numpy as np
 from auvbench import control, guidance
 from auvbench import environment as env
 from auvbench.angles import wrap
+from auvbench.control.actuators import rate_limited_rate, saturate
 from auvbench.control.dynamic import (
     adaptive_bound_rate,
     backstepping_input,
@@ -72,11 +76,11 @@ STATES = (
     "x", "y", "z", "theta", "psi", "u_r", "v_r", "w_r", "q", "r",
     "s", "alpha_hat", "beta_hat", "y_i", "z_i",
     "xi_theta", "xi_psi", "xi_q", "xi_r",
-    "z_1", "z_2", "z_3", "delta_hat_1", "delta_hat_2", "delta_hat_3",
+    "z_1", "z_2", "z_3", "delta_hat_1", "delta_hat_2", "delta_hat_3", "X_act", "M_act", "N_act",
 )  # fmt: skip
 N_STATES = len(STATES)
 (IX, IY, IZ, ITH, IPS, IU, IV, IW, IQ, IR, IS, IAH, IBH, IYI, IZI,
- IXTH, IXPS, IXQ, IXR, IZ1, IZ2, IZ3, ID1, ID2, ID3) = range(N_STATES)  # fmt: skip
+ IXTH, IXPS, IXQ, IXR, IZ1, IZ2, IZ3, ID1, ID2, ID3, IXA, IMA, INA) = range(N_STATES)  # fmt: skip
 
 #: Signals computed with every evaluation of the closed loop (columns of trajectory.csv after the states).
 SIGNALS = (
@@ -93,11 +97,12 @@ SIGNALS = (
     "X_tau", "M_tau", "N_tau",  # N, N m: inputs applied to the plant
     "current_u", "current_v", "current_w",  # m/s: earth-frame current
     "alpha", "beta",  # rad: true angle of attack and crab angle, eq. (7)
+    "X_cmd", "M_cmd", "N_cmd",  # N, N m: the controller's commands after saturation, before any rate limit
 )  # fmt: skip
 N_SIGNALS = len(SIGNALS)
 (S_XE, S_YE, S_ZE, S_THF, S_PSF, S_THD, S_PSD, S_THE, S_PSE, S_DTH, S_DPS, S_UR, S_UF, S_QD, S_RD,
  S_THDD, S_PSDD, S_QDD, S_RDD, S_THU, S_THQ, S_THR, S_TU, S_TV, S_TW, S_TQ, S_TR, S_X, S_M, S_N,
- S_CU, S_CV, S_CW, S_AL, S_BE) = range(N_SIGNALS)  # fmt: skip
+ S_CU, S_CV, S_CW, S_AL, S_BE, S_XC, S_MC, S_NC) = range(N_SIGNALS)  # fmt: skip
 
 
 class Problem(NamedTuple):
@@ -185,9 +190,15 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
         )
     else:
         Xt, Mt, Nt = E[env.THR_X], E[env.THR_M], E[env.THR_N]
-    Xt = min(mp.X_max, max(-mp.X_max, Xt))
-    Mt = min(mp.M_max, max(-mp.M_max, Mt))
-    Nt = min(mp.N_max, max(-mp.N_max, Nt))
+    Xc, Mc, Nc = saturate(Xt, mp.X_max), saturate(Mt, mp.M_max), saturate(Nt, mp.N_max)
+    if mp.rate_limited:  # the plant gets the actuator states, which chase the commands at bounded rates
+        Xt, Mt, Nt = X[IXA], X[IMA], X[INA]
+        dX[IXA] = rate_limited_rate(Xc, Xt, mp.act_T, mp.X_rate)
+        dX[IMA] = rate_limited_rate(Mc, Mt, mp.act_T, mp.M_rate)
+        dX[INA] = rate_limited_rate(Nc, Nt, mp.act_T, mp.N_rate)
+    else:
+        Xt, Mt, Nt = Xc, Mc, Nc
+        dX[IXA] = dX[IMA] = dX[INA] = 0.0
 
     # Plant, eqs (3)-(4).
     xd, yd, zd, thd, psd = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
@@ -220,6 +231,7 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = tdu, tdv, tdw, tdq, tdr
     sig[S_X], sig[S_M], sig[S_N] = Xt, Mt, Nt
     sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
+    sig[S_XC], sig[S_MC], sig[S_NC] = Xc, Mc, Nc
 
 
 @kernel
@@ -290,6 +302,8 @@ def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams):
     ]  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
     X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
     X0[IZ1], X0[IZ2], X0[IZ3] = -mp.h_1 * X0[IU], -mp.h_2 * X0[IQ], -mp.h_3 * X0[IR]
+    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][0]  # every filter at rest: the t = 0 commands
+    X0[IXA], X0[IMA], X0[INA] = sig[S_XC], sig[S_MC], sig[S_NC]  # rate-limited actuators start there
 
 
 # ------------------------------------------------------------------------------------ the main loop

@@ -66,6 +66,11 @@ class MethodParams(NamedTuple):
     X_max: float  # symmetric thrust limits; inf = none
     M_max: float
     N_max: float
+    rate_limited: bool  # whether thrust_rates are set (then the actuator states carry the applied inputs)
+    X_rate: float  # N/s, N m/s; inf = none
+    M_rate: float
+    N_rate: float
+    act_T: float  # s, time constant of a rate-limited actuator
 
 
 def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
@@ -76,6 +81,10 @@ def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
 
     def lim(key: str) -> float:
         v = method.thrust_limits[key]
+        return math.inf if v is None else float(v)
+
+    def rate(key: str) -> float:
+        v = method.thrust_rates[key]
         return math.inf if v is None else float(v)
 
     return MethodParams(
@@ -97,4 +106,6 @@ def method_params(method: Method, vehicle: Vehicle) -> MethodParams:
         k_delta_1=c.get("k_delta_1", 0.0), k_delta_2=c.get("k_delta_2", 0.0), k_delta_3=c.get("k_delta_3", 0.0),
         epsilon=c.get("epsilon", 0.05), T_f=c["T_f"], u_d=c.get("u_d", 0.0),
         X_max=lim("X"), M_max=lim("M"), N_max=lim("N"),
+        rate_limited=any(v is not None for v in method.thrust_rates.values()),
+        X_rate=rate("X"), M_rate=rate("M"), N_rate=rate("N"), act_T=float(method.actuator_time_constant),
     )  # fmt: skip

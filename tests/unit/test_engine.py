@@ -151,7 +151,7 @@ def test_runs_are_deterministic_bit_for_bit():
 
 
 def test_state_and_signal_tables_are_consistent():
-    assert len(engine.STATES) == engine.N_STATES == 25
+    assert len(engine.STATES) == engine.N_STATES == 28
     assert len(set(engine.STATES + engine.SIGNALS)) == engine.N_STATES + engine.N_SIGNALS
     assert engine.STATES[engine.ID3] == "delta_hat_3" and engine.SIGNALS[engine.S_BE] == "beta"
 
@@ -164,3 +164,27 @@ def test_alos_projection_bounds_the_estimates_on_the_helix():
     assert free["beta_hat"].abs().max() > bound  # eq (16) as printed winds up while circling
     assert held["beta_hat"].abs().max() <= bound + 1e-3  # one RK4 step may overshoot by rate x dt
     assert held["alpha_hat"].abs().max() <= bound + 1e-3
+
+
+def test_saturation_and_rate_limits_are_honoured():
+    sc = load_scenario("case2", {"duration": 30.0, "output_interval": 0.01})
+    limited = load_method("ndo-absc", {"thrust_limits": {"X": 40.0, "N": 30.0},
+                                       "thrust_rates": {"X": 20.0, "M": 10.0, "N": 50.0}})  # fmt: skip
+    res = run(sc, limited)
+    df = res.to_pandas()
+    assert res.metrics["peak_X"] <= 40.0 and res.metrics["peak_N"] <= 30.0
+    assert df["X_cmd"].abs().max() <= 40.0  # the command is saturated first
+    for col, rate in (("X_tau", 20.0), ("M_tau", 10.0), ("N_tau", 50.0)):
+        assert np.max(np.abs(np.diff(df[col]))) / 0.01 <= rate * (1 + 1e-9), col
+    assert df["N_tau"].iloc[0] == pytest.approx(df["N_cmd"].iloc[0])  # actuators start at the t = 0 command
+    free = run(sc, load_method("ndo-absc")).to_pandas()
+    assert np.array_equal(free["N_tau"], free["N_cmd"])  # no rate limit: the command is applied
+    assert (free["X_act"] == free["X_act"].iloc[0]).all()  # unused: it stays at its start
+
+
+def test_rate_limit_actuator_law():
+    from auvbench.control.actuators import rate_limited_rate, saturate
+
+    assert saturate(5.0, 3.0) == 3.0 and saturate(-5.0, 3.0) == -3.0 and saturate(1.0, math.inf) == 1.0
+    assert rate_limited_rate(10.0, 0.0, 0.05, 50.0) == 50.0  # (10 - 0) / 0.05 = 200 > 50: slewing
+    assert rate_limited_rate(1.0, 0.0, 0.05, 50.0) == pytest.approx(20.0)  # first-order inside the limit
