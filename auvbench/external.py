@@ -89,3 +89,121 @@ def simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp):
             break
         Xa = Xa + dt * (B @ K)
     return T, XS, SIG, acc, stored, status, t_fail, (names, Z)
+
+
+# ------------------------------------------------------------------------------------ the compiled contract
+
+
+def _compiled_loop():
+    """The compiled twin of :func:`simulate` for laws that follow the compiled contract (built on first use:
+    it is specialised for each law function, so it is not cached on disk)."""
+    import numba
+
+    closed_loop, failure, flow = engine.closed_loop, engine._failure, engine.flow_signals
+    select, evaluate = env.select_pieces, env.evaluate_pieces
+    A, B, C = engine.RK4_A, engine.RK4_B, engine.RK4_C
+    N, NS, NC = engine.N_STATES, engine.N_SIGNALS, env.N_CHANNELS
+    THR_X, THR_M, THR_N = env.THR_X, env.THR_M, env.THR_N
+    S_XE, S_YE, S_ZE, S_X, S_M, S_N = engine.S_XE, engine.S_YE, engine.S_ZE, engine.S_X, engine.S_M, engine.S_N
+    FAIL_NONE, FAIL_NONFINITE = engine.FAIL_NONE, engine.FAIL_NONFINITE
+
+    @numba.njit(nogil=True, error_model="numpy")
+    def loop(fn, p, z0, X0, dt, n_steps, every, n_window, pr, tab, mp):
+        nz = z0.shape[0]
+        n_all = N + nz
+        E = np.zeros(NC)
+        E0 = np.zeros(NC)
+        piece = np.zeros(NC, dtype=np.int64)
+        dX = np.zeros(N)
+        sig = np.zeros(NS)
+        sig0 = np.zeros(NS)
+        out = np.zeros(3 + nz)
+        Xa = np.zeros(n_all)
+        Xa[:N] = X0
+        Xa[N:] = z0
+        Xs = np.zeros(n_all)
+        K = np.zeros((B.shape[0], n_all))
+        n_out = n_steps // every + 2
+        T = np.zeros(n_out)
+        XS = np.zeros((n_out, N))
+        SIG = np.zeros((n_out, NS))
+        Z = np.zeros((n_out, nz))
+        acc = np.zeros(engine.N_ACC)
+        stored = 0
+        status = FAIL_NONE
+        t_fail = math.nan
+        for n in range(n_steps + 1):
+            t = n * dt
+            select(tab, t + 0.5 * dt, piece)
+            n_stages = 1 if n == n_steps else B.shape[0]
+            for i in range(n_stages):
+                ts = t + C[i] * dt
+                evaluate(tab, piece, ts, E)
+                if i == 0:
+                    E0[:] = E
+                for j in range(n_all):
+                    a = Xa[j]
+                    for k in range(i):
+                        a += dt * A[i, k] * K[k, j]
+                    Xs[j] = a
+                s_out = sig0 if i == 0 else sig
+                E[THR_X] = 0.0
+                E[THR_M] = 0.0
+                E[THR_N] = 0.0
+                closed_loop(Xs[:N], E, dX, s_out, pr, mp)
+                fn(ts, Xs[:N], s_out, Xs[N:], p, out)
+                E[THR_X] = out[0]
+                E[THR_M] = out[1]
+                E[THR_N] = out[2]
+                closed_loop(Xs[:N], E, dX, s_out, pr, mp)
+                K[i, :N] = dX
+                K[i, N:] = out[3:]
+            status = failure(Xa[:N], sig0, pr)
+            for j in range(N, n_all):
+                if not math.isfinite(Xa[j]):
+                    status = FAIL_NONFINITE
+            if n % every == 0 or n == n_steps or status != FAIL_NONE:
+                flow(Xa[:N], E0, sig0)
+                T[stored] = t
+                XS[stored, :] = Xa[:N]
+                SIG[stored, :] = sig0
+                Z[stored, :] = Xa[N:]
+                stored += 1
+            if status != FAIL_NONE:
+                t_fail = t
+                break
+            if n >= n_window:
+                acc[0] += 1.0
+                acc[1] += abs(sig0[S_XE])
+                acc[2] += sig0[S_XE] * sig0[S_XE]
+                acc[3] += abs(sig0[S_YE])
+                acc[4] += sig0[S_YE] * sig0[S_YE]
+                acc[5] += abs(sig0[S_ZE])
+                acc[6] += sig0[S_ZE] * sig0[S_ZE]
+                acc[7] = max(acc[7], abs(sig0[S_X]))
+                acc[8] = max(acc[8], abs(sig0[S_M]))
+                acc[9] = max(acc[9], abs(sig0[S_N]))
+            if n == n_steps:
+                break
+            for j in range(n_all):
+                a = Xa[j]
+                for k in range(B.shape[0]):
+                    a += dt * B[k] * K[k, j]
+                Xa[j] = a
+        return T, XS, SIG, acc, stored, status, t_fail, Z
+
+    return loop
+
+
+_LOOP = None
+
+
+def simulate_compiled(law, X0, dt, n_steps, every, n_window, pr, tab, mp):
+    """Run a law that follows the compiled contract (auvbench.plugins.CompiledLaw) in the compiled loop."""
+    global _LOOP
+    if _LOOP is None:
+        _LOOP = _compiled_loop()
+    z0 = np.asarray(law.initial_state, dtype=float).reshape(-1)
+    p = np.asarray(law.params, dtype=float).reshape(-1)
+    T, XS, SIG, acc, stored, status, t_fail, Z = _LOOP(law.fn, p, z0, X0, dt, n_steps, every, n_window, pr, tab, mp)
+    return T, XS, SIG, acc, stored, status, t_fail, (tuple(law.state_names), Z)

@@ -17,12 +17,28 @@ The contract (see the README's tutorial, and tests/fixtures/auvbench_pid for a w
 The benchmark keeps what makes results comparable: the method file's guidance law gives theta_d and psi_d,
 the virtual target moves by eq. (15), thrust limits apply, and the same metrics, failure checks and files are
 written. Such a law runs interpreted (a Python RK4 loop around the compiled equations).
+
+The compiled contract: the factory returns a :class:`CompiledLaw` whose ``fn`` is a numba ``njit`` function;
+then the whole loop is compiled with the law inlined (specialised per law, compiled on first use in a process).
 """
 
 from __future__ import annotations
 
 import importlib
+from dataclasses import dataclass
 from typing import Any
+
+
+@dataclass(frozen=True)
+class CompiledLaw:
+    """What a factory returns to run compiled: a numba-jitted ``fn(t, x, sig, z, p, out)`` that writes
+    X, M, N into out[0:3] and dz into out[3:]; x is the augmented state's first entries (engine.STATES),
+    sig the signal array (engine.S_* indices: S_YE, S_THD, S_PSD, ...), z the law's states, p its parameters."""
+
+    fn: Any
+    params: Any  # sequence of floats, passed as a float64 array p
+    state_names: tuple[str, ...] = ()
+    initial_state: Any = ()  # sequence of floats
 
 
 class PluginError(Exception):
@@ -51,8 +67,12 @@ def load_law(entry: str, params: dict[str, Any], vehicle):
         law = factory(dict(params), vehicle)
     except Exception as exc:  # noqa: BLE001
         raise PluginError(f"{entry}: the factory failed: {type(exc).__name__}: {exc}") from None
+    if isinstance(law, CompiledLaw):
+        if len(tuple(law.initial_state)) != len(law.state_names):
+            raise PluginError(f"{entry}: CompiledLaw.initial_state must have one value per state name")
+        return law
     if not callable(law):
-        raise PluginError(f"{entry}: the factory must return a callable law(t, x, signals, z)")
+        raise PluginError(f"{entry}: the factory must return a callable law(t, x, signals, z) or a CompiledLaw")
     names = tuple(getattr(law, "state_names", ()))
     if not all(isinstance(n, str) for n in names):
         raise PluginError(f"{entry}: law.state_names must be a tuple of strings")

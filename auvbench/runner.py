@@ -156,6 +156,9 @@ def simulate_method(method: Method, vehicle, X0, dt, n_steps, every, n_window, p
         from auvbench.plugins import load_law
 
         c = method.controller_params
+        from auvbench.plugins import CompiledLaw
+
         law = load_law(c["entry"], c["params"], vehicle)
-        return external.simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp)
+        run_law = external.simulate_compiled if isinstance(law, CompiledLaw) else external.simulate
+        return run_law(law, X0, dt, n_steps, every, n_window, pr, tab, mp)
     return (*engine.simulate(X0, dt, n_steps, every, n_window, pr, tab, mp), None)

@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from typer.testing import CliRunner
@@ -118,3 +119,21 @@ def test_api_accepts_mappings_and_run_many_keeps_order():
     results = api.run_many(sc, ["los-ndobs", "ndo-absc"], jobs=2)
     assert [r.method for r in results] == ["los-ndobs", "ndo-absc"] and results[0].scenario == "straight"
     assert api.run(sc, "los-ndobs").metrics == results[0].metrics
+
+
+def test_a_law_under_the_compiled_contract_runs_compiled_and_matches_the_interpreted_one():
+    from auvbench.plugins import CompiledLaw, load_law
+
+    compiled_file = PID_FILE.with_name("pid-compiled.yaml")
+    method = load_method(str(compiled_file))
+    from auvbench.vehicle import make_vehicle, table1_of
+
+    vehicle = make_vehicle(**table1_of(api.load_scenario("case2").vehicle))
+    assert isinstance(load_law(method.controller_params["entry"], method.controller_params["params"], vehicle),
+                      CompiledLaw)  # fmt: skip
+    sc = _short(duration=30.0)
+    fast, slow = api.run(sc, str(compiled_file)), api.run(sc, str(PID_FILE))
+    assert fast.method == "pid-compiled"
+    for key in ("x_e_rmse", "y_e_rmse", "z_e_rmse", "y_e_mae", "peak_X", "peak_N"):
+        assert fast.metrics[key] == pytest.approx(slow.metrics[key], rel=1e-9), key
+    np.testing.assert_allclose(fast.to_pandas()["law.int_psi"], slow.to_pandas()["law.int_psi"], rtol=1e-7, atol=1e-9)
