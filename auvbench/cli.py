@@ -417,6 +417,10 @@ def list_() -> None:
     for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles"), ("studies", "studies")):
         typer.echo(f"{title}:")
         names = bundled_names(kind)
+        if kind == "methods":
+            from auvbench.plugins import entry_point_methods
+
+            names += [n for n in sorted(entry_point_methods()) if n not in names]
         width = max(len(n) for n in names)
         for name in names:
             typer.echo(f"  {name:<{width}}  {describe(name, kind)}")
