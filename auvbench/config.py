@@ -358,10 +358,15 @@ class Method:
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
         g, c = dict(self.guidance_params), dict(self.controller_params)
+        if isinstance(c.get("params"), dict):
+            c["params"] = dict(c["params"])
         for name, value in values.items():
             for key in self.search[name]["keys"]:
                 section, param = key.split(".", 1)
-                (g if section == "guidance" else c)[param] = float(value)
+                if section == "controller" and param.startswith("params."):
+                    c["params"][param.split(".", 1)[1]] = float(value)  # a python law's own gain
+                else:
+                    (g if section == "guidance" else c)[param] = float(value)
         resolved = {**self.resolved, "guidance": {**self.resolved["guidance"], **g},
                     "controller": {**self.resolved["controller"], **c}}  # fmt: skip
         return replace(self, guidance_params=g, controller_params=c, resolved=resolved)
@@ -785,7 +790,14 @@ def load_method(ref: str | Path | dict, overrides: dict[str, Any] | None = None)
         for i, key in enumerate(sp.keys):
             section, _, param = key.partition(".")
             pool = {"guidance": gparams, "controller": cparams}.get(section)
-            if pool is None or param not in pool or isinstance(pool[param], bool):
+            if section == "controller" and ctype == "python" and param.startswith("params."):
+                pool, param = cparams["params"], param.split(".", 1)[1]
+            if (
+                pool is None
+                or param not in pool
+                or isinstance(pool[param], bool)
+                or not isinstance(pool[param], (int, float))
+            ):
                 raise ConfigError(f"{source}: search.{sname}.keys[{i}]: {key!r} is not a numeric guidance.* or "
                                   f"controller.* parameter of this method")  # fmt: skip
         search[sname] = {"keys": list(sp.keys), "bounds": [lo, hi], "scale": sp.scale}

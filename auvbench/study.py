@@ -25,7 +25,7 @@ from auvbench import environment as env
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
 from auvbench.methods import method_params
 from auvbench.metrics import METRIC_KEYS, from_accumulators
-from auvbench.runner import build_problem, build_schedules, initial_state
+from auvbench.runner import build_problem, build_schedules, initial_state, simulate_method
 from auvbench.vehicle import make_vehicle, table1_of
 
 #: The metrics a study summarises (peak inputs included: an unrealistic torque is part of the comparison).
@@ -145,7 +145,7 @@ def run_task(task: Task) -> list[dict[str, Any]]:
         conditions = draw_conditions(study, run)
         for method in study.methods:
             pr, tab, mp, X0 = perturbed_inputs(study, method, conditions, sweep)
-            res = engine.simulate(X0, sc.dt, sc.n_steps, sc.n_steps, n_window, pr, tab, mp)
+            res = simulate_method(method, sc.vehicle, X0, sc.dt, sc.n_steps, sc.n_steps, n_window, pr, tab, mp)
             status, t_fail = res[5], res[6]
             failed = status != engine.FAIL_NONE
             metrics = dict.fromkeys(METRIC_KEYS, math.nan) if failed else from_accumulators(res[3])

@@ -57,7 +57,10 @@ def _simulate(study_or_none, scenario: Scenario, method: Method, conditions=None
         mp = method_params(method, scenario.vehicle)
         X0 = initial_state(scenario, pr, tab, mp)
     n_window = round(scenario.window_start / scenario.dt)
-    res = engine.simulate(X0, scenario.dt, scenario.n_steps, scenario.n_steps, n_window, pr, tab, mp)
+    from auvbench.runner import simulate_method
+
+    res = simulate_method(method, scenario.vehicle, X0, scenario.dt, scenario.n_steps, scenario.n_steps, n_window,
+                          pr, tab, mp)  # fmt: skip
     if res[5] != engine.FAIL_NONE:
         return {"diverged": True}
     return {"diverged": False, **from_accumulators(res[3])}
@@ -238,7 +241,10 @@ def _encode(method: Method) -> np.ndarray:
     x = []
     for sp in method.search.values():
         section, param = sp["keys"][0].split(".", 1)
-        v = (method.guidance_params if section == "guidance" else method.controller_params)[param]
+        if section == "controller" and param.startswith("params."):
+            v = method.controller_params["params"][param.split(".", 1)[1]]
+        else:
+            v = (method.guidance_params if section == "guidance" else method.controller_params)[param]
         x.append(math.log10(v) if sp["scale"] == "log" else v)
     return np.array(x)
 

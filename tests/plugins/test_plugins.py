@@ -107,7 +107,7 @@ def test_a_factory_that_rejects_its_params_is_a_clear_error():
     from auvbench.plugins import PluginError
 
     data = yaml.safe_load(PID_FILE.read_text())
-    del data["controller"]["params"]["kp_psi"]
+    del data["controller"]["params"]["ki_psi"]
     with pytest.raises(PluginError, match="the factory failed: ValueError: missing gains"):
         api.run(_short(duration=1.0), data)
 
@@ -137,3 +137,24 @@ def test_a_law_under_the_compiled_contract_runs_compiled_and_matches_the_interpr
     for key in ("x_e_rmse", "y_e_rmse", "z_e_rmse", "y_e_mae", "peak_X", "peak_N"):
         assert fast.metrics[key] == pytest.approx(slow.metrics[key], rel=1e-9), key
     np.testing.assert_allclose(fast.to_pandas()["law.int_psi"], slow.to_pandas()["law.int_psi"], rtol=1e-7, atol=1e-9)
+
+
+def test_montecarlo_and_tune_work_on_a_user_law(tmp_path):
+    from auvbench.tuning import POPULATION
+
+    root = Path(__file__).resolve().parents[2] / "scenarios"
+    short = yaml.safe_load((root / "case2.yaml").read_text())
+    short["duration"] = 3.0
+    (tmp_path / "case2.yaml").write_text(yaml.safe_dump(short))
+    study = yaml.safe_load((root / "studies" / "tuning-case2.yaml").read_text())
+    study.update(scenario=str(tmp_path / "case2.yaml"), methods=["ndo-absc", str(PID_FILE)], runs=2, chunk_size=1)
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump(study))
+    out = tmp_path / "o"
+    res = CliRunner().invoke(app, ["montecarlo", str(tmp_path / "s.yaml"), "--out", str(out), "--jobs", "1"])
+    assert res.exit_code == 0, res.output
+    args = ["tune", str(PID_FILE), "--study", str(tmp_path / "s.yaml"), "--budget", str(POPULATION * 2)]
+    res = CliRunner().invoke(app, [*args, "--heldout", "0", "--out", str(out), "--jobs", "1"])
+    assert res.exit_code == 0, res.output
+    tuned = load_method(str(out / "tuned" / "pid.yaml"))
+    assert tuned.name == "pid-tuned" and tuned.controller_params["entry"] == "auvbench_pid.law:make"
+    assert tuned.controller_params["params"]["kp_psi"] != 20.0  # the law's own gain was searched
