@@ -327,6 +327,18 @@ N_ACC = len(ACC)
 
 
 @kernel
+def accumulate(acc, sig) -> None:
+    """Add one step's signals to the metric accumulators (order of ACC; SPEC §8): sample count, sums of |e|
+    and e^2 of x_e, y_e, z_e, and running peaks of |X_tau|, |M_tau|, |N_tau|."""
+    acc[0] += 1.0
+    for a, s in ((1, S_XE), (3, S_YE), (5, S_ZE)):
+        acc[a] += abs(sig[s])
+        acc[a + 1] += sig[s] * sig[s]
+    for a, s in ((7, S_X), (8, S_M), (9, S_N)):
+        acc[a] = max(acc[a], abs(sig[s]))
+
+
+@kernel
 def _failure(X, sig, pr: Problem) -> int:
     # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
     probe = 0.0
@@ -394,12 +406,7 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, tab: env.ScheduleTab
             t_fail = t
             break
         if n >= n_window:
-            acc[0] += 1.0
-            for a, s in ((1, S_XE), (3, S_YE), (5, S_ZE)):
-                acc[a] += abs(sig0[s])
-                acc[a + 1] += sig0[s] * sig0[s]
-            for a, s in ((7, S_X), (8, S_M), (9, S_N)):
-                acc[a] = max(acc[a], abs(sig0[s]))
+            accumulate(acc, sig0)
         if n == n_steps:
             break
         X[:] = Xn

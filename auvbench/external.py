@@ -79,12 +79,7 @@ def simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp):
             t_fail = t
             break
         if n >= n_window:
-            acc[0] += 1.0
-            for a, s in ((1, engine.S_XE), (3, engine.S_YE), (5, engine.S_ZE)):
-                acc[a] += abs(sig0[s])
-                acc[a + 1] += sig0[s] * sig0[s]
-            for a, s in ((7, engine.S_X), (8, engine.S_M), (9, engine.S_N)):
-                acc[a] = max(acc[a], abs(sig0[s]))
+            engine.accumulate(acc, sig0)
         if n == n_steps:
             break
         Xa = Xa + dt * (B @ K)
@@ -99,12 +94,11 @@ def _compiled_loop():
     it is specialised for each law function, so it is not cached on disk)."""
     import numba
 
-    closed_loop, failure, flow = engine.closed_loop, engine._failure, engine.flow_signals
+    closed_loop, failure, flow, accumulate = engine.closed_loop, engine._failure, engine.flow_signals, engine.accumulate
     select, evaluate = env.select_pieces, env.evaluate_pieces
     A, B, C = engine.RK4_A, engine.RK4_B, engine.RK4_C
     N, NS, NC = engine.N_STATES, engine.N_SIGNALS, env.N_CHANNELS
     THR_X, THR_M, THR_N = env.THR_X, env.THR_M, env.THR_N
-    S_XE, S_YE, S_ZE, S_X, S_M, S_N = engine.S_XE, engine.S_YE, engine.S_ZE, engine.S_X, engine.S_M, engine.S_N
     FAIL_NONE, FAIL_NONFINITE = engine.FAIL_NONE, engine.FAIL_NONFINITE
 
     @numba.njit(nogil=True, error_model="numpy")
@@ -173,16 +167,7 @@ def _compiled_loop():
                 t_fail = t
                 break
             if n >= n_window:
-                acc[0] += 1.0
-                acc[1] += abs(sig0[S_XE])
-                acc[2] += sig0[S_XE] * sig0[S_XE]
-                acc[3] += abs(sig0[S_YE])
-                acc[4] += sig0[S_YE] * sig0[S_YE]
-                acc[5] += abs(sig0[S_ZE])
-                acc[6] += sig0[S_ZE] * sig0[S_ZE]
-                acc[7] = max(acc[7], abs(sig0[S_X]))
-                acc[8] = max(acc[8], abs(sig0[S_M]))
-                acc[9] = max(acc[9], abs(sig0[S_N]))
+                accumulate(acc, sig0)
             if n == n_steps:
                 break
             for j in range(n_all):
