@@ -34,9 +34,10 @@ def _fail(message: str) -> typer.Exit:
 
 def _user_errors():
     from auvbench.config import ConfigError
+    from auvbench.plugins import PluginError
     from auvbench.results import ResultsError
 
-    return (ConfigError, ResultsError, UserError)
+    return (ConfigError, ResultsError, UserError, PluginError)
 
 
 def _version(value: bool) -> None:
@@ -107,6 +108,10 @@ def run(
         # Validate everything before the first run: a bad file writes nothing.
         scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
         methods = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
+        from auvbench.plugins import check_methods
+
+        for sc in scenarios:
+            check_methods(methods, sc.vehicle)
     except _user_errors() as exc:
         raise _fail(str(exc)) from None
 
@@ -121,8 +126,24 @@ def run(
 
     failed = []
     pairs = [(s, m) for s in scenarios for m in methods]
+    try:
+        _run_pairs(pairs, out, jobs or default_jobs(), provenance, failed, tqdm, execute)
+    except _user_errors() as exc:  # a user law that raises mid-run
+        raise _fail(str(exc)) from None
+    typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
+    if figures:
+        from auvbench.report import plot_cases
+
+        drawn = plot_cases(out, [s.name for s in scenarios], [m.name for m in methods])
+        typer.echo(f"drew {len(drawn)} figure file(s) under {out}/<case>/figures/")
+    if failed:
+        typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
+        raise typer.Exit(1)
+
+
+def _run_pairs(pairs, out, jobs, provenance, failed, tqdm, execute) -> None:
     with tqdm(total=len(pairs), desc="runs", unit="run", disable=None) as bar:
-        for scenario, meth, m, manifest in execute(pairs, out, jobs or default_jobs(), provenance):
+        for scenario, meth, m, manifest in execute(pairs, out, jobs, provenance):
             bar.update()
             name = f"{scenario.name}/{meth.name}"
             if m["diverged"]:
@@ -133,15 +154,6 @@ def run(
                     f"{name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
                     f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m ({manifest['wall_time_s']:.2f} s)"
                 )
-    typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
-    if figures:
-        from auvbench.report import plot_cases
-
-        drawn = plot_cases(out, [s.name for s in scenarios], [m.name for m in methods])
-        typer.echo(f"drew {len(drawn)} figure file(s) under {out}/<case>/figures/")
-    if failed:
-        typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
-        raise typer.Exit(1)
 
 
 @app.command()
@@ -247,6 +259,9 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
         from auvbench.config import load_study, parse_sweep
 
         study = load_study(study_ref, runs=n, seed=seed)
+        from auvbench.plugins import check_methods
+
+        check_methods(study.methods, study.scenario.vehicle)
         if kind == "sweep":
             grid = dict(parse_sweep(p) for p in params) if params else dict(study.sweep)
             if not grid:
@@ -267,6 +282,8 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
         record = run_study(study, out, kind, grid, jobs or default_jobs(), scheduler)
     except OSError as exc:  # e.g. the scheduler cannot be reached
         raise _fail(f"{scheduler or 'executor'}: {exc}") from None
+    except _user_errors() as exc:  # a user law that raises mid-run
+        raise _fail(str(exc)) from None
     rate = record["simulations_per_s"]
     typer.echo(
         f"{record['simulations']} simulations in {record['wall_time_s']:.1f} s"
@@ -349,6 +366,9 @@ def tune(
         for m in meths:
             if not m.search:
                 raise UserError(f"{m.name}: its method file declares no search space (a `search:` section)")
+        from auvbench.plugins import check_methods
+
+        check_methods(meths, st.scenario.vehicle)
     except _user_errors() as exc:
         raise _fail(str(exc)) from None
     from auvbench.batch import default_jobs
@@ -357,7 +377,7 @@ def tune(
     try:
         summary = tune_all(st, meths, budget, seed, out, jobs or default_jobs(), heldout,
                            st.seed + 1000 if heldout_seed is None else heldout_seed)  # fmt: skip
-    except ValueError as exc:
+    except (ValueError, *_user_errors()) as exc:
         raise _fail(str(exc)) from None
     for r in summary["tuned"]:
         typer.echo(f"{r['method']}: objective {r['default_objective']:.4f} -> {r['objective']:.4f} "

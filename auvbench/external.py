@@ -31,7 +31,10 @@ def simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp):
         E[env.THR_X] = E[env.THR_M] = E[env.THR_N] = 0.0
         engine.closed_loop(X, E, dX, sig_out, pr, mp)
         signals = dict(zip(engine.SIGNALS, sig_out.tolist(), strict=True))
-        out = law(t, X[:10].copy(), signals, Xa[N:].copy())
+        try:
+            out = law(t, X[:10].copy(), signals, Xa[N:].copy())
+        except Exception as exc:  # noqa: BLE001 - the user's code: reported in one line with the time
+            raise PluginError(f"the law raised {type(exc).__name__}: {exc} (at t = {t:.3f} s)") from None
         try:
             Xt, Mt, Nt, dz = out
         except (TypeError, ValueError):

@@ -87,3 +87,14 @@ def entry_point_methods() -> dict[str, Any]:
     from importlib.metadata import entry_points
 
     return {ep.name: ep for ep in entry_points(group="auvbench.methods")}
+
+
+def check_methods(methods, vehicle) -> None:
+    """Build every python law once with the scenario's vehicle, so a failing factory stops before any run."""
+    for m in methods:
+        if m.controller == "python":
+            c = m.controller_params
+            try:
+                load_law(c["entry"], c["params"], vehicle)
+            except PluginError as exc:
+                raise PluginError(f"{m.name}: {exc}") from None

@@ -158,3 +158,34 @@ def test_montecarlo_and_tune_work_on_a_user_law(tmp_path):
     tuned = load_method(str(out / "tuned" / "pid.yaml"))
     assert tuned.name == "pid-tuned" and tuned.controller_params["entry"] == "auvbench_pid.law:make"
     assert tuned.controller_params["params"]["kp_psi"] != 20.0  # the law's own gain was searched
+
+
+def test_user_law_errors_are_one_line_exit_2(tmp_path):
+    data = yaml.safe_load(PID_FILE.read_text())
+    del data["controller"]["params"]["ki_psi"]
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(data))
+    res = CliRunner().invoke(app, ["run", "case2", "-m", str(tmp_path / "bad.yaml"), "--out", str(tmp_path / "o")])
+    assert res.exit_code == 2 and res.output.startswith("error: pid: auvbench_pid.law:make: the factory failed")
+    assert not (tmp_path / "o").exists()  # stopped before any run
+    (tmp_path / "raising.py").write_text(
+        "def make(params, vehicle):\n"
+        "    def law(t, x, s, z):\n"
+        "        if t > 0.5:\n"
+        "            raise ZeroDivisionError('oops')\n"
+        "        return 0.0, 0.0, 0.0, ()\n"
+        "    return law\n"
+    )
+    data = {"description": "raises", "name": "raiser", "guidance": {"type": "los"},
+            "controller": {"type": "python", "entry": "raising:make"}}  # fmt: skip
+    (tmp_path / "raiser.yaml").write_text(yaml.safe_dump(data))
+    import sys
+
+    sys.path.insert(0, str(tmp_path))
+    try:
+        res = CliRunner().invoke(app, ["run", "case2", "-m", str(tmp_path / "raiser.yaml"), "--out",
+                                       str(tmp_path / "o2"), "--set", "case2.duration=2.0"])  # fmt: skip
+    finally:
+        sys.path.remove(str(tmp_path))
+    assert res.exit_code == 2
+    assert "error: the law raised ZeroDivisionError: oops (at t = 0.5" in res.output
+    assert "Traceback" not in res.output
