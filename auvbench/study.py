@@ -249,7 +249,8 @@ def collect(folder: Path, tasks: list[Task]):
     """Every chunk of the study, in (point, run, method) order, as one DataFrame."""
     import pandas as pd
 
-    frames = [pd.read_csv(_chunk_path(folder, t), keep_default_na=False, na_values=["nan", "NaN", ""])
+    frames = [pd.read_csv(_chunk_path(folder, t), keep_default_na=False, na_values=["nan", "NaN", ""],
+                          dtype={"failure": str, "method": str})
               for t in tasks]  # fmt: skip
     df = pd.concat(frames, ignore_index=True)
     order = {m.name: i for i, m in enumerate(tasks[0].study.methods)}
