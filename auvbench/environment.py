@@ -204,8 +204,3 @@ def schedule_value(tab: ScheduleTable, channel: int, t: float, t_piece: float) -
     out = np.zeros(N_CHANNELS)
     schedule_values(tab, t, t_piece, out)
     return float(out[channel])
-
-
-def switch_times(channels: dict[str, Schedule]) -> list[float]:
-    """Every piece start after t = 0, over all channels (where a step must not straddle)."""
-    return sorted({p.start for sched in channels.values() for p in sched if p.start > 0.0})

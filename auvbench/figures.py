@@ -175,8 +175,13 @@ def fig_pitch(trajs: dict, case: str, ctx: dict | None = None):
 
 
 def ilos_equivalent_angles(df, sigma_y: float, sigma_z: float, delta: float):
-    """The ILOS integral terms as angles: atan(sigma_z z_i / Delta) (beside alpha_hat), atan(sigma_y y_i / Delta)."""
-    return np.arctan(sigma_z * df["z_i"].to_numpy() / delta), np.arctan(sigma_y * df["y_i"].to_numpy() / delta)
+    """The ILOS integral terms as angles (guidance.ilos.ilos_equivalent_angle): atan(sigma_z z_i / Delta)
+    beside alpha_hat, atan(sigma_y y_i / Delta) beside beta_hat."""
+    from auvbench.guidance.ilos import ilos_equivalent_angle
+
+    a = np.array([ilos_equivalent_angle(float(v), sigma_z, delta) for v in df["z_i"].to_numpy()])
+    b = np.array([ilos_equivalent_angle(float(v), sigma_y, delta) for v in df["y_i"].to_numpy()])
+    return a, b
 
 
 def fig_angle_estimates(trajs: dict, case: str, ctx: dict | None = None):

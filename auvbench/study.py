@@ -14,7 +14,7 @@ import itertools
 import math
 import os
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -354,10 +354,3 @@ def run_study(
     atomic_write_text(folder / "summary.md", study_markdown(record, summary, pairs, study))
     write_json(folder / "study.json", record)
     return record
-
-
-def with_runs(study: Study, runs: int | None, seed: int | None) -> Study:
-    """The study with another number of runs or seed (recorded in its resolved configuration)."""
-    runs = study.runs if runs is None else runs
-    seed = study.seed if seed is None else seed
-    return replace(study, runs=runs, seed=seed, resolved={**study.resolved, "runs": runs, "seed": seed})

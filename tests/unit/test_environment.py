@@ -46,14 +46,9 @@ def test_phase_is_added_inside_the_sinusoid():
     assert env.schedule_value(tab, env.THR_X, 3.0, 3.0) == pytest.approx(2.0 * math.sin(1.75))
 
 
-def test_switch_times_and_unknown_channel():
-    assert env.switch_times({"current.u": _table_schedule()}) == [100.0, 200.0]
+def test_unknown_channel():
     with pytest.raises(ValueError):
         env.pack({"current.x": env.constant(1.0)})
-
-
-def _table_schedule():
-    return (env.Piece(0.0, ()), env.Piece(100.0, ()), env.Piece(200.0, ()))
 
 
 def test_gauss_markov_series_matches_its_analytic_statistics():
