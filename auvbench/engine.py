@@ -339,6 +339,22 @@ def accumulate(acc, sig) -> None:
 
 
 @kernel
+def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored) -> int:
+    """Book-keeping of step n at (t, X): store the row when due (every `every` steps, the last one, or a
+    failure), and add its signals to the metrics when inside the window and not failed. Returns the new
+    number of stored rows. Shared by :func:`simulate` and the loops of auvbench.external."""
+    if n % every == 0 or n == n_steps or status != FAIL_NONE:
+        flow_signals(X, E0, sig0)
+        T[stored] = t
+        XS[stored, :] = X
+        SIG[stored, :] = sig0
+        stored += 1
+    if status == FAIL_NONE and n >= n_window:
+        accumulate(acc, sig0)
+    return stored
+
+
+@kernel
 def _failure(X, sig, pr: Problem) -> int:
     # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
     probe = 0.0
@@ -396,17 +412,10 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, tab: env.ScheduleTab
         E0[:] = E
         rk_step(t, dt, X, K, Xs, E, sig0, sig, pr, tab, piece, mp, Xn, 1 if n == n_steps else n_stages)
         status = _failure(X, sig0, pr)
-        if n % every == 0 or n == n_steps or status != FAIL_NONE:
-            flow_signals(X, E0, sig0)
-            T[stored] = t
-            XS[stored, :] = X
-            SIG[stored, :] = sig0
-            stored += 1
+        stored = record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored)
         if status != FAIL_NONE:
             t_fail = t
             break
-        if n >= n_window:
-            accumulate(acc, sig0)
         if n == n_steps:
             break
         X[:] = Xn

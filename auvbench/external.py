@@ -74,15 +74,13 @@ def simulate(law, X0, dt, n_steps, every, n_window, pr, tab, mp):
         status = engine._failure(Xa[:N], sig0, pr)
         if not np.all(np.isfinite(Xa[N:])):
             status = engine.FAIL_NONFINITE
-        if n % every == 0 or n == n_steps or status != engine.FAIL_NONE:
-            engine.flow_signals(Xa[:N], E0, sig0)
-            T[stored], XS[stored], SIG[stored], Z[stored] = t, Xa[:N], sig0, Xa[N:]
-            stored += 1
+        rows = engine.record_step(n, t, Xa[:N], sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored)
+        if rows > stored:
+            Z[stored] = Xa[N:]
+            stored = rows
         if status != engine.FAIL_NONE:
             t_fail = t
             break
-        if n >= n_window:
-            engine.accumulate(acc, sig0)
         if n == n_steps:
             break
         Xa = Xa + dt * (B @ K)
@@ -97,7 +95,7 @@ def _compiled_loop():
     it is specialised for each law function, so it is not cached on disk)."""
     import numba
 
-    closed_loop, failure, flow, accumulate = engine.closed_loop, engine._failure, engine.flow_signals, engine.accumulate
+    closed_loop, failure, record = engine.closed_loop, engine._failure, engine.record_step
     select, evaluate = env.select_pieces, env.evaluate_pieces
     A, B, C = engine.RK4_A, engine.RK4_B, engine.RK4_C
     N, NS, NC = engine.N_STATES, engine.N_SIGNALS, env.N_CHANNELS
@@ -159,18 +157,13 @@ def _compiled_loop():
             for j in range(N, n_all):
                 if not math.isfinite(Xa[j]):
                     status = FAIL_NONFINITE
-            if n % every == 0 or n == n_steps or status != FAIL_NONE:
-                flow(Xa[:N], E0, sig0)
-                T[stored] = t
-                XS[stored, :] = Xa[:N]
-                SIG[stored, :] = sig0
+            rows = record(n, t, Xa[:N], sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored)
+            if rows > stored:
                 Z[stored, :] = Xa[N:]
-                stored += 1
+                stored = rows
             if status != FAIL_NONE:
                 t_fail = t
                 break
-            if n >= n_window:
-                accumulate(acc, sig0)
             if n == n_steps:
                 break
             for j in range(n_all):
