@@ -1,10 +1,10 @@
-"""The public Python API: load, run, compare. The CLI is a thin layer over these functions.
+"""The public Python API: load, run, compare, study. The CLI is a thin layer over these functions.
 
 >>> from auvbench import api
 >>> sc = api.load_scenario("case2")                 # a bundled name, a path, or a mapping
 >>> res = api.run(sc, api.load_method("ndo-absc"))
 >>> res.metrics["y_e_rmse"], res.to_pandas().shape
->>> fig = res.plot("errors")                        # any of auvbench.figures.FIGURES
+>>> fig = api.plot(res, "errors")                   # any of auvbench.report.figures.FIGURES
 >>> results = api.run_many(sc, ["alos-bs", "ndo-absc", "my/law.yaml"], jobs=2)
 """
 
@@ -14,10 +14,23 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.config import Method, Scenario, Study, load_method, load_scenario, load_study
-from auvbench.runner import RunResult
+from auvbench.errors import UsageError
+from auvbench.paper import PAPER_CASES, PAPER_METHODS
+from auvbench.results import RunResult
 
-__all__ = ["Method", "RunResult", "Scenario", "Study", "load_method", "load_scenario", "load_study", "run",
-           "run_many", "write"]  # fmt: skip
+__all__ = [
+    "Method",
+    "RunResult",
+    "Scenario",
+    "Study",
+    "load_method",
+    "load_scenario",
+    "load_study",
+    "plot",
+    "run",
+    "run_many",
+    "write",
+]
 
 
 def _scenario(s: Scenario | str | Path | dict) -> Scenario:
@@ -57,10 +70,141 @@ def write(result: RunResult, out: str | Path = "results") -> Path:
     return write_run(Path(out), result)
 
 
-def plot_result(result: RunResult, kind: str = "errors", ctx: dict[str, Any] | None = None):
-    """One figure (a key of auvbench.figures.FIGURES) of one run, as a matplotlib Figure."""
-    from auvbench import figures
+def plot(result: RunResult, kind: str = "errors", ctx: dict[str, Any] | None = None):
+    """One figure (a key of auvbench.report.figures.FIGURES) of one run, as a matplotlib Figure."""
+    from auvbench.report import figures
 
     if kind not in figures.DRAW:
         raise ValueError(f"unknown figure {kind!r}; known: {', '.join(figures.DRAW)}")
     return figures.DRAW[kind]({result.method: result.to_pandas()}, result.scenario, ctx)
+
+
+# ------------------------------------------------------------------------------ what the commands do
+
+
+def split_names(values: list[str]) -> list[str]:
+    """Names given repeated or comma-separated, in order, without blanks."""
+    out = []
+    for v in values:
+        out.extend(p.strip() for p in v.split(",") if p.strip())
+    return out
+
+
+def expand(refs: list[str], every: tuple[str, ...]) -> list[str]:
+    """Names with 'all' replaced by ``every``, each kept once, in order."""
+    return list(dict.fromkeys(n for ref in split_names(refs) for n in (every if ref == "all" else (ref,))))
+
+
+def parse_sets(sets: list[str], targets: list[str]) -> dict[str, dict[str, object]]:
+    """`--set name.key.sub=value` -> {name: {"key.sub": value}}; name is a selected case or method."""
+    from auvbench.io import parse_yaml_value
+
+    out: dict[str, dict[str, object]] = {}
+    for item in sets:
+        if "=" not in item or "." not in item.split("=", 1)[0]:
+            raise UsageError(f"--set {item}: expected NAME.KEY=VALUE, e.g. ndo-absc.guidance.k_alpha=1.0")
+        lhs, rhs = item.split("=", 1)
+        name, key = lhs.split(".", 1)
+        if name not in targets:
+            raise UsageError(f"--set {item}: '{name}' is not a selected case or method ({', '.join(targets)})")
+        out.setdefault(name, {})[key] = parse_yaml_value(rhs)
+    return out
+
+
+def resolve_runs(cases: list[str], methods: list[str], sets: list[str]):
+    """Every scenario and method of `auvbench run`, validated (a user law built once) before any run.
+
+    Returns (scenarios, methods, overrides by name).
+    """
+    from auvbench.plugins import check_methods
+
+    case_refs = expand(cases, PAPER_CASES)
+    method_refs = expand(methods, PAPER_METHODS)
+    overrides = parse_sets(sets, [Path(r).stem for r in case_refs + method_refs])
+    scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
+    meths = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
+    for sc in scenarios:
+        check_methods(meths, sc.vehicle)
+    return scenarios, meths, overrides
+
+
+def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list[str], list[str] | None]:
+    """The stored cases (and methods; None = every stored one) that `auvbench plot` draws."""
+    from auvbench.errors import ResultsError
+    from auvbench.results import stored_runs
+
+    stored = stored_runs(out)
+    names = split_names(cases)
+    chosen = sorted(stored) if "all" in names else names
+    missing = [c for c in chosen if c not in stored]
+    if missing or not chosen:
+        known = ", ".join(sorted(stored)) or "none"
+        raise ResultsError(f"{out}: no stored runs for case '{(missing or ['all'])[0]}' (stored: {known})")
+    wanted = split_names(methods)
+    wanted = None if "all" in wanted else wanted
+    for case in chosen:
+        absent = [m for m in wanted or [] if m not in stored[case]]
+        if absent:
+            raise ResultsError(
+                f"{out}/{case}: no stored run of method '{absent[0]}' (stored: {', '.join(stored[case])})"
+            )
+    return chosen, wanted
+
+
+def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params: list[str] | None, scheduler):
+    """A study and its sweep grid, checked before any run (user laws built, dask importable)."""
+    from auvbench.config import parse_sweep
+    from auvbench.plugins import check_methods
+
+    study = load_study(ref, runs=n, seed=seed)
+    check_methods(study.methods, study.scenario.vehicle)
+    grid: dict = {}
+    if kind == "sweep":
+        grid = dict(parse_sweep(p) for p in params) if params else dict(study.sweep)
+        if not grid:
+            raise UsageError(f"{study.name}: no sweep: give --param NAME=LO:HI:N or a `sweep:` section")
+    if scheduler:
+        try:
+            import dask.distributed  # noqa: F401
+        except ImportError:
+            raise UsageError("--scheduler needs dask: pip install 'auvbench[dask]'") from None
+    return study, grid
+
+
+def study(study: Study, out: Path, kind: str, grid, jobs: int, scheduler: str | None = None, progress_bar=True):
+    """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md)."""
+    from auvbench.report.studies import write_study_report
+    from auvbench.study import run_study
+
+    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar)
+    write_study_report(result)
+    return result
+
+
+def tune(
+    study: Study, methods: list[Method], budget: int, seed: int, out: Path, jobs: int, heldout: int, heldout_seed: int
+) -> dict[str, Any]:
+    """Equal-budget tuning, held-out evaluation, and their summary.md."""
+    from auvbench.io import atomic_write_text
+    from auvbench.report.studies import write_study_report
+    from auvbench.report.tuning import tuning_markdown
+    from auvbench.tuning import tune_all
+
+    summary = tune_all(study, methods, budget, seed, out, jobs, heldout, heldout_seed)
+    if summary["heldout_result"] is not None:
+        write_study_report(summary["heldout_result"])
+    atomic_write_text(Path(out) / "tuned" / "summary.md", tuning_markdown(summary))
+    return summary
+
+
+def calibrate(
+    methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int
+) -> dict[str, Any]:
+    """Calibration to the paper's tables, and calibration.md."""
+    from auvbench.io import atomic_write_text
+    from auvbench.report.tuning import calibration_markdown
+    from auvbench.tuning import calibrate_all
+
+    summary = calibrate_all(methods, scenarios, budget, seed, out, jobs)
+    atomic_write_text(Path(out) / "calibration.md", calibration_markdown(summary))
+    return summary

@@ -29,12 +29,15 @@ from pathlib import Path
 
 import numpy as np
 
-from auvbench import __version__, engine, jit
+from auvbench import engine, jit
+from auvbench._version import __version__
 from auvbench.batch import default_jobs
 from auvbench.config import load_method, load_scenario
-from auvbench.methods import PAPER_METHODS, method_params
+from auvbench.io import write_json
+from auvbench.layout import IPS, IX, IY, N_STATES, PLANT_STATES
 from auvbench.metrics import from_accumulators
-from auvbench.runner import build_problem, build_schedules, initial_state
+from auvbench.paper import PAPER_METHODS
+from auvbench.runner import prepare
 
 
 def stats(samples) -> dict[str, float]:
@@ -42,16 +45,13 @@ def stats(samples) -> dict[str, float]:
     return {"median": float(np.median(a)), "min": float(a.min()), "max": float(a.max()), "n": int(a.size)}
 
 
-def _inputs(case: str, method: str, overrides=None):
-    sc, me = load_scenario(case, overrides), load_method(method)
-    pr, tab, mp = build_problem(sc, me), build_schedules(sc, me), method_params(me, sc.vehicle)
-    return sc, pr, tab, mp, initial_state(sc, pr, tab, mp)
+def _inputs(case: str, method: str, overrides=None) -> engine.EngineInputs:
+    return prepare(load_scenario(case, overrides), load_method(method))
 
 
-def _time_simulate(sc, pr, tab, mp, X0) -> float:
-    every = round(sc.output_interval / sc.dt)
+def _time_simulate(inp: engine.EngineInputs) -> float:
     t0 = time.perf_counter()
-    engine.simulate(X0, sc.dt, sc.n_steps, every, 0, pr, tab, mp)
+    engine.simulate(inp)
     return time.perf_counter() - t0
 
 
@@ -59,9 +59,9 @@ def per_step(repeats: int) -> dict[str, dict[str, float]]:
     """us per RK4 step of a warm 300 s case-2 run, per method."""
     out = {}
     for method in PAPER_METHODS:
-        sc, pr, tab, mp, X0 = _inputs("case2", method)
-        _time_simulate(sc, pr, tab, mp, X0)  # warm: compile or load the cache
-        out[method] = stats([_time_simulate(sc, pr, tab, mp, X0) / sc.n_steps * 1e6 for _ in range(repeats)])
+        inp = _inputs("case2", method)
+        _time_simulate(inp)  # warm: compile or load the cache
+        out[method] = stats([_time_simulate(inp) / inp.n_steps * 1e6 for _ in range(repeats)])
     return out
 
 
@@ -69,11 +69,11 @@ def scaling(repeats: int) -> dict[str, dict[str, float]]:
     """Wall time of one run at 1x, 2x, 4x its steps (300, 600, 1200 s of case 2)."""
     out = {}
     for k in (1, 2, 4):
-        sc, pr, tab, mp, X0 = _inputs("case2", "ndo-absc", {"duration": 300.0 * k})
-        _time_simulate(sc, pr, tab, mp, X0)
-        s = stats([_time_simulate(sc, pr, tab, mp, X0) for _ in range(repeats)])
-        s["us_per_step_median"] = s["median"] / sc.n_steps * 1e6
-        out[f"{k}x ({sc.n_steps} steps)"] = s
+        inp = _inputs("case2", "ndo-absc", {"duration": 300.0 * k})
+        _time_simulate(inp)
+        s = stats([_time_simulate(inp) for _ in range(repeats)])
+        s["us_per_step_median"] = s["median"] / inp.n_steps * 1e6
+        out[f"{k}x ({inp.n_steps} steps)"] = s
     return out
 
 
@@ -113,7 +113,8 @@ def cold_compile(repeats: int) -> dict[str, float]:
 
 @functools.lru_cache(maxsize=4)
 def _batch_inputs(duration: float):
-    return _inputs("case2", "ndo-absc", {"duration": duration})
+    sc = load_scenario("case2", {"duration": duration})
+    return sc, _inputs("case2", "ndo-absc", {"duration": duration})
 
 
 def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
@@ -122,18 +123,17 @@ def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
     The configuration is read once per worker; each run draws its own factors from (seed, i).
     """
     rng = np.random.default_rng([seed, i])
-    sc, pr, tab, mp, _ = _batch_inputs(duration)
-    tab = tab._replace(term_a=tab.term_a * rng.uniform(0.5, 1.5, tab.term_a.shape))
-    X0 = np.zeros(engine.N_STATES)
-    for j, name in enumerate(engine.STATES[:10]):
+    sc, inp = _batch_inputs(duration)
+    tab = inp.schedules._replace(term_a=inp.schedules.term_a * rng.uniform(0.5, 1.5, inp.schedules.term_a.shape))
+    X0 = np.zeros(N_STATES)
+    for j, name in enumerate(PLANT_STATES):
         X0[j] = sc.initial[name]
-    X0[engine.IX] += rng.normal(0.0, 1.0)
-    X0[engine.IY] += rng.normal(0.0, 1.0)
-    X0[engine.IPS] += rng.uniform(-0.2, 0.2)
-    engine.initialise(X0, pr, tab, mp)
-    every = round(sc.output_interval / sc.dt)
-    res = engine.simulate(X0, sc.dt, sc.n_steps, every, 0, pr, tab, mp)
-    return from_accumulators(res[3])["y_e_rmse"]
+    X0[IX] += rng.normal(0.0, 1.0)
+    X0[IY] += rng.normal(0.0, 1.0)
+    X0[IPS] += rng.uniform(-0.2, 0.2)
+    engine.initialise(X0, inp.problem, tab, inp.method)
+    res = engine.simulate(inp._replace(X0=X0, schedules=tab, n_window=0))
+    return from_accumulators(res.acc)["y_e_rmse"]
 
 
 def batch(n: int, jobs: int, duration: float = 300.0, seed: int = 1) -> float:
@@ -173,11 +173,11 @@ def startup(repeats: int) -> dict[str, dict[str, float]]:
 
 def memory() -> dict[str, float]:
     """Bytes a 300 s run keeps: its stored trajectory (the loop itself allocates a few small arrays)."""
-    sc, pr, tab, mp, X0 = _inputs("case2", "ndo-absc")
-    T, XS, SIG, _, stored, *_ = engine.simulate(
-        X0, sc.dt, sc.n_steps, round(sc.output_interval / sc.dt), 0, pr, tab, mp
-    )
-    return {"stored_rows": int(stored), "allocated_MB": (T.nbytes + XS.nbytes + SIG.nbytes) / 1e6}
+    res = engine.simulate(_inputs("case2", "ndo-absc"))
+    return {
+        "stored_rows": int(res.n_stored),
+        "allocated_MB": (res.t.nbytes + res.states.nbytes + res.signals.nbytes) / 1e6,
+    }
 
 
 def main(argv=None) -> None:
@@ -227,8 +227,6 @@ def main(argv=None) -> None:
     for cmd, s in doc["startup_s"].items():
         print(f"  auvbench {cmd}: {s['median']:.2f} s")
     path = args.out / ("bench-quick.json" if args.quick else "bench.json")
-    from auvbench.results import write_json
-
     write_json(path, doc)
     print(f"wrote {path}")
 

@@ -1,8 +1,9 @@
-"""The command-line interface: thin typer commands over the library (the only module importing typer).
+"""The command-line interface: thin typer commands over auvbench.api (the only module importing typer).
 
 A user's mistake (bad YAML, unknown name, missing results) is one line on stderr and exit code 2; a run
-that fails (diverges) is reported, the other runs go on, and the command exits with 1 at the end.
-Heavy modules are imported inside the commands so that `--help` and `list` answer at once.
+that fails (diverges) is reported, the other runs go on, and the command exits with 1 at the end. Every
+:class:`~auvbench.errors.AuvbenchError` is caught in one place, the command group's ``invoke``. Heavy
+modules are imported inside the commands so that `--help` and `list` answer at once.
 """
 
 from __future__ import annotations
@@ -11,38 +12,45 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from typer.core import TyperGroup
+
+from auvbench.errors import AuvbenchError, UsageError
+
+
+class _Commands(TyperGroup):
+    """The command group: turns every AuvbenchError into one line on stderr and its exit code."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except AuvbenchError as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(exc.exit_code) from None
+
 
 app = typer.Typer(
+    cls=_Commands,
     add_completion=False,
     no_args_is_help=True,
     help="auvbench: reproduce and extend the 3D path-following comparison of NDO-ABSC, ALOS+BS, LOS+NDOBS "
     "and ILOS+NDOBS for an underactuated AUV.",
 )
 
-PAPER_CASES = ("case1", "case2")
 OutOption = Annotated[Path, typer.Option("--out", "-o", help="Results folder (read and written).")]
-
-
-class UserError(Exception):
-    """A mistake in the command line itself."""
-
-
-def _fail(message: str) -> typer.Exit:
-    typer.echo(f"error: {message}", err=True)
-    return typer.Exit(2)
-
-
-def _user_errors():
-    from auvbench.config import ConfigError
-    from auvbench.plugins import PluginError
-    from auvbench.results import ResultsError
-
-    return (ConfigError, ResultsError, UserError, PluginError)
+JobsOption = Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")]
+SchedulerOption = Annotated[
+    str | None,
+    typer.Option(
+        "--scheduler",
+        envvar="AUVBENCH_SCHEDULER",
+        help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes.",
+    ),
+]
 
 
 def _version(value: bool) -> None:
     if value:
-        from auvbench import __version__
+        from auvbench._version import __version__
 
         typer.echo(f"auvbench {__version__}")
         raise typer.Exit()
@@ -57,27 +65,10 @@ def _main(
     pass
 
 
-def _split(values: list[str]) -> list[str]:
-    out = []
-    for v in values:
-        out.extend(p.strip() for p in v.split(",") if p.strip())
-    return out
+def _jobs(jobs: int | None) -> int:
+    from auvbench.batch import default_jobs
 
-
-def _parse_sets(sets: list[str], targets: list[str]) -> dict[str, dict[str, object]]:
-    """`--set name.key.sub=value` -> {name: {"key.sub": value}}; name is a selected case or method."""
-    from auvbench.config import parse_value
-
-    out: dict[str, dict[str, object]] = {}
-    for item in sets:
-        if "=" not in item or "." not in item.split("=", 1)[0]:
-            raise UserError(f"--set {item}: expected NAME.KEY=VALUE, e.g. ndo-absc.guidance.k_alpha=1.0")
-        lhs, rhs = item.split("=", 1)
-        name, key = lhs.split(".", 1)
-        if name not in targets:
-            raise UserError(f"--set {item}: '{name}' is not a selected case or method ({', '.join(targets)})")
-        out.setdefault(name, {})[key] = parse_value(rhs)
-    return out
+    return jobs or default_jobs()
 
 
 @app.command()
@@ -95,29 +86,13 @@ def run(
     figures: Annotated[bool, typer.Option("--figures", help="Also draw the figures of each case (PNG).")] = False,
 ) -> None:
     """Simulate every (case, method) pair and write results/<case>/<method>/."""
-    try:
-        from auvbench.config import load_method, load_scenario
-        from auvbench.methods import PAPER_METHODS
+    from auvbench import api
 
-        case_refs = [c for ref in _split(cases) for c in (PAPER_CASES if ref == "all" else (ref,))]
-        method_refs = [m for ref in _split(method) for m in (PAPER_METHODS if ref == "all" else (ref,))]
-        case_refs = list(dict.fromkeys(case_refs))
-        method_refs = list(dict.fromkeys(method_refs))
-        names = [Path(r).stem for r in case_refs + method_refs]
-        overrides = _parse_sets(set_, names)
-        # Validate everything before the first run: a bad file writes nothing.
-        scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
-        methods = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
-        from auvbench.plugins import check_methods
-
-        for sc in scenarios:
-            check_methods(methods, sc.vehicle)
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
+    scenarios, methods, overrides = api.resolve_runs(cases, method, set_)  # everything validated: nothing written
 
     from tqdm import tqdm
 
-    from auvbench.batch import default_jobs, execute
+    from auvbench.batch import run_pairs
 
     def provenance(scenario, meth):
         if not overrides:
@@ -126,24 +101,8 @@ def run(
 
     failed = []
     pairs = [(s, m) for s in scenarios for m in methods]
-    try:
-        _run_pairs(pairs, out, jobs or default_jobs(), provenance, failed, tqdm, execute)
-    except _user_errors() as exc:  # a user law that raises mid-run
-        raise _fail(str(exc)) from None
-    typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
-    if figures:
-        from auvbench.report import plot_cases
-
-        drawn = plot_cases(out, [s.name for s in scenarios], [m.name for m in methods])
-        typer.echo(f"drew {len(drawn)} figure file(s) under {out}/<case>/figures/")
-    if failed:
-        typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
-        raise typer.Exit(1)
-
-
-def _run_pairs(pairs, out, jobs, provenance, failed, tqdm, execute) -> None:
     with tqdm(total=len(pairs), desc="runs", unit="run", disable=None) as bar:
-        for scenario, meth, m, manifest in execute(pairs, out, jobs, provenance):
+        for scenario, meth, m, manifest in run_pairs(pairs, out, _jobs(jobs), provenance):
             bar.update()
             name = f"{scenario.name}/{meth.name}"
             if m["diverged"]:
@@ -154,6 +113,15 @@ def _run_pairs(pairs, out, jobs, provenance, failed, tqdm, execute) -> None:
                     f"{name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
                     f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m ({manifest['wall_time_s']:.2f} s)"
                 )
+    typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
+    if figures:
+        from auvbench.report.cases import plot_cases
+
+        drawn = plot_cases(out, [s.name for s in scenarios], [m.name for m in methods])
+        typer.echo(f"drew {len(drawn)} figure file(s) under {out}/<case>/figures/")
+    if failed:
+        typer.echo(f"{len(failed)} run(s) failed: {', '.join(sorted(failed))}", err=True)
+        raise typer.Exit(1)
 
 
 @app.command()
@@ -163,30 +131,26 @@ def table(
     paper: Annotated[bool, typer.Option("--paper", help="Show the paper's values and our deviation.")] = False,
 ) -> None:
     """Print the MAE/RMSE table of the stored results (layout of Tables 2-3) and write results/table.*."""
-    from auvbench.report import FORMATS
+    from auvbench.report.tables import FORMATS, metrics_table, render, window_note, write_tables
 
     if format not in FORMATS:
-        raise _fail(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
-    try:
-        from auvbench.report import metrics_table, orderings, render, window_note, write_tables
+        raise UsageError(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
+    df = metrics_table(out, paper=paper)
+    typer.echo(render(df, format, window_note(out)), nl=False)
+    written = write_tables(out, paper=paper)
+    if paper and format == "markdown":
+        from auvbench.paper import numeral
+        from auvbench.report.claims import orderings
 
-        df = metrics_table(out, paper=paper)
-        typer.echo(render(df, format, window_note(out)), nl=False)
-        written = write_tables(out, paper=paper)
-        if paper and format == "markdown":
-            rows = orderings(out)
-            if rows:
-                from auvbench.methods import PAPER_NUMERALS as num
-
-                typer.echo("\nPaper's claim 'the proposed method (IV) is best', per cell (rankings best first):")
-                for row in rows:
-                    verdict = "holds" if row["proposed_best"] else "does not hold"
-                    same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
-                    ours = " < ".join(num[m] for m in row["ours"])
-                    theirs = " < ".join(num[m] for m in row["paper"])
-                    typer.echo(f"  {row['case']} {row['indicator']}: {verdict}; {same} (ours {ours}; paper {theirs})")
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
+        rows = orderings(out)
+        if rows:
+            typer.echo("\nPaper's claim 'the proposed method (IV) is best', per cell (rankings best first):")
+            for row in rows:
+                verdict = "holds" if row["proposed_best"] else "does not hold"
+                same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
+                ours = " < ".join(numeral(m) for m in row["ours"])
+                theirs = " < ".join(numeral(m) for m in row["paper"])
+                typer.echo(f"  {row['case']} {row['indicator']}: {verdict}; {same} (ours {ours}; paper {theirs})")
     typer.echo(f"\nwrote {', '.join(str(p) for p in written.values())}", err=True)
 
 
@@ -202,88 +166,38 @@ def plot(
     ] = ["png"],  # noqa: B006
 ) -> None:
     """Draw the paper's figures of each case from stored results into results/<case>/figures/."""
-    from auvbench.figures import FORMATS
+    from auvbench import api
+    from auvbench.report.figures import FORMATS
 
-    formats = _split(format)
+    formats = api.split_names(format)
     bad = [f for f in formats if f not in FORMATS]
     if bad:
-        raise _fail(f"--format: expected png, pdf or svg, got {bad[0]!r}")
-    try:
-        from auvbench.report import plot_cases
-        from auvbench.results import stored_runs
+        raise UsageError(f"--format: expected png, pdf or svg, got {bad[0]!r}")
+    chosen, wanted = api.select_stored(out, cases, method)
+    from auvbench.report.cases import plot_cases
 
-        stored = stored_runs(out)
-        names = _split(cases)
-        chosen = sorted(stored) if "all" in names else names
-        missing = [c for c in chosen if c not in stored]
-        if missing or not chosen:
-            known = ", ".join(sorted(stored)) or "none"
-            raise UserError(f"{out}: no stored runs for case '{(missing or ['all'])[0]}' (stored: {known})")
-        methods = _split(method)
-        wanted = None if "all" in methods else methods
-        for case in chosen:
-            absent = [m for m in wanted or [] if m not in stored[case]]
-            if absent:
-                raise UserError(
-                    f"{out}/{case}: no stored run of method '{absent[0]}' (stored: {', '.join(stored[case])})"
-                )
-        drawn = plot_cases(out, chosen, wanted, formats)
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
-    for path in drawn:
+    for path in plot_cases(out, chosen, wanted, formats):
         typer.echo(f"wrote {path}")
 
 
 @app.command()
 def report(out: OutOption = Path("results")) -> None:
     """Write results/report.md and a self-contained results/report.html from the stored results."""
-    try:
-        from auvbench.report import write_report
+    from auvbench.report.document import write_report
 
-        written = write_report(out)
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
-    for path in written:
+    for path in write_report(out):
         typer.echo(f"wrote {path}")
 
 
-SchedulerOption = Annotated[
-    str | None,
-    typer.Option("--scheduler", envvar="AUVBENCH_SCHEDULER",
-                 help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes."),
-]  # fmt: skip
-
-
 def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
+    from auvbench import api
+
+    study, grid = api.load_study_for(study_ref, n, seed, kind, params, scheduler)
     try:
-        from auvbench.config import load_study, parse_sweep
-
-        study = load_study(study_ref, runs=n, seed=seed)
-        from auvbench.plugins import check_methods
-
-        check_methods(study.methods, study.scenario.vehicle)
-        if kind == "sweep":
-            grid = dict(parse_sweep(p) for p in params) if params else dict(study.sweep)
-            if not grid:
-                raise UserError(f"{study.name}: no sweep: give --param NAME=LO:HI:N or a `sweep:` section")
-        else:
-            grid = {}
-        if scheduler:
-            try:
-                import dask.distributed  # noqa: F401
-            except ImportError:
-                raise UserError("--scheduler needs dask: pip install 'auvbench[dask]'") from None
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
-    from auvbench.batch import default_jobs
-    from auvbench.study import run_study
-
-    try:
-        record = run_study(study, out, kind, grid, jobs or default_jobs(), scheduler)
+        result = api.study(study, out, kind, grid, _jobs(jobs), scheduler)
     except OSError as exc:  # e.g. the scheduler cannot be reached
-        raise _fail(f"{scheduler or 'executor'}: {exc}") from None
-    except _user_errors() as exc:  # a user law that raises mid-run
-        raise _fail(str(exc)) from None
+        raise UsageError(f"{scheduler or 'executor'}: {exc}") from None
+    record = result.record
     rate = record["simulations_per_s"]
     typer.echo(
         f"{record['simulations']} simulations in {record['wall_time_s']:.1f} s"
@@ -291,17 +205,9 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
         + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
     )
     typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")
-    failed = _study_failures(record["folder"], record["runs_table"])
+    failed = int(result.runs["diverged"].astype(bool).sum())
     if failed:
         typer.echo(f"{failed} simulation(s) failed (recorded with their conditions)", err=True)
-
-
-def _study_failures(folder: str, table: str) -> int:
-    import pandas as pd
-
-    path = Path(folder) / table
-    df = pd.read_parquet(path) if table.endswith(".parquet") else pd.read_csv(path)
-    return int(df["diverged"].astype(bool).sum())
 
 
 @app.command()
@@ -310,7 +216,7 @@ def montecarlo(
     n: Annotated[int | None, typer.Option("--n", min=1, help="Runs per method (default: the study's).")] = None,
     seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
     out: OutOption = Path("results"),
-    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
 ) -> None:
     """Run every method on the same N random conditions; write per-run metrics, a summary and figures."""
@@ -328,7 +234,7 @@ def sweep(
     ] = None,
     seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
     out: OutOption = Path("results"),
-    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
 ) -> None:
     """Metrics against swept parameters, one line per method (a band where the study draws conditions)."""
@@ -336,11 +242,17 @@ def sweep(
 
 
 def _methods_arg(refs: list[str], overrides=None):
+    from auvbench import api
     from auvbench.config import load_method
-    from auvbench.methods import PAPER_METHODS
+    from auvbench.paper import PAPER_METHODS
 
-    names = [m for ref in _split(refs) for m in (PAPER_METHODS if ref == "all" else (ref,))]
-    return [load_method(r, overrides) for r in dict.fromkeys(names)]
+    return [load_method(r, overrides) for r in api.expand(refs, PAPER_METHODS)]
+
+
+def _searchable(methods) -> None:
+    for m in methods:
+        if not m.search:
+            raise UsageError(f"{m.name}: its method file declares no search space (a `search:` section)")
 
 
 @app.command()
@@ -355,33 +267,27 @@ def tune(
     heldout: Annotated[int, typer.Option("--heldout", min=0, help="Held-out draws to judge the tuned gains on.")] = 200,
     heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
     out: OutOption = Path("results"),
-    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    jobs: JobsOption = None,
 ) -> None:
     """Tune each method with the same simulation budget on training draws; judge it on held-out draws."""
+    from auvbench import api
+    from auvbench.config import load_study
+    from auvbench.plugins import check_methods
+
+    st = load_study(study, runs=train)
+    meths = _methods_arg(methods)
+    _searchable(meths)
+    check_methods(meths, st.scenario.vehicle)
+    h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
     try:
-        from auvbench.config import load_study
-
-        st = load_study(study, runs=train)
-        meths = _methods_arg(methods)
-        for m in meths:
-            if not m.search:
-                raise UserError(f"{m.name}: its method file declares no search space (a `search:` section)")
-        from auvbench.plugins import check_methods
-
-        check_methods(meths, st.scenario.vehicle)
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
-    from auvbench.batch import default_jobs
-    from auvbench.tuning import tune_all
-
-    try:
-        summary = tune_all(st, meths, budget, seed, out, jobs or default_jobs(), heldout,
-                           st.seed + 1000 if heldout_seed is None else heldout_seed)  # fmt: skip
-    except (ValueError, *_user_errors()) as exc:
-        raise _fail(str(exc)) from None
+        summary = api.tune(st, meths, budget, seed, out, _jobs(jobs), heldout, h_seed)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     for r in summary["tuned"]:
-        typer.echo(f"{r['method']}: objective {r['default_objective']:.4f} -> {r['objective']:.4f} "
-                   f"({r['simulations']} simulations) -> {r['file']}")  # fmt: skip
+        typer.echo(
+            f"{r['method']}: objective {r['default_objective']:.4f} -> {r['objective']:.4f} "
+            f"({r['simulations']} simulations) -> {r['file']}"
+        )
     typer.echo(f"wrote {out}/tuned/summary.md")
 
 
@@ -395,35 +301,26 @@ def calibrate(
     window_start: Annotated[float | None, typer.Option("--window-start", help="Metrics window start (s).")] = None,
     cases: Annotated[str, typer.Option("--cases", help="The two scenarios, comma-separated.")] = "case1,case2",
     out: OutOption = Path("results"),
-    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")] = None,
+    jobs: JobsOption = None,
 ) -> None:
     """Gains that bring each method's 8 metrics closest to the paper's Tables 2-3 (a fidelity probe)."""
+    from auvbench import api
+    from auvbench.config import load_scenario
+    from auvbench.paper import PAPER_METHODS
+
     if to != "paper":
-        raise _fail(f"--to: expected 'paper', got {to!r}")
+        raise UsageError(f"--to: expected 'paper', got {to!r}")
+    meths = _methods_arg(methods, {"variants.frame": frame} if frame else None)
+    for m in meths:
+        if m.name not in PAPER_METHODS:
+            raise UsageError(f"{m.name}: only the paper's methods have published values ({', '.join(PAPER_METHODS)})")
+    _searchable(meths)
+    sc_over = {"metrics": {"window_start": window_start}} if window_start is not None else None
+    scenarios = tuple(load_scenario(c, sc_over) for c in api.split_names([cases]))
     try:
-        from auvbench.config import load_scenario
-        from auvbench.methods import PAPER_METHODS
-
-        overrides = {"variants.frame": frame} if frame else None
-        meths = _methods_arg(methods, overrides)
-        for m in meths:
-            if m.name not in PAPER_METHODS:
-                raise UserError(
-                    f"{m.name}: only the paper's methods have published values ({', '.join(PAPER_METHODS)})"
-                )
-            if not m.search:
-                raise UserError(f"{m.name}: its method file declares no search space (a `search:` section)")
-        sc_over = {"metrics": {"window_start": window_start}} if window_start is not None else None
-        scenarios = tuple(load_scenario(c, sc_over) for c in _split([cases]))
-    except _user_errors() as exc:
-        raise _fail(str(exc)) from None
-    from auvbench.batch import default_jobs
-    from auvbench.tuning import calibrate_all
-
-    try:
-        s = calibrate_all(meths, scenarios, budget, seed, out, jobs or default_jobs())
+        s = api.calibrate(meths, scenarios, budget, seed, out, _jobs(jobs))
     except ValueError as exc:
-        raise _fail(str(exc)) from None
+        raise UsageError(str(exc)) from None
     w = s["within"]
     typer.echo(f"{s['n_cells']} cells: {w['10%']} within 10 %, {w['15%']} within 15 %, {w['25%']} within 25 %")
     typer.echo(f"wrote {out}/calibration.md, {out}/calibration.json, {out}/calibrated/*.yaml")
@@ -433,13 +330,12 @@ def calibrate(
 def list_() -> None:
     """Show the bundled scenarios and methods, one line each."""
     from auvbench.config import bundled_names, describe
+    from auvbench.plugins import entry_point_methods
 
     for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles"), ("studies", "studies")):
         typer.echo(f"{title}:")
         names = bundled_names(kind)
         if kind == "methods":
-            from auvbench.plugins import entry_point_methods
-
             names += [n for n in sorted(entry_point_methods()) if n not in names]
         width = max(len(n) for n in names)
         for name in names:
@@ -453,8 +349,8 @@ def schema(
     """Write JSON Schemas of the scenario, method and vehicle files (for editors that check YAML)."""
     import json
 
-    from auvbench.config import json_schema
-    from auvbench.results import atomic_write_text
+    from auvbench.config.schema import json_schema
+    from auvbench.io import atomic_write_text
 
     for kind, sch in json_schema().items():
         path = out / f"auvbench-{kind}.schema.json"

@@ -1,108 +1,116 @@
 """Fixed-step classical RK4 over one augmented state: plant, virtual target, estimator and filter states.
 
-The closed loop is one function, :func:`closed_loop`, pure in ``(t, X, problem, method)``: it writes the
-state derivative and the signals (errors, desired angles, estimates, inputs) into preallocated arrays and
-allocates nothing. :func:`simulate` runs the fixed-step loop; metrics accumulate at every step, and the
-trajectory is stored every ``output_interval``.
+The closed loop, :func:`closed_loop`, is pure in ``(X, E, problem, method)``: it writes the state derivative
+and the signals (errors, desired angles, estimates, inputs) into preallocated arrays and allocates nothing.
+Where each value lives is documented in :mod:`auvbench.layout`.
 
-Augmented state X (index | symbol | unit | meaning):
-
-==  ==========  =======  =====================================================================
- 0  x           m        earth position, north
- 1  y           m        earth position, east
- 2  z           m        earth position, down
- 3  theta       rad      pitch
- 4  psi         rad      yaw
- 5  u_r         m/s      surge velocity relative to the water
- 6  v_r         m/s      sway velocity relative to the water
- 7  w_r         m/s      heave velocity relative to the water
- 8  q           rad/s    pitch rate
- 9  r           rad/s    yaw rate
-10  s           -        path parameter of the virtual target, s' = u_F/|p'(s)| (SPEC §2)
-11  alpha_hat   rad      ALOS angle-of-attack estimate, eq. (16)
-12  beta_hat    rad      ALOS crab-angle estimate, eq. (16)
-13  y_i         m        ILOS integral state, horizontal (SPEC §3)
-14  z_i         m        ILOS integral state, vertical
-15  xi_theta    rad      command filter of theta_d (SPEC §4)
-16  xi_psi      rad      command filter of psi_d
-17  xi_q        rad/s    command filter of q_d
-18  xi_r        rad/s    command filter of r_d
-19  z_1         m/s^2    NDO internal state, surge, eq. (22)
-20  z_2         rad/s^2  NDO internal state, pitch, eq. (27)
-21  z_3         rad/s^2  NDO internal state, yaw, eq. (32)
-22  delta_hat_1 m/s^2    adaptive bound of the surge observation error, eq. (24)
-23  delta_hat_2 rad/s^2  adaptive bound, pitch, eq. (29)
-24  delta_hat_3 rad/s^2  adaptive bound, yaw, eq. (34)
-25  X_act       N        input applied by a rate-limited actuator (only with thrust_rates; else unused)
-26  M_act       N m      likewise, pitch moment
-27  N_act       N m      likewise, yaw moment
-==  ==========  =======  =====================================================================
+The fixed-step loop is written once, :func:`fixed_step_loop`: metrics accumulate at every step, the
+trajectory is stored every ``every`` steps, and a step that fails the checks of SPEC §8 ends the run. It
+integrates whatever its ``STAGE`` evaluates; :func:`specialise` makes a copy of it around another stage
+(the user-law loops of :mod:`auvbench.external`), and :func:`simulate` is the copy around the closed loop.
 """
 
 from __future__ import annotations
 
 import math
+import types
 from typing import NamedTuple
 
 import numpy as np
 
-from auvbench import control, guidance
 from auvbench import environment as env
+from auvbench import jit
 from auvbench.angles import wrap
-from auvbench.control.actuators import rate_limited_rate, saturate
-from auvbench.control.dynamic import (
-    adaptive_bound_rate,
-    backstepping_input,
-    ndo_estimate,
-    ndo_rate,
-    smooth_sign,
-)
+from auvbench.control import BACKSTEPPING, ControlParams, dynamic_inputs
+from auvbench.control.actuators import ActuatorParams, rate_limited_rate, saturate
+from auvbench.control.dynamic import adaptive_bound_rate, ndo_estimate, ndo_rate
 from auvbench.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
-from auvbench.guidance.alos import (
-    alos_adaptation,
-    alos_desired_angles,
-    alos_error_angles,
-    lookahead_distance,
-    projection,
+from auvbench.guidance import GuidanceParams, guide
+from auvbench.jit import kernel
+from auvbench.layout import (
+    IAH,
+    IBH,
+    ID1,
+    ID2,
+    ID3,
+    IMA,
+    INA,
+    IPS,
+    IQ,
+    IR,
+    IS,
+    ITH,
+    IU,
+    IV,
+    IW,
+    IX,
+    IXA,
+    IXPS,
+    IXQ,
+    IXR,
+    IXTH,
+    IY,
+    IYI,
+    IZ,
+    IZ1,
+    IZ2,
+    IZ3,
+    IZI,
+    N_SIGNALS,
+    S_AL,
+    S_BE,
+    S_CU,
+    S_CV,
+    S_CW,
+    S_DPS,
+    S_DTH,
+    S_M,
+    S_MC,
+    S_N,
+    S_NC,
+    S_PSD,
+    S_PSDD,
+    S_PSE,
+    S_PSF,
+    S_QD,
+    S_QDD,
+    S_RD,
+    S_RDD,
+    S_THD,
+    S_THDD,
+    S_THE,
+    S_THF,
+    S_THQ,
+    S_THR,
+    S_THU,
+    S_TQ,
+    S_TR,
+    S_TU,
+    S_TV,
+    S_TW,
+    S_UF,
+    S_UR,
+    S_X,
+    S_XC,
+    S_XE,
+    S_YE,
+    S_ZE,
 )
-from auvbench.guidance.ilos import ilos_desired_angles, ilos_integral_rates
-from auvbench.guidance.los import los_desired_angles, plain_error_angles
-from auvbench.jit import kernel, loop_kernel
-from auvbench.methods import MethodParams
+from auvbench.metrics import (
+    A_N,
+    A_PEAK_M,
+    A_PEAK_N,
+    A_PEAK_X,
+    A_XE_ABS,
+    A_XE_SQ,
+    A_YE_ABS,
+    A_YE_SQ,
+    A_ZE_ABS,
+    A_ZE_SQ,
+    N_ACC,
+)
 from auvbench.paths import frame_angles, frame_axes, frame_rates, path_point, position_error
 from auvbench.vehicle import Vehicle, current_in_body, flow_angles, kinematics, kinetics, model_terms
-
-STATES = (
-    "x", "y", "z", "theta", "psi", "u_r", "v_r", "w_r", "q", "r",
-    "s", "alpha_hat", "beta_hat", "y_i", "z_i",
-    "xi_theta", "xi_psi", "xi_q", "xi_r",
-    "z_1", "z_2", "z_3", "delta_hat_1", "delta_hat_2", "delta_hat_3", "X_act", "M_act", "N_act",
-)  # fmt: skip
-N_STATES = len(STATES)
-(IX, IY, IZ, ITH, IPS, IU, IV, IW, IQ, IR, IS, IAH, IBH, IYI, IZI,
- IXTH, IXPS, IXQ, IXR, IZ1, IZ2, IZ3, ID1, ID2, ID3, IXA, IMA, INA) = range(N_STATES)  # fmt: skip
-
-#: Signals computed with every evaluation of the closed loop (columns of trajectory.csv after the states).
-SIGNALS = (
-    "x_e", "y_e", "z_e",  # m, path errors, eq. (8)
-    "theta_f", "psi_f",  # rad, path-frame angles, eq. (5)
-    "theta_d", "psi_d",  # rad, desired angles (guidance)
-    "theta_e", "psi_e",  # rad, estimated error angles (SPEC §3)
-    "delta_theta", "delta_psi",  # m, look-ahead distances in use
-    "U_r", "u_F",  # m/s, speed through the water, virtual-target speed, eq. (15)
-    "q_d", "r_d",  # rad/s, virtual rates, eq. (15)
-    "theta_d_dot", "psi_d_dot", "q_d_dot", "r_d_dot",  # filtered command derivatives (SPEC §4)
-    "tau_hat_u", "tau_hat_q", "tau_hat_r",  # NDO estimates, eqs (22, 27, 32)
-    "tau_u", "tau_v", "tau_w", "tau_q", "tau_r",  # true disturbances (scenario)
-    "X_tau", "M_tau", "N_tau",  # N, N m: inputs applied to the plant
-    "current_u", "current_v", "current_w",  # m/s: earth-frame current
-    "alpha", "beta",  # rad: true angle of attack and crab angle, eq. (7)
-    "X_cmd", "M_cmd", "N_cmd",  # N, N m: the controller's commands after saturation, before any rate limit
-)  # fmt: skip
-N_SIGNALS = len(SIGNALS)
-(S_XE, S_YE, S_ZE, S_THF, S_PSF, S_THD, S_PSD, S_THE, S_PSE, S_DTH, S_DPS, S_UR, S_UF, S_QD, S_RD,
- S_THDD, S_PSDD, S_QDD, S_RDD, S_THU, S_THQ, S_THR, S_TU, S_TV, S_TW, S_TQ, S_TR, S_X, S_M, S_N,
- S_CU, S_CV, S_CW, S_AL, S_BE, S_XC, S_MC, S_NC) = range(N_SIGNALS)  # fmt: skip
 
 
 class Problem(NamedTuple):
@@ -120,6 +128,69 @@ class Problem(NamedTuple):
     theta_max: float
 
 
+class MethodParams(NamedTuple):
+    """Everything the engine needs of a method: its guidance, controller and actuator records, and R1's frame."""
+
+    guidance: GuidanceParams
+    control: ControlParams
+    actuators: ActuatorParams
+    frame: int
+
+
+class EngineInputs(NamedTuple):
+    """One run, ready for :func:`simulate`: initial state, step and counts, problem, schedules and method."""
+
+    X0: np.ndarray  # the augmented initial state (layout.STATES, then a user law's states)
+    dt: float  # s
+    n_steps: int
+    every: int  # store every `every` steps (and the last)
+    n_window: int  # metrics from step n_window on
+    problem: Problem
+    schedules: env.ScheduleTable
+    method: MethodParams
+
+
+class EngineOutput(NamedTuple):
+    """What a run leaves: the stored rows (only the first ``n_stored`` are valid), the metric accumulators
+    (metrics.ACC), and the failure code (FAIL_*) with its time (NaN if none)."""
+
+    t: np.ndarray
+    states: np.ndarray
+    signals: np.ndarray
+    acc: np.ndarray
+    n_stored: int
+    status: int
+    t_fail: float
+
+
+# ------------------------------------------------------------------------------------ the closed loop
+
+
+@kernel
+def path_frame(pr: Problem, frame: int, x: float, y: float, z: float, s: float):
+    """The virtual target's frame and the errors to it, eqs (5)-(8): (x_e, y_e, z_e, theta_f, psi_f, c_f, c_u,
+    |p'(s)|)."""
+    px, py, pz, x1, y1, z1, x2, y2, z2 = path_point(pr.path_kind, pr.path_prm, s)
+    theta_f, psi_f = frame_angles(x1, y1, z1)
+    c_f, c_u, speed = frame_rates(x1, y1, z1, x2, y2, z2)
+    ct_f, st_f, cp_f, sp_f = frame_axes(x1, y1, z1)
+    xe, ye, ze = position_error(frame, ct_f, st_f, cp_f, sp_f, x - px, y - py, z - pz)
+    return xe, ye, ze, theta_f, psi_f, c_f, c_u, speed
+
+
+@kernel
+def apply_actuators(X, dX, Xc: float, Mc: float, Nc: float, ap: ActuatorParams):
+    """The inputs the plant receives: the commands, or with thrust_rates the rate-limited actuator states
+    (whose rates are written to dX)."""
+    if ap.rate_limited:
+        dX[IXA] = rate_limited_rate(Xc, X[IXA], ap.act_T, ap.X_rate)
+        dX[IMA] = rate_limited_rate(Mc, X[IMA], ap.act_T, ap.M_rate)
+        dX[INA] = rate_limited_rate(Nc, X[INA], ap.act_T, ap.N_rate)
+        return X[IXA], X[IMA], X[INA]
+    dX[IXA] = dX[IMA] = dX[INA] = 0.0
+    return Xc, Mc, Nc
+
+
 @kernel
 def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     """Derivative of the augmented state, and the signals, at state X with environment values E.
@@ -127,98 +198,76 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     E holds every schedule channel (environment.CHANNELS) at the stage's time; the closed loop itself is
     time-invariant. The flow angles alpha, beta are output-only and left to :func:`flow_signals`.
     """
-    x, y, z, th, ps = X[IX], X[IY], X[IZ], X[ITH], X[IPS]
+    th, ps = X[ITH], X[IPS]
     u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
-    cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
-    tdu, tdv, tdw, tdq, tdr = E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R]
+    gp, cp, md = mp.guidance, mp.control, pr.model
 
-    # Path and errors, eqs (5)-(8).
-    px, py, pz, x1, y1, z1, x2, y2, z2 = path_point(pr.path_kind, pr.path_prm, X[IS])
-    theta_f, psi_f = frame_angles(x1, y1, z1)
-    c_f, c_u, speed = frame_rates(x1, y1, z1, x2, y2, z2)
-    ct_f, st_f, cp_f, sp_f = frame_axes(x1, y1, z1)
-    xe, ye, ze = position_error(mp.frame, ct_f, st_f, cp_f, sp_f, x - px, y - py, z - pz)
-
-    # Guidance, eqs (11)-(12), (16) and SPEC §3.
-    a_hat, b_hat, yi, zi = X[IAH], X[IBH], X[IYI], X[IZI]
-    d_theta = d_psi = mp.delta
-    a_dot = b_dot = yi_dot = zi_dot = 0.0
-    if mp.guidance == guidance.ALOS:
-        d_theta = lookahead_distance(mp.l, mp.k_ct, c_f, pr.cf_max)
-        d_psi = lookahead_distance(mp.l, mp.k_cu, c_u, pr.cu_max)
-        theta_d, psi_d = alos_desired_angles(theta_f, psi_f, ye, ze, d_theta, d_psi, a_hat, b_hat)
-        theta_e, psi_e = alos_error_angles(th, ps, theta_f, psi_f, a_hat, b_hat)
-        a_dot, b_dot = alos_adaptation(ye, ze, d_theta, d_psi, theta_e, mp.k_alpha, mp.k_beta)
-        a_dot = projection(a_hat, a_dot, mp.alos_bound)
-        b_dot = projection(b_hat, b_dot, mp.alos_bound)
-    elif mp.guidance == guidance.ILOS:
-        theta_d, psi_d = ilos_desired_angles(theta_f, psi_f, ye, ze, yi, zi, mp.delta, mp.sigma_y, mp.sigma_z)
-        theta_e, psi_e = plain_error_angles(th, ps, theta_f, psi_f)
-        yi_dot, zi_dot = ilos_integral_rates(ye, ze, yi, zi, mp.delta, mp.sigma_y, mp.sigma_z)
-    elif mp.guidance == guidance.LOS:
-        theta_d, psi_d = los_desired_angles(theta_f, psi_f, ye, ze, mp.delta)
-        theta_e, psi_e = plain_error_angles(th, ps, theta_f, psi_f)
-    else:
-        theta_d, psi_d = theta_f, psi_f
-        theta_e, psi_e = plain_error_angles(th, ps, theta_f, psi_f)
+    xe, ye, ze, theta_f, psi_f, c_f, c_u, speed = path_frame(pr, mp.frame, X[IX], X[IY], X[IZ], X[IS])
+    theta_d, psi_d, theta_e, psi_e, d_theta, d_psi, a_dot, b_dot, yi_dot, zi_dot = guide(
+        gp, th, ps, theta_f, psi_f, c_f, c_u, pr.cf_max, pr.cu_max, ye, ze, X[IAH], X[IBH], X[IYI], X[IZI]
+    )
 
     # Kinematic control, eq. (15), with the command filters of SPEC §4.
     U_r = relative_speed(u, v, w)
-    u_F = virtual_target_speed(mp.k_b, mp.k_1, U_r, psi_e, theta_e, xe)
-    theta_d_dot = filter_rate(theta_d - X[IXTH], mp.T_f)
-    psi_d_dot = filter_rate(wrap(psi_d - X[IXPS]), mp.T_f)
-    q_d, r_d = virtual_rates(mp.k_theta, mp.k_psi, th, th - theta_d, wrap(ps - psi_d), theta_d_dot, psi_d_dot)
-    q_d_dot = filter_rate(q_d - X[IXQ], mp.T_f)
-    r_d_dot = filter_rate(r_d - X[IXR], mp.T_f)
+    u_F = virtual_target_speed(cp.k_b, cp.k_1, U_r, psi_e, theta_e, xe)
+    theta_d_dot = filter_rate(theta_d - X[IXTH], cp.T_f)
+    psi_d_dot = filter_rate(wrap(psi_d - X[IXPS]), cp.T_f)
+    q_d, r_d = virtual_rates(cp.k_theta, cp.k_psi, th, th - theta_d, wrap(ps - psi_d), theta_d_dot, psi_d_dot)
+    q_d_dot = filter_rate(q_d - X[IXQ], cp.T_f)
+    r_d_dot = filter_rate(r_d - X[IXR], cp.T_f)
 
     # Dynamic control and observer, eqs (20)-(35), on the controller's nominal model.
-    md = pr.model
     f1, f2, f3 = model_terms(md, th, u, v, w, q, r)
     tau_hat_u = tau_hat_q = tau_hat_r = 0.0
-    if mp.observer:
-        tau_hat_u = ndo_estimate(X[IZ1], mp.h_1, u)
-        tau_hat_q = ndo_estimate(X[IZ2], mp.h_2, q)
-        tau_hat_r = ndo_estimate(X[IZ3], mp.h_3, r)
-    u_e, q_e, r_e = u - mp.u_d, q - q_d, r - r_d
-    if mp.controller == control.BACKSTEPPING:
-        Xt = backstepping_input(md.m1, f1, X[ID1], smooth_sign(u_e, mp.sgn, mp.epsilon), tau_hat_u, 0.0, mp.k_u, u_e)
-        Mt = backstepping_input(
-            md.m4, f2, X[ID2], smooth_sign(q_e, mp.sgn, mp.epsilon), tau_hat_q, q_d_dot, mp.k_q, q_e
-        )
-        Nt = backstepping_input(
-            md.m5, f3, X[ID3], smooth_sign(r_e, mp.sgn, mp.epsilon), tau_hat_r, r_d_dot, mp.k_r, r_e
-        )
-    else:
-        Xt, Mt, Nt = E[env.THR_X], E[env.THR_M], E[env.THR_N]
-    Xc, Mc, Nc = saturate(Xt, mp.X_max), saturate(Mt, mp.M_max), saturate(Nt, mp.N_max)
-    if mp.rate_limited:  # the plant gets the actuator states, which chase the commands at bounded rates
-        Xt, Mt, Nt = X[IXA], X[IMA], X[INA]
-        dX[IXA] = rate_limited_rate(Xc, Xt, mp.act_T, mp.X_rate)
-        dX[IMA] = rate_limited_rate(Mc, Mt, mp.act_T, mp.M_rate)
-        dX[INA] = rate_limited_rate(Nc, Nt, mp.act_T, mp.N_rate)
-    else:
-        Xt, Mt, Nt = Xc, Mc, Nc
-        dX[IXA] = dX[IMA] = dX[INA] = 0.0
+    if cp.observer:
+        tau_hat_u = ndo_estimate(X[IZ1], cp.h_1, u)
+        tau_hat_q = ndo_estimate(X[IZ2], cp.h_2, q)
+        tau_hat_r = ndo_estimate(X[IZ3], cp.h_3, r)
+    u_e, q_e, r_e = u - cp.u_d, q - q_d, r - r_d
+    Xt, Mt, Nt = dynamic_inputs(
+        cp,
+        md,
+        f1,
+        f2,
+        f3,
+        X[ID1],
+        X[ID2],
+        X[ID3],
+        u_e,
+        q_e,
+        r_e,
+        tau_hat_u,
+        tau_hat_q,
+        tau_hat_r,
+        q_d_dot,
+        r_d_dot,
+        E[env.THR_X],
+        E[env.THR_M],
+        E[env.THR_N],
+    )
+    ap = mp.actuators
+    Xc, Mc, Nc = saturate(Xt, ap.X_max), saturate(Mt, ap.M_max), saturate(Nt, ap.N_max)
+    Xt, Mt, Nt = apply_actuators(X, dX, Xc, Mc, Nc, ap)
 
     # Plant, eqs (3)-(4).
-    xd, yd, zd, thd, psd = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
-    ud, vd, wd, qd, rd = kinetics(pr.plant, th, u, v, w, q, r, Xt, Mt, Nt, tdu, tdv, tdw, tdq, tdr)
+    cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
+    tdu, tdv, tdw, tdq, tdr = E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R]
+    dX[IX], dX[IY], dX[IZ], dX[ITH], dX[IPS] = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
+    dX[IU], dX[IV], dX[IW], dX[IQ], dX[IR] = kinetics(pr.plant, th, u, v, w, q, r, Xt, Mt, Nt, tdu, tdv, tdw, tdq, tdr)
 
-    dX[IX], dX[IY], dX[IZ], dX[ITH], dX[IPS] = xd, yd, zd, thd, psd
-    dX[IU], dX[IV], dX[IW], dX[IQ], dX[IR] = ud, vd, wd, qd, rd
     dX[IS] = u_F / speed
     dX[IAH], dX[IBH], dX[IYI], dX[IZI] = a_dot, b_dot, yi_dot, zi_dot
     dX[IXTH], dX[IXPS], dX[IXQ], dX[IXR] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
-    if mp.observer:
-        dX[IZ1] = ndo_rate(X[IZ1], mp.h_1, u, f1, Xt, md.m1)
-        dX[IZ2] = ndo_rate(X[IZ2], mp.h_2, q, f2, Mt, md.m4)
-        dX[IZ3] = ndo_rate(X[IZ3], mp.h_3, r, f3, Nt, md.m5)
+    if cp.observer:  # fed the input the plant received
+        dX[IZ1] = ndo_rate(X[IZ1], cp.h_1, u, f1, Xt, md.m1)
+        dX[IZ2] = ndo_rate(X[IZ2], cp.h_2, q, f2, Mt, md.m4)
+        dX[IZ3] = ndo_rate(X[IZ3], cp.h_3, r, f3, Nt, md.m5)
     else:
         dX[IZ1] = dX[IZ2] = dX[IZ3] = 0.0
-    if mp.controller == control.BACKSTEPPING:
-        dX[ID1] = adaptive_bound_rate(mp.k_delta_1, u_e)
-        dX[ID2] = adaptive_bound_rate(mp.k_delta_2, q_e)
-        dX[ID3] = adaptive_bound_rate(mp.k_delta_3, r_e)
+    if cp.code == BACKSTEPPING:  # the adaptive bounds of eqs (24), (29), (34)
+        dX[ID1] = adaptive_bound_rate(cp.k_delta_1, u_e)
+        dX[ID2] = adaptive_bound_rate(cp.k_delta_2, q_e)
+        dX[ID3] = adaptive_bound_rate(cp.k_delta_3, r_e)
     else:
         dX[ID1] = dX[ID2] = dX[ID3] = 0.0
 
@@ -232,6 +281,12 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     sig[S_X], sig[S_M], sig[S_N] = Xt, Mt, Nt
     sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
     sig[S_XC], sig[S_MC], sig[S_NC] = Xc, Mc, Nc
+
+
+@kernel
+def closed_loop_stage(t, X, E, dX, sig, pr: Problem, mp: MethodParams) -> None:
+    """The stage of the built-in controllers: the closed loop (time-invariant: t is not needed)."""
+    closed_loop(X, E, dX, sig, pr, mp)
 
 
 @kernel
@@ -269,44 +324,7 @@ def rk_final_state(X, K, h, out):
         out[j] = acc
 
 
-@kernel
-def rk_step(t, h, X, K, Xs, E, sig0, sig, pr, tab, piece, mp, out, n_stages):
-    """The first n_stages stages of an explicit Runge-Kutta step of the closed loop, tableau (RK4_A, B, C).
-
-    ``piece`` holds the schedule pieces of this step (those in force at its midpoint, so no step straddles
-    a switch); ``E`` must hold the environment at t on entry, and holds that of the last stage on return.
-    Stage 0's signals (those at (t, X)) go to ``sig0``, the others' to the scratch ``sig``. With every
-    stage evaluated, ``out`` receives X(t + h). The environment is evaluated once per distinct stage time.
-    """
-    for i in range(n_stages):
-        if i > 0 and RK4_C[i] != RK4_C[i - 1]:
-            env.evaluate_pieces(tab, piece, t + RK4_C[i] * h, E)
-        rk_stage_state(X, K, i, h, Xs)
-        closed_loop(Xs, E, K[i], sig0 if i == 0 else sig, pr, mp)
-    if n_stages == K.shape[0]:
-        rk_final_state(X, K, h, out)
-
-
-def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams):
-    """Complete an initial state: filters start at the t = 0 commands, NDO states at -p(x(0)) (SPEC §4-5).
-
-    ``X0`` holds the plant state and zeros; the filter and observer entries are filled in place. The signals
-    at t = 0 come from a zero-step :func:`simulate`, so no second compiled entry point is needed.
-    """
-
-    unlimited = pr._replace(y_max=math.inf, z_max=math.inf, theta_max=math.inf)
-    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][0]
-    X0[IXTH], X0[IXPS] = sig[S_THD], sig[S_PSD]
-    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][
-        0
-    ]  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
-    X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
-    X0[IZ1], X0[IZ2], X0[IZ3] = -mp.h_1 * X0[IU], -mp.h_2 * X0[IQ], -mp.h_3 * X0[IR]
-    sig = simulate(X0, 1.0, 0, 1, 0, unlimited, tab, mp)[2][0]  # every filter at rest: the t = 0 commands
-    X0[IXA], X0[IMA], X0[INA] = sig[S_XC], sig[S_MC], sig[S_NC]  # rate-limited actuators start there
-
-
-# ------------------------------------------------------------------------------------ the main loop
+# ------------------------------------------------------------------------------------ failure and metrics
 
 FAIL_NONE = 0
 FAIL_NONFINITE = 1
@@ -321,41 +339,10 @@ FAIL_REASONS = {
     FAIL_VERTICAL: "|z_e| exceeded the vertical limit",
 }
 
-#: Accumulators of the metrics (SPEC §8), filled at every step inside the window.
-ACC = ("n", "x_e_abs", "x_e_sq", "y_e_abs", "y_e_sq", "z_e_abs", "z_e_sq", "peak_X", "peak_M", "peak_N")
-N_ACC = len(ACC)
-
 
 @kernel
-def accumulate(acc, sig) -> None:
-    """Add one step's signals to the metric accumulators (order of ACC; SPEC §8): sample count, sums of |e|
-    and e^2 of x_e, y_e, z_e, and running peaks of |X_tau|, |M_tau|, |N_tau|."""
-    acc[0] += 1.0
-    for a, s in ((1, S_XE), (3, S_YE), (5, S_ZE)):
-        acc[a] += abs(sig[s])
-        acc[a + 1] += sig[s] * sig[s]
-    for a, s in ((7, S_X), (8, S_M), (9, S_N)):
-        acc[a] = max(acc[a], abs(sig[s]))
-
-
-@kernel
-def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored) -> int:
-    """Book-keeping of step n at (t, X): store the row when due (every `every` steps, the last one, or a
-    failure), and add its signals to the metrics when inside the window and not failed. Returns the new
-    number of stored rows. Shared by :func:`simulate` and the loops of auvbench.external."""
-    if n % every == 0 or n == n_steps or status != FAIL_NONE:
-        flow_signals(X, E0, sig0)
-        T[stored] = t
-        XS[stored, :] = X
-        SIG[stored, :] = sig0
-        stored += 1
-    if status == FAIL_NONE and n >= n_window:
-        accumulate(acc, sig0)
-    return stored
-
-
-@kernel
-def _failure(X, sig, pr: Problem) -> int:
+def failure(X, sig, pr: Problem) -> int:
+    """The SPEC §8 check of one step: FAIL_NONE, or why the run has failed."""
     # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
     probe = 0.0
     for j in range(X.shape[0]):
@@ -373,32 +360,64 @@ def _failure(X, sig, pr: Problem) -> int:
     return FAIL_NONE
 
 
-@loop_kernel
-def simulate(X0, dt, n_steps, every, n_window, pr: Problem, tab: env.ScheduleTable, mp: MethodParams):
+@kernel
+def accumulate(acc, sig) -> None:
+    """Add one step's signals to the metric accumulators (metrics.ACC; SPEC §8)."""
+    acc[A_N] += 1.0
+    for a_abs, a_sq, s in ((A_XE_ABS, A_XE_SQ, S_XE), (A_YE_ABS, A_YE_SQ, S_YE), (A_ZE_ABS, A_ZE_SQ, S_ZE)):
+        acc[a_abs] += abs(sig[s])
+        acc[a_sq] += sig[s] * sig[s]
+    for a, s in ((A_PEAK_X, S_X), (A_PEAK_M, S_M), (A_PEAK_N, S_N)):
+        acc[a] = max(acc[a], abs(sig[s]))
+
+
+@kernel
+def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored) -> int:
+    """Book-keeping of step n at (t, X): store the row when due (every `every` steps, the last one, or a
+    failure), and add its signals to the metrics when inside the window and not failed. Returns the new
+    number of stored rows."""
+    if n % every == 0 or n == n_steps or status != FAIL_NONE:
+        flow_signals(X, E0, sig0)
+        T[stored] = t
+        XS[stored, :] = X
+        SIG[stored, :] = sig0
+        stored += 1
+    if status == FAIL_NONE and n >= n_window:
+        accumulate(acc, sig0)
+    return stored
+
+
+# ------------------------------------------------------------------------------------ the main loop
+
+STAGE = closed_loop_stage  # what fixed_step_loop integrates; specialise() makes copies around other stages
+
+
+def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
     """Integrate from t = 0 over n_steps of dt; store every ``every`` steps (and the last); accumulate metrics.
 
-    Metrics are accumulated at every step n >= n_window, both ends included, from the signals of the
-    first RK4 stage (which is f at the step's own point). A step whose state or signals fail the checks
-    of SPEC §8 ends the run.
-
-    Returns (T, XS, SIG, acc, n_stored, status, t_fail): the stored times, states and signals (only the
-    first n_stored rows are valid), the accumulators named by ACC, the failure code and its time.
+    Each stage of a step calls ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative
+    dX and the signals. Metrics are accumulated at every step n >= n_window, both ends included, from the
+    signals of the first RK4 stage (which is f at the step's own point). A step whose state or signals fail
+    the checks of SPEC §8 ends the run. The schedules' pieces are those in force at a step's midpoint (no
+    step straddles a switch), and the environment is evaluated once per distinct stage time.
     """
+    X0, dt, n_steps, every, pr, tab = inp.X0, inp.dt, inp.n_steps, inp.every, inp.problem, inp.schedules
+    n_all = X0.shape[0]
     n_out = n_steps // every + 2
     T = np.zeros(n_out)
-    XS = np.zeros((n_out, N_STATES))
+    XS = np.zeros((n_out, n_all))
     SIG = np.zeros((n_out, N_SIGNALS))
     acc = np.zeros(N_ACC)
     n_stages = RK4_B.shape[0]
-    K = np.zeros((n_stages, N_STATES))
-    Xs = np.zeros(N_STATES)
+    K = np.zeros((n_stages, n_all))
+    Xs = np.zeros(n_all)
     sig0 = np.zeros(N_SIGNALS)
     sig = np.zeros(N_SIGNALS)
     E = np.zeros(env.N_CHANNELS)
     E0 = np.zeros(env.N_CHANNELS)
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     X = X0.copy()
-    Xn = np.zeros(N_STATES)
+    Xn = np.zeros(n_all)
     stored = 0
     status = FAIL_NONE
     t_fail = math.nan
@@ -410,13 +429,58 @@ def simulate(X0, dt, n_steps, every, n_window, pr: Problem, tab: env.ScheduleTab
             env.select_pieces(tab, t + 0.5 * dt, piece)
             env.evaluate_pieces(tab, piece, t, E)
         E0[:] = E
-        rk_step(t, dt, X, K, Xs, E, sig0, sig, pr, tab, piece, mp, Xn, 1 if n == n_steps else n_stages)
-        status = _failure(X, sig0, pr)
-        stored = record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored)
+        for i in range(1 if n == n_steps else n_stages):  # the last step needs only its signals
+            if i > 0 and RK4_C[i] != RK4_C[i - 1]:
+                env.evaluate_pieces(tab, piece, t + RK4_C[i] * dt, E)
+            rk_stage_state(X, K, i, dt, Xs)
+            STAGE(t + RK4_C[i] * dt, Xs, E, K[i], sig0 if i == 0 else sig, pr, ctx)
+        status = failure(X, sig0, pr)
+        stored = record_step(n, t, X, sig0, E0, status, every, n_steps, inp.n_window, T, XS, SIG, acc, stored)
         if status != FAIL_NONE:
             t_fail = t
             break
         if n == n_steps:
             break
+        rk_final_state(X, K, dt, Xn)
         X[:] = Xn
-    return T, XS, SIG, acc, stored, status, t_fail
+    return EngineOutput(T, XS, SIG, acc, stored, status, t_fail)
+
+
+def specialise(stage, name: str, compiled: bool = True, cache: bool = False):
+    """A copy of :func:`fixed_step_loop` whose stages call ``stage``: compiled with numba (cached on disk if
+    ``cache``) when the engine is, else plain Python (which may call compiled stages)."""
+    glb = dict(fixed_step_loop.__globals__)
+    glb["STAGE"] = stage
+    fn = types.FunctionType(fixed_step_loop.__code__, glb, name)
+    fn.__qualname__ = name  # its own name, so that numba's on-disk cache keeps it apart
+    fn.__doc__ = fixed_step_loop.__doc__
+    return jit.compile_loop(fn, cache) if compiled else fn
+
+
+_simulate = specialise(closed_loop_stage, "simulate_closed_loop", cache=True)
+
+
+def simulate(inp: EngineInputs) -> EngineOutput:
+    """Run the built-in controllers (every stage is :func:`closed_loop`)."""
+    return _simulate(inp, inp.method)
+
+
+def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams) -> None:
+    """Complete an initial state in place: filters start at the t = 0 commands, NDO states at -p(x(0)) (SPEC §4-5).
+
+    ``X0`` holds the plant state and zeros. The signals at t = 0 come from zero-step runs, so no second
+    compiled entry point is needed.
+    """
+    unlimited = pr._replace(y_max=math.inf, z_max=math.inf, theta_max=math.inf)
+
+    def signals_at_zero():
+        return simulate(EngineInputs(X0, 1.0, 0, 1, 0, unlimited, tab, mp)).signals[0]
+
+    sig = signals_at_zero()
+    X0[IXTH], X0[IXPS] = sig[S_THD], sig[S_PSD]
+    sig = signals_at_zero()  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
+    X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
+    cp = mp.control
+    X0[IZ1], X0[IZ2], X0[IZ3] = -cp.h_1 * X0[IU], -cp.h_2 * X0[IQ], -cp.h_3 * X0[IR]
+    sig = signals_at_zero()  # every filter at rest: the t = 0 commands
+    X0[IXA], X0[IMA], X0[INA] = sig[S_XC], sig[S_MC], sig[S_NC]  # rate-limited actuators start there

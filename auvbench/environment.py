@@ -27,13 +27,22 @@ TERM_KINDS = {"const": TERM_CONST, "sin": TERM_SIN, "cos": TERM_COS, "gauss-mark
 
 #: Channels of the schedule table, in engine order: earth-frame current (m/s), disturbances as
 #: accelerations (eq. 4; m/s^2, rad/s^2), open-loop thrust (N, N m).
-CHANNELS = (
-    "current.u", "current.v", "current.w",
-    "disturbance.u", "disturbance.v", "disturbance.w", "disturbance.q", "disturbance.r",
-    "thrust.X", "thrust.M", "thrust.N",
-)  # fmt: skip
-CUR_U, CUR_V, CUR_W, DIST_U, DIST_V, DIST_W, DIST_Q, DIST_R, THR_X, THR_M, THR_N = range(len(CHANNELS))
+CHANNELS = tuple(
+    "current.u current.v current.w disturbance.u disturbance.v disturbance.w disturbance.q disturbance.r "
+    "thrust.X thrust.M thrust.N".split()
+)
 N_CHANNELS = len(CHANNELS)
+CUR_U = CHANNELS.index("current.u")
+CUR_V = CHANNELS.index("current.v")
+CUR_W = CHANNELS.index("current.w")
+DIST_U = CHANNELS.index("disturbance.u")
+DIST_V = CHANNELS.index("disturbance.v")
+DIST_W = CHANNELS.index("disturbance.w")
+DIST_Q = CHANNELS.index("disturbance.q")
+DIST_R = CHANNELS.index("disturbance.r")
+THR_X = CHANNELS.index("thrust.X")
+THR_M = CHANNELS.index("thrust.M")
+THR_N = CHANNELS.index("thrust.N")
 
 
 @dataclass(frozen=True)
@@ -125,8 +134,8 @@ def pack(channels: dict[str, Schedule], duration: float = 0.0) -> ScheduleTable:
                 phis.append(term.phi)
                 firsts.append(n_samples)
                 if term.kind == "gauss-markov":
-                    s = gauss_markov_series(term.tau, term.bound / term.a if term.a else math.inf, term.seed,
-                                            term.step, duration)  # fmt: skip
+                    bound_over_std = term.bound / term.a if term.a else math.inf
+                    s = gauss_markov_series(term.tau, bound_over_std, term.seed, term.step, duration)
                     series.append(s)
                     n_samples += s.shape[0]
                     omegas.append(1.0 / term.step)
@@ -137,10 +146,16 @@ def pack(channels: dict[str, Schedule], duration: float = 0.0) -> ScheduleTable:
     i64 = np.int64
     samples = np.concatenate(series) if series else np.zeros(1)
     return ScheduleTable(
-        np.array(piece_ptr, dtype=i64), np.array(starts, dtype=float), np.array(term_ptr, dtype=i64),
-        np.array(kinds, dtype=i64), np.array(amps, dtype=float), np.array(omegas, dtype=float),
-        np.array(phis, dtype=float), np.array(firsts, dtype=i64), samples,
-    )  # fmt: skip
+        piece_ptr=np.array(piece_ptr, dtype=i64),
+        piece_start=np.array(starts, dtype=float),
+        term_ptr=np.array(term_ptr, dtype=i64),
+        term_kind=np.array(kinds, dtype=i64),
+        term_a=np.array(amps, dtype=float),
+        term_omega=np.array(omegas, dtype=float),
+        term_phi=np.array(phis, dtype=float),
+        term_first=np.array(firsts, dtype=i64),
+        samples=samples,
+    )
 
 
 @kernel
@@ -204,3 +219,12 @@ def schedule_value(tab: ScheduleTable, channel: int, t: float, t_piece: float) -
     out = np.zeros(N_CHANNELS)
     schedule_values(tab, t, t_piece, out)
     return float(out[channel])
+
+
+def term_channels(tab: ScheduleTable) -> np.ndarray:
+    """The channel index of every term of a packed schedule table."""
+    out = np.zeros(tab.term_a.shape[0], dtype=np.int64)
+    for c in range(len(CHANNELS)):
+        for k in range(tab.piece_ptr[c], tab.piece_ptr[c + 1]):
+            out[tab.term_ptr[k] : tab.term_ptr[k + 1]] = c
+    return out

@@ -1,8 +1,8 @@
 """Compilation of the model's equations: one source, compiled by numba or run as plain Python.
 
-Every hot function (each equation, the closed loop, the RK4 step and the loop) is decorated with
-:func:`kernel`. By default that is ``numba.njit(cache=True, nogil=True)`` without fastmath, so the compiled
-code evaluates the same expressions in the same order as the Python source. With ``AUVBENCH_JIT=0`` in the
+Every hot function (each equation, the closed loop, the RK4 stage helpers) is decorated with :func:`kernel`,
+and the loop is compiled by :func:`compile_loop`: ``numba.njit(nogil=True)`` without fastmath, so the
+compiled code evaluates the same expressions in the same order as the Python source. With ``AUVBENCH_JIT=0`` in the
 environment (or numba's own ``NUMBA_DISABLE_JIT=1``) :func:`kernel` returns the function unchanged and
 everything runs interpreted: the reference path, used to check the compiled one.
 
@@ -52,9 +52,9 @@ if ENABLED:
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
         return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
 
-    def loop_kernel(fn):
-        """Compile a loop-level function (closed loop, RK4 step, main loop) with numba, not inlined."""
-        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
+    def compile_loop(fn, cache: bool):
+        """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``)."""
+        return numba.njit(cache=cache, nogil=True, error_model="numpy")(fn)
 
 else:
 
@@ -62,4 +62,6 @@ else:
         """Interpreted mode: return fn unchanged."""
         return fn
 
-    loop_kernel = kernel
+    def compile_loop(fn, cache: bool):
+        """Interpreted mode: return fn unchanged."""
+        return fn

@@ -1,8 +1,9 @@
-"""Path-following metrics of SPEC §8: MAE and RMSE of the errors, peak inputs, and the failure record.
+"""Path-following metrics of SPEC §8: MAE and RMSE of the errors, peak inputs, and their accumulators.
 
 The engine accumulates sums at every integration step (so the metrics never depend on how densely the
-trajectory is stored); :func:`from_accumulators` turns them into the flat record of metrics.json. The array
-functions :func:`mae` and :func:`rmse` are the same definitions for stored signals.
+trajectory is stored) into the slots named by :data:`ACC`; :func:`from_accumulators` turns them into the
+flat record of metrics.json. The array functions :func:`mae` and :func:`rmse` are the same definitions for
+stored signals.
 """
 
 from __future__ import annotations
@@ -12,9 +13,22 @@ import math
 import numpy as np
 
 #: Keys of metrics.json that carry numbers (None when the run failed), in a stable order.
-METRIC_KEYS = (
-    "x_e_mae", "x_e_rmse", "y_e_mae", "y_e_rmse", "z_e_mae", "z_e_rmse", "peak_X", "peak_M", "peak_N",
-)  # fmt: skip
+METRIC_KEYS = tuple("x_e_mae x_e_rmse y_e_mae y_e_rmse z_e_mae z_e_rmse peak_X peak_M peak_N".split())
+
+#: Accumulator slots (engine.accumulate fills them at every step inside the window): the sample count,
+#: the sums of |e| and e^2 of x_e, y_e, z_e, and the running peaks of |X_tau|, |M_tau|, |N_tau|.
+ACC = tuple("n x_e_abs x_e_sq y_e_abs y_e_sq z_e_abs z_e_sq peak_X peak_M peak_N".split())
+N_ACC = len(ACC)
+A_N = ACC.index("n")
+A_XE_ABS = ACC.index("x_e_abs")
+A_XE_SQ = ACC.index("x_e_sq")
+A_YE_ABS = ACC.index("y_e_abs")
+A_YE_SQ = ACC.index("y_e_sq")
+A_ZE_ABS = ACC.index("z_e_abs")
+A_ZE_SQ = ACC.index("z_e_sq")
+A_PEAK_X = ACC.index("peak_X")
+A_PEAK_M = ACC.index("peak_M")
+A_PEAK_N = ACC.index("peak_N")
 
 
 def mae(e) -> float:
@@ -33,13 +47,13 @@ def rmse(e) -> float:
 
 
 def from_accumulators(acc) -> dict[str, float]:
-    """MAE, RMSE and peaks from the engine's accumulators (see engine.ACC for their order)."""
-    n = acc[0]
+    """MAE, RMSE and peaks from the engine's accumulators (slots named by ACC)."""
+    n = acc[A_N]
     out = {}
-    for i, name in enumerate(("x_e", "y_e", "z_e")):
-        out[f"{name}_mae"] = float(acc[1 + 2 * i] / n)
-        out[f"{name}_rmse"] = math.sqrt(float(acc[2 + 2 * i] / n))
-    out["peak_X"], out["peak_M"], out["peak_N"] = float(acc[7]), float(acc[8]), float(acc[9])
+    for name, a_abs, a_sq in (("x_e", A_XE_ABS, A_XE_SQ), ("y_e", A_YE_ABS, A_YE_SQ), ("z_e", A_ZE_ABS, A_ZE_SQ)):
+        out[f"{name}_mae"] = float(acc[a_abs] / n)
+        out[f"{name}_rmse"] = math.sqrt(float(acc[a_sq] / n))
+    out["peak_X"], out["peak_M"], out["peak_N"] = float(acc[A_PEAK_X]), float(acc[A_PEAK_M]), float(acc[A_PEAK_N])
     return out
 
 

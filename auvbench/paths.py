@@ -7,7 +7,9 @@ parameter s is not arc length in general, so the rates per unit arc length divid
 
 from __future__ import annotations
 
+import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,7 +37,7 @@ def pack_params(values, table=None) -> tuple:
 def path_tuple(path_type: str, params: dict) -> tuple:
     """The engine's parameter tuple of a path from its resolved parameters (a waypoint path's spline built here)."""
     ptype = PATH_TYPES[path_type]
-    table = spline_table(params["points"])[0] if path_type == "waypoints" else None
+    table = spline_table(params["points"])[0] if ptype.takes_points else None
     return pack_params([params[k] for k in ptype.params], table)
 
 
@@ -52,14 +54,45 @@ def spline_table(points) -> tuple[np.ndarray, float]:
     return table, float(s[-1])
 
 
+def _no_check(params: dict) -> str | None:
+    return None
+
+
+def _check_s_curve(params: dict) -> str | None:
+    return "path.half_period: expected a non-zero number, got 0" if params["half_period"] == 0.0 else None
+
+
+def _check_helix(params: dict) -> str | None:
+    return f"path.radius: expected a number > 0, got {params['radius']}" if params["radius"] <= 0.0 else None
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_waypoints(params: dict) -> str | None:
+    points = params.get("points")
+    ok = isinstance(points, list) and len(points) >= 3
+    ok = ok and all(isinstance(p, list) and len(p) == 3 and all(_is_number(v) for v in p) for p in points)
+    if not ok:
+        shown = repr(points) if isinstance(points, str) else json.dumps(points, default=str)
+        return f"path.points: expected at least 3 waypoints [x, y, z], got {shown}"
+    if any(a == b for a, b in zip(points, points[1:], strict=False)):
+        return "path.points: two consecutive waypoints are the same"
+    return None
+
+
 @dataclass(frozen=True)
 class PathType:
-    """A registered path type: its engine code, parameter names (in order) and their defaults."""
+    """A registered path type: its engine code, numeric parameters (in order) with their defaults, whether it
+    takes a list of ``points``, and a check of its resolved parameters (a one-line problem, or None)."""
 
     code: int
     params: tuple[str, ...]
     defaults: dict[str, float]
     description: str
+    check: Callable[[dict], str | None] = _no_check
+    takes_points: bool = False
 
 
 PATH_TYPES: dict[str, PathType] = {
@@ -68,6 +101,7 @@ PATH_TYPES: dict[str, PathType] = {
         ("amplitude", "half_period", "slope"),
         {"amplitude": 50.0, "half_period": 50.0, "slope": 0.1},
         "x = s, y = amplitude sin(pi s / half_period), z = slope s (eq. 37 with the defaults)",
+        _check_s_curve,
     ),
     "line": PathType(
         LINE,
@@ -80,6 +114,8 @@ PATH_TYPES: dict[str, PathType] = {
         (),
         {},
         "cubic spline (natural ends) through `points: [[x, y, z], ...]`, s = cumulative chord length",
+        _check_waypoints,
+        takes_points=True,
     ),
     "helix": PathType(
         HELIX,
@@ -87,6 +123,7 @@ PATH_TYPES: dict[str, PathType] = {
         {"x0": 0.0, "y0": 0.0, "z0": 0.0, "radius": 20.0, "pitch": 1.0, "phase": 0.0},
         "helix about the vertical through (x0, y0): radius, pitch = depth gained per radian (m, > 0 dives), "
         "starting at angle phase; s = arc length",
+        _check_helix,
     ),
 }
 
@@ -121,8 +158,8 @@ def path_point(kind: int, prm, s: float):
         k = math.sqrt(rad * rad + pitch * pitch)  # arc length per radian
         phi = ph + s / k
         cp, sp = math.cos(phi), math.sin(phi)
-        return (x0 + rad * cp, y0 + rad * sp, z0 + pitch * (phi - ph), -rad * sp / k, rad * cp / k, pitch / k,
-                -rad * cp / (k * k), -rad * sp / (k * k), 0.0)  # fmt: skip
+        x, y, z = x0 + rad * cp, y0 + rad * sp, z0 + pitch * (phi - ph)
+        return x, y, z, -rad * sp / k, rad * cp / k, pitch / k, -rad * cp / (k * k), -rad * sp / (k * k), 0.0
     # LINE
     x0, y0, z0, hd, dv = prm[0], prm[1], prm[2], prm[3], prm[4]
     dx, dy, dz = math.cos(dv) * math.cos(hd), math.cos(dv) * math.sin(hd), math.sin(dv)
@@ -211,3 +248,10 @@ def max_rates(kind: int, prm, s_start: float, s_end: float, n: int = 20001):
         cf_max = max(cf_max, abs(cf))
         cu_max = max(cu_max, abs(cu))
     return (cf_max if cf_max >= 1e-12 else 0.0), (cu_max if cu_max >= 1e-12 else 0.0)
+
+
+def sample_path(path_type: str, params: dict, s_values) -> np.ndarray:
+    """Points p(s) of a path (type name and resolved parameters) at the given s, as an (n, 3) array."""
+    ptype = PATH_TYPES[path_type]
+    prm = path_tuple(path_type, params)
+    return np.array([path_point(ptype.code, prm, float(s))[:3] for s in s_values])

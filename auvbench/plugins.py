@@ -11,7 +11,7 @@ The contract (see the README's tutorial, and tests/fixtures/auvbench_pid for a w
 - ``law(t, x, signals, z) -> (X, M, N, dz)``: the inputs X_tau [N], M_tau, N_tau [N m] and the derivative of
   its states, from the time t [s], the plant state x (a float array: x, y, z, theta, psi, u_r, v_r, w_r, q, r),
   the signals of the benchmark at this stage (a dict: errors x_e, y_e, z_e, desired angles theta_d, psi_d and
-  their filtered rates, path angles, ... — engine.SIGNALS) and its states z. It must not keep hidden state
+  their filtered rates, path angles, ... — auvbench.layout.SIGNALS) and its states z. It must not keep hidden state
   between calls (the RK4 stages call it at trial states); everything it integrates goes in z.
 
 The benchmark keeps what makes results comparable: the method file's guidance law gives theta_d and psi_d,
@@ -28,21 +28,22 @@ import importlib
 from dataclasses import dataclass
 from typing import Any
 
+from auvbench.errors import PluginError
+
+__all__ = ["CompiledLaw", "PluginError", "check_methods", "entry_point_methods", "load_law", "resolve_entry"]
+
 
 @dataclass(frozen=True)
 class CompiledLaw:
     """What a factory returns to run compiled: a numba-jitted ``fn(t, x, sig, z, p, out)`` that writes
-    X, M, N into out[0:3] and dz into out[3:]; x is the augmented state's first entries (engine.STATES),
-    sig the signal array (engine.S_* indices: S_YE, S_THD, S_PSD, ...), z the law's states, p its parameters."""
+    X, M, N into out[0:3] and dz into out[3:]; x is the augmented state (auvbench.layout.STATES), sig the
+    signal array (auvbench.layout.S_* indices: S_YE, S_THD, S_PSD, ...), z the law's states, p its
+    parameters."""
 
     fn: Any
     params: Any  # sequence of floats, passed as a float64 array p
     state_names: tuple[str, ...] = ()
     initial_state: Any = ()  # sequence of floats
-
-
-class PluginError(Exception):
-    """A user law that cannot be imported or does not follow the contract (one-line message)."""
 
 
 def resolve_entry(entry: str):

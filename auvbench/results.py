@@ -1,7 +1,8 @@
-"""Writing and reading run directories: ``<out>/<case>/<method>/{trajectory.csv, metrics.json, manifest.json}``.
+"""Run results and their folders: ``<out>/<case>/<method>/{trajectory.csv, metrics.json, manifest.json}``.
 
 Every file is written atomically (a temporary file in the same folder, then ``os.replace``), so an
-interrupted run leaves either the previous file or the new one, never half of one.
+interrupted run leaves either the previous file or the new one, never half of one. This module knows files
+and columns only (it imports nothing of the engine): writing a result or reading one back is cheap.
 
 metrics.json is a flat object other tools can read:
 
@@ -26,39 +27,57 @@ from __future__ import annotations
 
 import io
 import json
-import os
-import secrets
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from auvbench.runner import RunResult
+from auvbench.errors import ResultsError
+from auvbench.io import atomic_write_text, write_json
+
+__all__ = ["ResultsError", "RunResult", "read_manifest", "read_metrics", "read_trajectory", "write_run"]
 
 
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write bytes to path through a temporary file in the same folder and an atomic rename.
+@dataclass
+class RunResult:
+    """One finished (or failed) run: the stored trajectory with its column names, metrics and provenance."""
 
-    The temporary file is created with the default permissions (the umask applies), unlike mkstemp's 0600.
-    """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
-    try:
-        with open(tmp, "xb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    scenario: str
+    method: str
+    t: np.ndarray  # (rows,) s
+    states: np.ndarray  # (rows, len(state_names))
+    signals: np.ndarray  # (rows, len(signal_names))
+    metrics: dict[str, Any]
+    manifest: dict[str, Any] = field(default_factory=dict)
+    state_names: tuple[str, ...] = ()
+    signal_names: tuple[str, ...] = ()
+    law_names: tuple[str, ...] = ()  # a user law's own states (columns "law.<name>")
+    law_states: np.ndarray | None = None  # (rows, len(law_names))
 
+    @property
+    def failed(self) -> bool:
+        return bool(self.metrics["diverged"])
 
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write text (UTF-8) to path atomically."""
-    atomic_write_bytes(path, text.encode("utf-8"))
+    @property
+    def columns(self) -> list[str]:
+        """Column names of the stored trajectory: time, every state, every signal, then a law's states."""
+        return ["t", *self.state_names, *self.signal_names, *(f"law.{n}" for n in self.law_names)]
 
+    def table(self) -> np.ndarray:
+        """The stored trajectory as one (rows, columns) array, in the order of :attr:`columns`."""
+        parts = [self.t, self.states, self.signals] + ([self.law_states] if self.law_names else [])
+        return np.column_stack(parts)
 
-def write_json(path: Path, obj: Any) -> None:
-    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, allow_nan=False) + "\n")
+    def column(self, name: str) -> np.ndarray:
+        """One stored column by name."""
+        return self.table()[:, self.columns.index(name)]
+
+    def to_pandas(self):
+        """The stored trajectory as a DataFrame with :attr:`columns`."""
+        import pandas as pd
+
+        return pd.DataFrame(self.table(), columns=self.columns)
 
 
 def run_dir(out: Path, scenario: str, method: str) -> Path:
@@ -72,8 +91,8 @@ CSV_DIGITS = 10
 def trajectory_csv(result: RunResult) -> str:
     """The stored trajectory as CSV text: a header row, then one row per stored time."""
     buf = io.StringIO()
-    np.savetxt(buf, result.table(), fmt=f"%.{CSV_DIGITS}g", delimiter=",", header=",".join(result.columns),
-               comments="")  # fmt: skip
+    header = ",".join(result.columns)
+    np.savetxt(buf, result.table(), fmt=f"%.{CSV_DIGITS}g", delimiter=",", header=header, comments="")
     return buf.getvalue()
 
 
@@ -122,7 +141,3 @@ def read_trajectory(out: Path, scenario: str, method: str):
     if not path.is_file():
         raise ResultsError(f"{path}: no such trajectory; run `auvbench run {scenario} --method {method}` first")
     return pd.read_csv(path)
-
-
-class ResultsError(Exception):
-    """Stored results are missing or unreadable (a user-facing, one-line message)."""

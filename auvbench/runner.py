@@ -1,34 +1,49 @@
-"""From validated configurations to a finished run: the engine's inputs, the run, and its result object."""
+"""From validated configurations to a finished run: the engine's inputs (for every caller), the run, its result.
+
+:func:`prepare` is the one place that turns a scenario and a method (and, for studies, a run's random
+conditions and a sweep point) into :class:`~auvbench.engine.EngineInputs`; :func:`simulate` runs them with
+the built-in controllers or a user law; :func:`run` makes a :class:`~auvbench.results.RunResult` of it.
+"""
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from auvbench import engine
 from auvbench import environment as env
-from auvbench.config import Method, Scenario, config_hash
-from auvbench.methods import MethodParams, method_params
+from auvbench._version import __version__
+from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
+from auvbench.control import control_params
+from auvbench.control.actuators import actuator_params
+from auvbench.guidance import guidance_params
+from auvbench.layout import N_STATES, PLANT_STATES, SIGNALS, STATES
 from auvbench.metrics import METRIC_KEYS, from_accumulators
-from auvbench.paths import PATH_TYPES, max_rates, path_tuple
+from auvbench.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
+from auvbench.results import RunResult
+from auvbench.vehicle import make_vehicle, table1_of
 
 
-def build_schedules(scenario: Scenario, method: Method) -> env.ScheduleTable:
-    """Every schedule channel of a run: the scenario's, and the method's open-loop thrust, if any."""
-    return env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
+def method_params(method: Method, vehicle) -> engine.MethodParams:
+    """The engine record of a validated method; look-ahead distances are scaled by the vehicle length."""
+    return engine.MethodParams(
+        guidance=guidance_params(method.guidance, method.guidance_params, vehicle.L),
+        control=control_params(method.controller, method.controller_params, method.sgn),
+        actuators=actuator_params(method.thrust_limits, method.thrust_rates, method.actuator_time_constant),
+        frame=FRAMES[method.frame],
+    )
 
 
-def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
-    """The engine form of a scenario."""
+def build_problem(scenario: Scenario, plant=None) -> engine.Problem:
+    """The engine form of a scenario (with another simulated vehicle if ``plant`` is given)."""
     ptype = PATH_TYPES[scenario.path_type]
     prm = path_tuple(scenario.path_type, scenario.path_params)
     cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
     return engine.Problem(
-        plant=scenario.plant,
+        plant=scenario.plant if plant is None else plant,
         model=scenario.vehicle,
         path_kind=ptype.code,
         path_prm=prm,
@@ -40,125 +55,149 @@ def build_problem(scenario: Scenario, method: Method) -> engine.Problem:
     )
 
 
-def initial_state(
-    scenario: Scenario, pr: engine.Problem, tab: env.ScheduleTable, mp: MethodParams, offsets=None
-) -> np.ndarray:
-    """The augmented initial state: the scenario's plant state (plus any offsets by state name), s = 0,
-    estimates 0, filters and NDO set."""
-    X0 = np.zeros(engine.N_STATES)
-    for i, name in enumerate(engine.STATES[:10]):
-        X0[i] = scenario.initial[name] + (offsets or {}).get(name, 0.0)
+def _perturbed_schedules(tab: env.ScheduleTable, conditions: dict[str, float], sweep: dict[str, float]):
+    """A schedule table with a run's drawn factors (per channel) and a sweep point's (per group) applied."""
+    chan = env.term_channels(tab)
+    a, omega, phi = tab.term_a.copy(), tab.term_omega.copy(), tab.term_phi.copy()
+    sinusoid = np.isin(tab.term_kind, [env.TERM_SIN, env.TERM_COS])  # frequency and phase apply to these only
+    for name, value in conditions.items():
+        group, what, key = name.split(".")
+        if group in ("current", "disturbance"):
+            sel = chan == env.CHANNELS.index(f"{group}.{what}")
+            if key == "amplitude_scale":
+                a[sel] *= value
+            elif key == "omega_scale":
+                omega[sel & sinusoid] *= value
+            else:
+                phi[sel & sinusoid] += value
+    for name, value in sweep.items():
+        if name in ("current.scale", "disturbance.scale", "current.omega_scale"):
+            group = name.split(".")[0]
+            sel = np.isin(chan, [i for i, c in enumerate(env.CHANNELS) if c.startswith(group + ".")])
+            if name.endswith("omega_scale"):
+                omega[sel & sinusoid] *= value
+            else:
+                a[sel] *= value
+    return tab._replace(term_a=a, term_omega=omega, term_phi=phi)
+
+
+def _perturbed_plant(scenario: Scenario, conditions: dict[str, float], sweep: dict[str, float], plant_keys):
+    """The simulated vehicle with a run's drawn factors, then a sweep point's plant.scale, applied."""
+    table = table1_of(scenario.plant)
+    for name, value in conditions.items():
+        if name.startswith("plant."):
+            table[name.split(".")[1]] *= value
+    if "plant.scale" in sweep:
+        for key in plant_keys:
+            table[key] *= sweep["plant.scale"]
+    return make_vehicle(**table)
+
+
+def prepare(
+    scenario: Scenario,
+    method: Method,
+    conditions: dict[str, float] | None = None,
+    sweep: dict[str, float] | None = None,
+    plant_keys=PLANT_DRAW_KEYS,
+    store: bool = True,
+) -> engine.EngineInputs:
+    """The engine's inputs of one run.
+
+    ``conditions`` are a study run's draws ({"current.u.amplitude_scale": 1.2, "plant.m.scale": 0.9,
+    "initial.psi.offset": 0.1, ...}) and ``sweep`` a sweep point ({"current.scale": 1.5, ...}; plant.scale
+    multiplies ``plant_keys``). With ``store`` False only the first and last rows are kept (studies).
+    """
+    tab = env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
+    plant = None
+    if conditions is not None or sweep is not None:
+        conditions, sweep = conditions or {}, sweep or {}
+        tab = _perturbed_schedules(tab, conditions, sweep)
+        plant = _perturbed_plant(scenario, conditions, sweep, plant_keys)
+    pr = build_problem(scenario, plant)
+    mp = method_params(method, scenario.vehicle)
+    offsets = {n.split(".")[1]: v for n, v in (conditions or {}).items() if n.startswith("initial.")}
+    X0 = np.zeros(N_STATES)
+    for i, name in enumerate(PLANT_STATES):
+        X0[i] = scenario.initial[name] + offsets.get(name, 0.0)
     engine.initialise(X0, pr, tab, mp)
-    return X0
+    every = round(scenario.output_interval / scenario.dt) if store else scenario.n_steps
+    n_window = round(scenario.window_start / scenario.dt)
+    return engine.EngineInputs(X0, scenario.dt, scenario.n_steps, every, n_window, pr, tab, mp)
 
 
-@dataclass
-class RunResult:
-    """One finished (or failed) run: stored trajectory, metrics and provenance."""
+def simulate(method: Method, inp: engine.EngineInputs, vehicle) -> tuple[engine.EngineOutput, tuple[str, ...]]:
+    """Run prepared inputs: the compiled engine for the built-in controllers, a user law's loop for a python
+    controller. Returns the output and the names of the law's own states (stored after the engine's)."""
+    if method.controller != "python":
+        return engine.simulate(inp), ()
+    from auvbench import external
+    from auvbench.plugins import CompiledLaw, load_law
 
-    scenario: str
-    method: str
-    t: np.ndarray
-    states: np.ndarray
-    signals: np.ndarray
-    metrics: dict[str, Any]
-    manifest: dict[str, Any] = field(default_factory=dict)
-    extra_names: tuple[str, ...] = ()  # a user law's own states (columns "law.<name>")
-    extra: np.ndarray | None = None
+    c = method.controller_params
+    law = load_law(c["entry"], c["params"], vehicle)
+    if isinstance(law, CompiledLaw):
+        return external.simulate_compiled(law, inp), tuple(law.state_names)
+    return external.simulate_python(law, inp), tuple(getattr(law, "state_names", ()))
 
-    @property
-    def failed(self) -> bool:
-        return bool(self.metrics["diverged"])
 
-    @property
-    def columns(self) -> list[str]:
-        """Column names of the stored trajectory: time, every state, then every signal."""
-        return ["t", *engine.STATES, *engine.SIGNALS, *(f"law.{n}" for n in self.extra_names)]
-
-    def table(self) -> np.ndarray:
-        """The stored trajectory as one (rows, columns) array, in the order of :attr:`columns`."""
-        parts = [self.t, self.states, self.signals] + ([self.extra] if self.extra_names else [])
-        return np.column_stack(parts)
-
-    def plot(self, kind: str = "errors"):
-        """One figure of this run (a key of auvbench.figures.FIGURES) as a matplotlib Figure."""
-        from auvbench.api import plot_result
-
-        return plot_result(self, kind)
-
-    def to_pandas(self):
-        """The stored trajectory as a DataFrame with :attr:`columns`."""
-        import pandas as pd
-
-        return pd.DataFrame(self.table(), columns=self.columns)
+def outcome(out: engine.EngineOutput, missing=None) -> dict[str, Any]:
+    """The metrics of a run (``missing`` for each one if it failed) and its failure record."""
+    failed = out.status != engine.FAIL_NONE
+    values = dict.fromkeys(METRIC_KEYS, missing) if failed else from_accumulators(out.acc)
+    return {
+        **values,
+        "diverged": failed,
+        "t_diverged": float(out.t_fail) if failed else (None if missing is None else math.nan),
+        "failure": engine.FAIL_REASONS[out.status] or (None if missing is None else ""),
+    }
 
 
 def run(scenario: Scenario, method: Method) -> RunResult:
     """Simulate one (scenario, method) pair with the fixed-step RK4 engine."""
     start = time.perf_counter()
-    pr = build_problem(scenario, method)
-    tab = build_schedules(scenario, method)
-    mp = method_params(method, scenario.vehicle)
-    X0 = initial_state(scenario, pr, tab, mp)
-    dt = scenario.dt
-    n_steps = scenario.n_steps
-    every = round(scenario.output_interval / dt)
-    n_window = round(scenario.window_start / dt)
-    T, XS, SIG, acc, stored, status, t_fail, extra = simulate_method(
-        method, scenario.vehicle, X0, dt, n_steps, every, n_window, pr, tab, mp
-    )
+    inp = prepare(scenario, method)
+    out, law_names = simulate(method, inp, scenario.vehicle)
     wall = time.perf_counter() - start
-
-    failed = status != engine.FAIL_NONE
-    values = dict.fromkeys(METRIC_KEYS) if failed else from_accumulators(acc)
+    result = outcome(out)
     metrics = {
         "scenario": scenario.name,
         "method": method.name,
-        **values,
-        "diverged": failed,
-        "t_diverged": None if not failed else float(t_fail),
-        "failure": engine.FAIL_REASONS[status] or None,
+        **{k: result[k] for k in METRIC_KEYS},
+        "diverged": result["diverged"],
+        "t_diverged": result["t_diverged"],
+        "failure": result["failure"],
         "window_start": scenario.window_start,
         "window_end": scenario.duration,
-        "n_samples": int(acc[0]),
-        "dt": dt,
+        "n_samples": int(out.acc[0]),
+        "dt": scenario.dt,
         "frame": method.frame,
         "sgn": method.sgn,
         "config_hash": config_hash(scenario.resolved, method.resolved),
     }
-    from auvbench import __version__
-
     manifest = {
         "scenario": scenario.name,
         "method": method.name,
         "config_hash": metrics["config_hash"],
         "auvbench_version": __version__,
-        "dt": dt,
-        "n_steps": n_steps,
+        "dt": scenario.dt,
+        "n_steps": scenario.n_steps,
         "output_interval": scenario.output_interval,
         "wall_time_s": wall,
         "sources": {"scenario": scenario.source, "method": method.source},
         "scenario_config": scenario.resolved,
         "method_config": method.resolved,
     }
-    names, Z = extra if extra is not None else ((), None)
-    return RunResult(scenario.name, method.name, T[:stored], XS[:stored], SIG[:stored], metrics, manifest, names,
-                     None if Z is None else Z[:stored])  # fmt: skip
-
-
-def simulate_method(method: Method, vehicle, X0, dt, n_steps, every, n_window, pr, tab, mp):
-    """engine.simulate for the built-in controllers; the interpreted loop of auvbench.external for a python law.
-
-    Returns engine.simulate's tuple plus (law state names, their stored values) or None.
-    """
-    if method.controller == "python":
-        from auvbench import external
-        from auvbench.plugins import load_law
-
-        c = method.controller_params
-        from auvbench.plugins import CompiledLaw
-
-        law = load_law(c["entry"], c["params"], vehicle)
-        run_law = external.simulate_compiled if isinstance(law, CompiledLaw) else external.simulate
-        return run_law(law, X0, dt, n_steps, every, n_window, pr, tab, mp)
-    return (*engine.simulate(X0, dt, n_steps, every, n_window, pr, tab, mp), None)
+    n = out.n_stored
+    return RunResult(
+        scenario=scenario.name,
+        method=method.name,
+        t=out.t[:n],
+        states=out.states[:n, :N_STATES],
+        signals=out.signals[:n],
+        metrics=metrics,
+        manifest=manifest,
+        state_names=STATES,
+        signal_names=SIGNALS,
+        law_names=law_names,
+        law_states=out.states[:n, N_STATES:] if law_names else None,
+    )

@@ -52,8 +52,16 @@ def bootstrap_ci(values, statistic, seed: int = 0) -> tuple[float, float]:
     for method in ("BCa", "percentile"):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            res = bootstrap((v,), statistic, n_resamples=N_RESAMPLES, confidence_level=0.95, method=method,
-                            vectorized=True, axis=-1, rng=np.random.default_rng(seed))  # fmt: skip
+            res = bootstrap(
+                (v,),
+                statistic,
+                n_resamples=N_RESAMPLES,
+                confidence_level=0.95,
+                method=method,
+                vectorized=True,
+                axis=-1,
+                rng=np.random.default_rng(seed),
+            )
         lo, hi = float(res.confidence_interval.low), float(res.confidence_interval.high)
         if math.isfinite(lo) and math.isfinite(hi):
             return lo, hi

@@ -6,12 +6,14 @@ the number of workers or the order in which chunks finish. Every method runs on 
 (paired). Runs are grouped into chunks; each finished chunk is written atomically under the study's folder
 (named for a hash of the resolved study, its seed and its sweep grid) and is skipped when the same command
 runs again, so an interrupted study resumes where it stopped. A run that fails is kept, with its conditions.
+
+This module returns data and writes data files (chunks, runs table, summary.csv, paired.csv, study.json);
+the report layer draws the figures and writes summary.md.
 """
 
 from __future__ import annotations
 
 import itertools
-import math
 import os
 import time
 from dataclasses import dataclass
@@ -20,13 +22,11 @@ from typing import Any
 
 import numpy as np
 
-from auvbench import engine
-from auvbench import environment as env
+from auvbench import batch
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
-from auvbench.methods import method_params
-from auvbench.metrics import METRIC_KEYS, from_accumulators
-from auvbench.runner import build_problem, build_schedules, initial_state, simulate_method
-from auvbench.vehicle import make_vehicle, table1_of
+from auvbench.io import atomic_write_bytes, atomic_write_text, write_json
+from auvbench.metrics import METRIC_KEYS
+from auvbench.runner import outcome, prepare, simulate
 
 #: The metrics a study summarises (peak inputs included: an unrealistic torque is part of the comparison).
 STUDY_METRICS = METRIC_KEYS
@@ -60,8 +60,11 @@ def _sample(rng: np.random.Generator, dist: dict[str, list[float]]) -> float:
 
 def _channels_with_terms(study: Study, group: str) -> list[str]:
     """The channels of a group that the scenario drives (any term with a non-zero amplitude)."""
-    return [name.split(".", 1)[1] for name, sched in study.scenario.schedules.items()
-            if name.startswith(group + ".") and any(t.a != 0.0 for p in sched for t in p.terms)]  # fmt: skip
+    return [
+        name.split(".", 1)[1]
+        for name, sched in study.scenario.schedules.items()
+        if name.startswith(group + ".") and any(t.a != 0.0 for p in sched for t in p.terms)
+    ]
 
 
 def draw_conditions(study: Study, run: int) -> dict[str, float]:
@@ -85,75 +88,28 @@ def draw_conditions(study: Study, run: int) -> dict[str, float]:
     return out
 
 
-def _term_channels(tab: env.ScheduleTable) -> np.ndarray:
-    """The channel index of every term of a packed schedule table."""
-    out = np.zeros(tab.term_a.shape[0], dtype=np.int64)
-    for c in range(len(env.CHANNELS)):
-        for k in range(tab.piece_ptr[c], tab.piece_ptr[c + 1]):
-            out[tab.term_ptr[k] : tab.term_ptr[k + 1]] = c
-    return out
+def plant_keys(study: Study) -> tuple[str, ...]:
+    """The Table 1 entries a study's plant draws and `plant.scale` sweeps perturb."""
+    return tuple((study.draws.get("plant") or {}).get("keys") or PLANT_DRAW_KEYS)
 
 
-def perturbed_inputs(study: Study, method, conditions: dict[str, float], sweep: dict[str, float]):
-    """Engine inputs (problem, schedules, method params, initial state) of one run of one method."""
+def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float]) -> dict[str, Any]:
+    """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record."""
     sc = study.scenario
-    pr = build_problem(sc, method)
-    tab = build_schedules(sc, method)
-    chan = _term_channels(tab)
-    a, omega, phi = tab.term_a.copy(), tab.term_omega.copy(), tab.term_phi.copy()
-    sinusoid = np.isin(tab.term_kind, [env.TERM_SIN, env.TERM_COS])  # frequency and phase apply to these only
-    for name, value in conditions.items():
-        group, what, key = name.split(".")
-        if group in ("current", "disturbance"):
-            sel = chan == env.CHANNELS.index(f"{group}.{what}")
-            if key == "amplitude_scale":
-                a[sel] *= value
-            elif key == "omega_scale":
-                omega[sel & sinusoid] *= value
-            else:
-                phi[sel & sinusoid] += value
-    for name, value in sweep.items():
-        if name in ("current.scale", "disturbance.scale", "current.omega_scale"):
-            group = name.split(".")[0]
-            sel = np.isin(chan, [i for i, c in enumerate(env.CHANNELS) if c.startswith(group + ".")])
-            if name.endswith("omega_scale"):
-                omega[sel & sinusoid] *= value
-            else:
-                a[sel] *= value
-    tab = tab._replace(term_a=a, term_omega=omega, term_phi=phi)
-    table = table1_of(sc.plant)
-    for name, value in conditions.items():
-        if name.startswith("plant."):
-            table[name.split(".")[1]] *= value
-    if "plant.scale" in sweep:
-        plant_keys = (study.draws.get("plant") or {}).get("keys") or PLANT_DRAW_KEYS
-        for key in plant_keys:
-            table[key] *= sweep["plant.scale"]
-    pr = pr._replace(plant=make_vehicle(**table))
-    mp = method_params(method, sc.vehicle)
-    offsets = {n.split(".")[1]: v for n, v in conditions.items() if n.startswith("initial.")}
-    return pr, tab, mp, initial_state(sc, pr, tab, mp, offsets)
+    inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False)
+    out, _ = simulate(method, inp, sc.vehicle)
+    return outcome(out, missing=float("nan"))
 
 
 def run_task(task: Task) -> list[dict[str, Any]]:
     """Every method on runs [first, last) of one sweep point: one row per (run, method)."""
-    study, sc = task.study, task.study.scenario
     sweep = dict(task.values)
-    n_window = round(sc.window_start / sc.dt)
     rows = []
     for run in range(task.first, task.last):
-        conditions = draw_conditions(study, run)
-        for method in study.methods:
-            pr, tab, mp, X0 = perturbed_inputs(study, method, conditions, sweep)
-            res = simulate_method(method, sc.vehicle, X0, sc.dt, sc.n_steps, sc.n_steps, n_window, pr, tab, mp)
-            status, t_fail = res[5], res[6]
-            failed = status != engine.FAIL_NONE
-            metrics = dict.fromkeys(METRIC_KEYS, math.nan) if failed else from_accumulators(res[3])
-            rows.append({
-                "point": task.point, "run": run, "method": method.name, **sweep, **conditions, **metrics,
-                "diverged": failed, "t_diverged": float(t_fail) if failed else math.nan,
-                "failure": engine.FAIL_REASONS[status],
-            })  # fmt: skip
+        conditions = draw_conditions(task.study, run)
+        for method in task.study.methods:
+            result = simulate_run(task.study, method, conditions, sweep)
+            rows.append({"point": task.point, "run": run, "method": method.name, **sweep, **conditions, **result})
     return rows
 
 
@@ -192,66 +148,43 @@ def _chunk_path(folder: Path, task: Task) -> Path:
 def _write_chunk(folder: Path, task: Task, rows: list[dict[str, Any]]) -> None:
     import pandas as pd
 
-    from auvbench.results import atomic_write_text
-
     atomic_write_text(_chunk_path(folder, task), pd.DataFrame(rows).to_csv(index=False, float_format="%.17g"))
 
 
-def _local_pool(jobs: int):
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor
-
-    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-    return ProcessPoolExecutor(max_workers=jobs, mp_context=ctx)
-
-
-def execute(tasks: list[Task], folder: Path, jobs: int, scheduler: str | None = None, progress=None) -> dict:
+def run_chunks(tasks: list[Task], folder: Path, jobs: int, scheduler: str | None = None, progress=None) -> dict:
     """Run every task whose chunk is not on disk yet; returns counts and the executor used."""
     todo = [t for t in tasks if not _chunk_path(folder, t).is_file()]
     n_methods = len(tasks[0].study.methods)
-    on_disk = sum(t.last - t.first for t in tasks) * n_methods - sum(t.last - t.first for t in todo) * n_methods
-    counts = {"chunks": len(tasks), "resumed_from": len(tasks) - len(todo), "simulations_computed":
-              sum(t.last - t.first for t in todo) * n_methods}  # fmt: skip
+    computed = sum(t.last - t.first for t in todo) * n_methods
+    on_disk = sum(t.last - t.first for t in tasks) * n_methods - computed
+    counts = {"chunks": len(tasks), "resumed_from": len(tasks) - len(todo), "simulations_computed": computed}
     if progress is not None:
         progress.update(on_disk)
     if not todo:
         return {**counts, "executor": "none (all chunks on disk)"}
-    if scheduler:
-        from dask.distributed import Client, as_completed
-
-        with Client(scheduler, timeout="10s") as client:
-            futures = {client.submit(run_task, t, pure=False, key=f"auvbench-{folder.name}-{t.key}"): t for t in todo}
-            for fut in as_completed(futures):
-                _finish(folder, futures[fut], fut.result(), progress)
-        executor = f"dask {scheduler}"
-    elif jobs <= 1:
-        for t in todo:
-            _finish(folder, t, run_task(t), progress)
-        executor = "serial"
-    else:
-        from concurrent.futures import as_completed
-
-        with _local_pool(jobs) as pool:
-            futures = {pool.submit(run_task, t): t for t in todo}
-            for fut in as_completed(futures):
-                _finish(folder, futures[fut], fut.result(), progress)
-        executor = f"local process pool, {jobs} workers"
-    return {**counts, "executor": executor}
+    processes = batch.needs_processes(tasks[0].study.methods)
+    for task, rows in batch.map_unordered(
+        run_task, todo, jobs, processes, scheduler, key=lambda t: f"auvbench-{folder.name}-{t.key}"
+    ):
+        _write_chunk(folder, task, rows)
+        if progress is not None:
+            progress.update(len(rows))
+    return {**counts, "executor": batch.describe(jobs, processes, scheduler)}
 
 
-def _finish(folder: Path, task: Task, rows, progress) -> None:
-    _write_chunk(folder, task, rows)
-    if progress is not None:
-        progress.update(len(rows))
-
-
-def collect(folder: Path, tasks: list[Task]):
+def read_chunks(folder: Path, tasks: list[Task]):
     """Every chunk of the study, in (point, run, method) order, as one DataFrame."""
     import pandas as pd
 
-    frames = [pd.read_csv(_chunk_path(folder, t), keep_default_na=False, na_values=["nan", "NaN", ""],
-                          dtype={"failure": str, "method": str})
-              for t in tasks]  # fmt: skip
+    frames = [
+        pd.read_csv(
+            _chunk_path(folder, t),
+            keep_default_na=False,
+            na_values=["nan", "NaN", ""],
+            dtype={"failure": str, "method": str},
+        )
+        for t in tasks
+    ]
     df = pd.concat(frames, ignore_index=True)
     order = {m.name: i for i, m in enumerate(tasks[0].study.methods)}
     df["_m"] = df["method"].map(order)
@@ -290,15 +223,15 @@ def paired_table(df, study: Study):
         for other in (m.name for m in study.methods if m.name != study.reference):
             oth = g[g["method"] == other].set_index("run").reindex(ref.index)
             for metric in STUDY_METRICS:
-                rows.append({"point": point, "reference": study.reference, "other": other, "metric": metric,
-                             **paired(ref[metric].to_numpy(), oth[metric].to_numpy())})  # fmt: skip
+                comparison = paired(ref[metric].to_numpy(), oth[metric].to_numpy())
+                rows.append(
+                    {"point": point, "reference": study.reference, "other": other, "metric": metric, **comparison}
+                )
     return pd.DataFrame(rows)
 
 
 def write_runs_table(folder: Path, df) -> Path:
     """The per-run table: Parquet if pyarrow is installed, else CSV."""
-    from auvbench.results import atomic_write_bytes, atomic_write_text
-
     try:
         import io
 
@@ -314,23 +247,43 @@ def write_runs_table(folder: Path, df) -> Path:
     return path
 
 
-def run_study(
-    study: Study, out: Path, kind: str, grid: dict[str, tuple[float, float, int]], jobs: int,
-    scheduler: str | None = None, progress_bar: bool = True,
-) -> dict[str, Any]:  # fmt: skip
-    """Plan, execute (resuming), collect, summarise and draw one study; returns its record."""
-    from tqdm import tqdm
+@dataclass(frozen=True)
+class StudyResult:
+    """A finished study: its record (study.json), the per-run table and its summaries."""
 
-    from auvbench.results import atomic_write_text, write_json
+    record: dict[str, Any]
+    runs: Any  # DataFrame, one row per (point, run, method)
+    summary: Any
+    paired: Any
+    study: Study
+    kind: str
+    grid: dict[str, tuple[float, float, int]]
+
+    @property
+    def folder(self) -> Path:
+        return Path(self.record["folder"])
+
+
+def run_study(
+    study: Study,
+    out: Path,
+    kind: str,
+    grid: dict[str, tuple[float, float, int]],
+    jobs: int,
+    scheduler: str | None = None,
+    progress_bar: bool = True,
+) -> StudyResult:
+    """Plan, execute (resuming), collect and summarise one study; writes its data files."""
+    from tqdm import tqdm
 
     folder = study_folder(out, study, kind, grid)
     tasks = plan(study, grid)
     total = sum(t.last - t.first for t in tasks) * len(study.methods)
     start = time.perf_counter()
     with tqdm(total=total, desc=f"{study.name} ({kind})", unit="run", disable=None if progress_bar else True) as bar:
-        info = execute(tasks, folder, jobs, scheduler, bar)
+        info = run_chunks(tasks, folder, jobs, scheduler, bar)
     wall = time.perf_counter() - start
-    df = collect(folder, tasks)
+    df = read_chunks(folder, tasks)
     runs_path = write_runs_table(folder, df)
     summary = summary_table(df, study)
     pairs = paired_table(df, study)
@@ -339,18 +292,24 @@ def run_study(
     points = sweep_points(grid)
     computed = info["simulations_computed"]
     record = {
-        "study": study.name, "kind": kind, "folder": str(folder), "runs": study.runs, "seed": study.seed,
-        "methods": [m.name for m in study.methods], "reference": study.reference,
-        "grid": {k: list(v) for k, v in grid.items()}, "points": [dict(p) for p in points],
-        "simulations": total, "chunks": info["chunks"], "chunks_resumed": info["resumed_from"],
-        "executor": info["executor"], "wall_time_s": wall,
+        "study": study.name,
+        "kind": kind,
+        "folder": str(folder),
+        "runs": study.runs,
+        "seed": study.seed,
+        "methods": [m.name for m in study.methods],
+        "reference": study.reference,
+        "grid": {k: list(v) for k, v in grid.items()},
+        "points": [dict(p) for p in points],
+        "simulations": total,
+        "chunks": info["chunks"],
+        "chunks_resumed": info["resumed_from"],
+        "executor": info["executor"],
+        "wall_time_s": wall,
         "simulations_per_s": (computed / wall) if computed > 0 and wall > 0 else None,
-        "runs_table": runs_path.name, "config": study.resolved, "cores": os.cpu_count(),
-    }  # fmt: skip
+        "runs_table": runs_path.name,
+        "config": study.resolved,
+        "cores": os.cpu_count(),
+    }
     write_json(folder / "study.json", record)
-    from auvbench.report import study_figures, study_markdown
-
-    record["figures"] = [str(p) for p in study_figures(folder, df, study, kind, grid)]
-    atomic_write_text(folder / "summary.md", study_markdown(record, summary, pairs, study))
-    write_json(folder / "study.json", record)
-    return record
+    return StudyResult(record, df, summary, pairs, study, kind, grid)

@@ -9,22 +9,27 @@ deterministic search from the cache, so an interrupted search resumes where it s
 Budgets are counted in simulations: a tuning evaluation runs the study's training draws (``runs`` of the
 study); a calibration evaluation runs case 1 and case 2. With population P and draws R, a budget B gives
 ``B // (P R)`` generations: every method spends exactly the same number of simulations.
+
+This module returns data and writes data files (tuned method files, checkpoints, summary.json,
+calibration.json); the report layer writes their markdown.
 """
 
 from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from auvbench import engine
-from auvbench.config import Method, Scenario, Study, config_hash
-from auvbench.metrics import from_accumulators
-from auvbench.study import draw_conditions, perturbed_inputs
+from auvbench import batch, paper
+from auvbench._version import __version__
+from auvbench.config import Method, Scenario, Study, config_hash, load_method, write_method_file
+from auvbench.io import atomic_write_text, write_json
+from auvbench.runner import outcome, prepare, simulate
+from auvbench.study import draw_conditions, simulate_run
 
 POPULATION = 16
 CALIBRATION_PENALTY = 25.0  # added to the calibration objective per failed case (a log-ratio of e^5)
@@ -45,29 +50,21 @@ def search_bounds(method: Method) -> list[tuple[float, float]]:
     ]
 
 
-def _simulate(study_or_none, scenario: Scenario, method: Method, conditions=None) -> dict[str, Any]:
-    """One run (perturbed by study conditions, or nominal) -> metrics dict with 'diverged'."""
-    from auvbench.methods import method_params
-    from auvbench.runner import build_problem, build_schedules, initial_state
-
-    if study_or_none is not None:
-        pr, tab, mp, X0 = perturbed_inputs(study_or_none, method, conditions, {})
-    else:
-        pr, tab = build_problem(scenario, method), build_schedules(scenario, method)
-        mp = method_params(method, scenario.vehicle)
-        X0 = initial_state(scenario, pr, tab, mp)
-    n_window = round(scenario.window_start / scenario.dt)
-    from auvbench.runner import simulate_method
-
-    res = simulate_method(method, scenario.vehicle, X0, scenario.dt, scenario.n_steps, scenario.n_steps, n_window,
-                          pr, tab, mp)  # fmt: skip
-    if res[5] != engine.FAIL_NONE:
+def _record(result: dict[str, Any]) -> dict[str, Any]:
+    """{'diverged': True} for a failed run, else {'diverged': False, **metrics}."""
+    if result["diverged"]:
         return {"diverged": True}
-    return {"diverged": False, **from_accumulators(res[3])}
+    return {"diverged": False, **{k: v for k, v in result.items() if k not in ("diverged", "t_diverged", "failure")}}
+
+
+def nominal_run(scenario: Scenario, method: Method) -> dict[str, Any]:
+    """One unperturbed run -> its metrics with 'diverged'."""
+    out, _ = simulate(method, prepare(scenario, method, store=False), scenario.vehicle)
+    return _record(outcome(out))
 
 
 def objective_value(records: list[dict[str, Any]], objective: dict[str, Any], limits: dict[str, float] | None):
-    """Mean over draws of sum(objective metrics), plus penalties (see config.ObjectiveSpec).
+    """Mean over draws of sum(objective metrics), plus penalties (see config.schema.ObjectiveSpec).
 
     A failed draw contributes `divergence_penalty` instead of its metrics; a surviving draw adds
     `torque_penalty` x the sum over X, M, N of max(0, peak / limit - 1) when the vehicle declares limits.
@@ -93,23 +90,22 @@ class TuningObjective:
 
     def __call__(self, x) -> float:
         m = self.method.with_params(decode(self.method, x))
-        recs = [_simulate(self.study, self.study.scenario, m, draw_conditions(self.study, i))
-                for i in range(self.study.runs)]  # fmt: skip
+        recs = [
+            _record(simulate_run(self.study, m, draw_conditions(self.study, i), {})) for i in range(self.study.runs)
+        ]
         limits = self.study.scenario.resolved["vehicle"].get("actuator_limits")
         return objective_value(recs, self.study.objective, limits)
 
 
 def log_ratio_loss(ours: dict[str, dict[str, float]], method: str) -> float:
     """Sum over the 8 published cells of log(ours / paper)^2 (a failed case costs CALIBRATION_PENALTY)."""
-    from auvbench.report import INDICATORS, paper_value
-
     loss = 0.0
     for case, rec in ours.items():
         if rec["diverged"]:
             loss += CALIBRATION_PENALTY
             continue
-        for key, _ in INDICATORS:
-            loss += math.log(max(rec[key], 1e-12) / paper_value(case, method, key)) ** 2
+        for key in paper.INDICATOR_KEYS:
+            loss += math.log(max(rec[key], 1e-12) / paper.paper_value(case, method, key)) ** 2
     return loss
 
 
@@ -123,7 +119,7 @@ class CalibrationObjective:
 
     def __call__(self, x) -> float:
         m = self.method.with_params(decode(self.method, x))
-        ours = {sc.name: _simulate(None, sc, m) for sc in self.scenarios}
+        ours = {sc.name: nominal_run(sc, m) for sc in self.scenarios}
         return log_ratio_loss(ours, self.paper_name)
 
 
@@ -134,8 +130,8 @@ class CachedMap:
     deterministic search replays cached generations instantly.
     """
 
-    def __init__(self, path: Path, jobs: int, bar=None, sims_per_eval: int = 1):
-        self.path, self.jobs, self.bar, self.sims_per_eval = path, jobs, bar, sims_per_eval
+    def __init__(self, path: Path, jobs: int, processes: bool, bar=None, sims_per_eval: int = 1):
+        self.path, self.jobs, self.processes, self.bar, self.sims_per_eval = path, jobs, processes, bar, sims_per_eval
         self.cache: dict[str, float] = json.loads(path.read_text()) if path.is_file() else {}
         self.evaluations = 0
         self.best = math.inf
@@ -149,11 +145,11 @@ class CachedMap:
         xs = [np.asarray(x, dtype=float) for x in iterable]
         missing = [x for x in xs if self.key(x) not in self.cache]
         if missing:
-            values = self._map(func, missing)
+            if self._pool is None and self.jobs > 1:
+                self._pool = batch.local_executor(self.jobs, self.processes)
+            values = batch.map_ordered(func, missing, self.jobs, self.processes, self._pool)
             for x, v in zip(missing, values, strict=True):
                 self.cache[self.key(x)] = float(v)
-            from auvbench.results import atomic_write_text
-
             atomic_write_text(self.path, json.dumps(self.cache))
         out = [self.cache[self.key(x)] for x in xs]
         self.evaluations += len(xs)
@@ -163,22 +159,14 @@ class CachedMap:
             self.bar.set_postfix_str(f"best {self.best:.4g}")
         return out
 
-    def _map(self, func, xs):
-        if self.jobs <= 1:
-            return [func(x) for x in xs]
-        if self._pool is None:
-            from auvbench.study import _local_pool
-
-            self._pool = _local_pool(self.jobs)
-        return list(self._pool.map(func, xs))
-
     def close(self):
         if self._pool is not None:
             self._pool.shutdown()
 
 
-def run_search(func, method: Method, budget: int, sims_per_eval: int, seed: int, checkpoint: Path, jobs: int,
-               desc: str) -> dict[str, Any]:  # fmt: skip
+def run_search(
+    func, method: Method, budget: int, sims_per_eval: int, seed: int, checkpoint: Path, jobs: int, desc: str
+) -> dict[str, Any]:
     """differential_evolution within `budget` simulations; returns the best values and the exact counts."""
     from scipy.optimize import differential_evolution
     from scipy.stats import qmc
@@ -192,48 +180,39 @@ def run_search(func, method: Method, budget: int, sims_per_eval: int, seed: int,
     init = qmc.scale(qmc.LatinHypercube(d=len(bounds), seed=seed).random(POPULATION), lo, hi)
     used = generations * POPULATION * sims_per_eval
     with tqdm(total=used, desc=desc, unit="sim", disable=None) as bar:
-        mapper = CachedMap(checkpoint, jobs, bar, sims_per_eval)
+        mapper = CachedMap(checkpoint, jobs, batch.needs_processes([method]), bar, sims_per_eval)
         try:
-            res = differential_evolution(func, bounds, init=init, maxiter=generations - 1, seed=seed, polish=False,
-                                         updating="deferred", workers=mapper, tol=0.0, atol=0.0)  # fmt: skip
+            res = differential_evolution(
+                func,
+                bounds,
+                init=init,
+                maxiter=generations - 1,
+                seed=seed,
+                polish=False,
+                updating="deferred",
+                workers=mapper,
+                tol=0.0,
+                atol=0.0,
+            )
         finally:
             mapper.close()
     values = decode(method, res.x)
-    at_bound = [name for (name, sp), xi, (b0, b1) in zip(method.search.items(), res.x, bounds, strict=True)
-                if min(xi - b0, b1 - xi) <= 0.01 * (b1 - b0)]  # fmt: skip
+    at_bound = [
+        name
+        for (name, _), xi, (b0, b1) in zip(method.search.items(), res.x, bounds, strict=True)
+        if min(xi - b0, b1 - xi) <= 0.01 * (b1 - b0)
+    ]
     return {
-        "values": values, "objective": float(res.fun), "simulations": mapper.evaluations * sims_per_eval,
-        "evaluations": mapper.evaluations, "generations": generations, "population": POPULATION,
-        "budget": budget, "seed": seed, "at_bound": at_bound,
-    }  # fmt: skip
-
-
-def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: int) -> dict[str, Any]:
-    """Tune one method on the study's training draws; writes <out>/tuned/<method>.yaml."""
-    from auvbench import __version__
-    from auvbench.config import write_method_file
-
-    if not method.search:
-        raise ValueError(f"{method.name}: its method file declares no search space")
-    study_hash = config_hash(study.resolved)
-    folder = Path(out) / "tuned"
-    checkpoint = (
-        folder / "checkpoints" / f"{method.name}-{config_hash(study.resolved, method.resolved, budget, seed)[:12]}.json"
-    )  # noqa: E501
-    checkpoint.parent.mkdir(parents=True, exist_ok=True)
-    func = TuningObjective(study, method)
-    found = run_search(func, method, budget, study.runs, seed, checkpoint, jobs, f"tune {method.name}")
-    default = func(_encode(method))
-    tuned = method.with_params(found["values"])
-    provenance = {
-        "made_by": "auvbench tune", "tuned_from": method.name, "study": study.name, "study_hash": study_hash,
-        "training_draws": study.runs, "training_seed": study.seed, "search_seed": seed, "budget": budget,
-        "simulations": found["simulations"], "objective": study.objective, "objective_value": found["objective"],
-        "default_objective_value": default, "gains_at_bounds": found["at_bound"], "auvbench_version": __version__,
-    }  # fmt: skip
-    path = write_method_file(tuned, folder / f"{method.name}.yaml", f"{method.name}-tuned", provenance,
-                             f"{method.description} -- tuned by auvbench tune on {study.name}")  # fmt: skip
-    return {**found, "method": method.name, "file": str(path), "default_objective": default, "provenance": provenance}
+        "values": values,
+        "objective": float(res.fun),
+        "simulations": mapper.evaluations * sims_per_eval,
+        "evaluations": mapper.evaluations,
+        "generations": generations,
+        "population": POPULATION,
+        "budget": budget,
+        "seed": seed,
+        "at_bound": at_bound,
+    }
 
 
 def _encode(method: Method) -> np.ndarray:
@@ -249,12 +228,49 @@ def _encode(method: Method) -> np.ndarray:
     return np.array(x)
 
 
-def calibrate(method: Method, scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int,
-              paper_name: str | None = None) -> dict[str, Any]:  # fmt: skip
-    """Gains bringing a method's 8 metrics closest to the paper's; writes <out>/calibrated/<method>.yaml."""
-    from auvbench import __version__
-    from auvbench.config import write_method_file
+def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: int) -> dict[str, Any]:
+    """Tune one method on the study's training draws; writes <out>/tuned/<method>.yaml."""
+    if not method.search:
+        raise ValueError(f"{method.name}: its method file declares no search space")
+    folder = Path(out) / "tuned"
+    key = config_hash(study.resolved, method.resolved, budget, seed)[:12]
+    checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
+    checkpoint.parent.mkdir(parents=True, exist_ok=True)
+    func = TuningObjective(study, method)
+    found = run_search(func, method, budget, study.runs, seed, checkpoint, jobs, f"tune {method.name}")
+    default = func(_encode(method))
+    tuned = method.with_params(found["values"])
+    provenance = {
+        "made_by": "auvbench tune",
+        "tuned_from": method.name,
+        "study": study.name,
+        "study_hash": config_hash(study.resolved),
+        "training_draws": study.runs,
+        "training_seed": study.seed,
+        "search_seed": seed,
+        "budget": budget,
+        "simulations": found["simulations"],
+        "objective": study.objective,
+        "objective_value": found["objective"],
+        "default_objective_value": default,
+        "gains_at_bounds": found["at_bound"],
+        "auvbench_version": __version__,
+    }
+    description = f"{method.description} -- tuned by auvbench tune on {study.name}"
+    path = write_method_file(tuned, folder / f"{method.name}.yaml", f"{method.name}-tuned", provenance, description)
+    return {**found, "method": method.name, "file": str(path), "default_objective": default, "provenance": provenance}
 
+
+def calibrate(
+    method: Method,
+    scenarios: tuple[Scenario, ...],
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    paper_name: str | None = None,
+) -> dict[str, Any]:
+    """Gains bringing a method's 8 metrics closest to the paper's; writes <out>/calibrated/<method>.yaml."""
     paper_name = paper_name or method.name
     folder = Path(out) / "calibrated"
     key = config_hash([s.resolved for s in scenarios], method.resolved, budget, seed)[:12]
@@ -263,14 +279,21 @@ def calibrate(method: Method, scenarios: tuple[Scenario, ...], budget: int, seed
     func = CalibrationObjective(tuple(scenarios), method, paper_name)
     found = run_search(func, method, budget, len(scenarios), seed, checkpoint, jobs, f"calibrate {method.name}")
     calibrated = method.with_params(found["values"])
-    cells = {sc.name: _simulate(None, sc, calibrated) for sc in scenarios}
+    cells = {sc.name: nominal_run(sc, calibrated) for sc in scenarios}
     provenance = {
-        "made_by": "auvbench calibrate --to paper", "calibrated_from": method.name, "budget": budget,
-        "simulations": found["simulations"], "search_seed": seed, "loss": found["objective"],
-        "scenarios": [s.name for s in scenarios], "gains_at_bounds": found["at_bound"], "auvbench_version": __version__,
-    }  # fmt: skip
-    path = write_method_file(calibrated, folder / f"{method.name}.yaml", f"{method.name}-calibrated", provenance,
-                             f"{method.description} -- calibrated to the paper's Tables 2-3")  # fmt: skip
+        "made_by": "auvbench calibrate --to paper",
+        "calibrated_from": method.name,
+        "budget": budget,
+        "simulations": found["simulations"],
+        "search_seed": seed,
+        "loss": found["objective"],
+        "scenarios": [s.name for s in scenarios],
+        "gains_at_bounds": found["at_bound"],
+        "auvbench_version": __version__,
+    }
+    description = f"{method.description} -- calibrated to the paper's Tables 2-3"
+    name = f"{method.name}-calibrated"
+    path = write_method_file(calibrated, folder / f"{method.name}.yaml", name, provenance, description)
     return {**found, "method": method.name, "paper_name": paper_name, "file": str(path), "cells": cells}
 
 
@@ -279,34 +302,48 @@ def calibrate(method: Method, scenarios: tuple[Scenario, ...], budget: int, seed
 RANK_METRICS = ("y_e_mae", "y_e_rmse", "z_e_mae", "z_e_rmse")
 
 
-def tune_all(study: Study, methods: list[Method], budget: int, seed: int, out: Path, jobs: int,
-             heldout_runs: int, heldout_seed: int) -> dict[str, Any]:  # fmt: skip
-    """Tune every method with the same budget, then judge default and tuned gains on held-out draws."""
-    from dataclasses import replace
+def heldout_study(study: Study, methods: list[Method], tuned: list[Method], runs: int, seed: int) -> Study:
+    """The study that judges default and tuned gains on draws the search never saw."""
+    everyone = (*methods, *tuned)
+    resolved = {
+        **study.resolved,
+        "methods": [m.resolved for m in everyone],
+        "runs": runs,
+        "seed": seed,
+        "reference": tuned[-1].name,
+    }
+    return replace(study, methods=everyone, runs=runs, seed=seed, reference=tuned[-1].name, resolved=resolved)
 
-    from auvbench.config import load_method
-    from auvbench.results import atomic_write_text, write_json
 
+def tune_all(
+    study: Study,
+    methods: list[Method],
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    heldout_runs: int,
+    heldout_seed: int,
+) -> dict[str, Any]:
+    """Tune every method with the same budget, then judge default and tuned gains on held-out draws.
+
+    Writes <out>/tuned/summary.json; returns it, with the held-out StudyResult under "heldout_result".
+    """
+    from auvbench.study import run_study
+
+    if heldout_runs > 0 and heldout_seed == study.seed:
+        raise ValueError("the held-out seed must differ from the training seed")
     records = [tune(study, m, budget, seed, out, jobs) for m in methods]
     summary: dict[str, Any] = {"study": study.name, "budget": budget, "seed": seed, "tuned": records}
+    result = None
     if heldout_runs > 0:
-        if heldout_seed == study.seed:
-            raise ValueError("the held-out seed must differ from the training seed")
         tuned = [load_method(r["file"]) for r in records]
-        evaluation = replace(study, methods=tuple(methods) + tuple(tuned), runs=heldout_runs, seed=heldout_seed,
-                             reference=tuned[-1].name,
-                             resolved={**study.resolved, "methods": [m.resolved for m in (*methods, *tuned)],
-                                       "runs": heldout_runs, "seed": heldout_seed,
-                                       "reference": tuned[-1].name})  # fmt: skip
-        from auvbench.study import collect, plan, run_study, study_folder
-
-        record = run_study(evaluation, out, "heldout", {}, jobs)
-        df = collect(study_folder(out, evaluation, "heldout", {}), plan(evaluation, {}))
-        summary["heldout"] = heldout_table(df, evaluation, [m.name for m in methods], [m.name for m in tuned])
-        summary["heldout_folder"] = record["folder"]
+        evaluation = heldout_study(study, methods, tuned, heldout_runs, heldout_seed)
+        result = run_study(evaluation, out, "heldout", {}, jobs)
+        summary["heldout"] = heldout_table(result.runs, evaluation, [m.name for m in methods], [m.name for m in tuned])
+        summary["heldout_folder"] = result.record["folder"]
     write_json(Path(out) / "tuned" / "summary.json", summary)
-    atomic_write_text(Path(out) / "tuned" / "summary.md", tuning_markdown(summary))
-    return summary
+    return {**summary, "heldout_result": result}
 
 
 def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> dict[str, Any]:
@@ -327,95 +364,57 @@ def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> di
     return {"runs": study.runs, "seed": study.seed, "stats": rows, "rankings": rank}
 
 
-def tuning_markdown(summary: dict[str, Any]) -> str:
-    lines = [f"# Equal-budget tuning on {summary['study']}", "",
-             f"Budget: {summary['budget']} simulations per method (differential evolution, population "
-             f"{POPULATION}, seed {summary['seed']}).", "",
-             "| method | simulations | objective default -> tuned | gains at a bound | tuned gains |",
-             "|---|---|---|---|---|"]  # fmt: skip
-    for r in summary["tuned"]:
-        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
-        lines.append(f"| {r['method']} | {r['simulations']} | {r['default_objective']:.4f} -> {r['objective']:.4f} | "
-                     f"{', '.join(r['at_bound']) or '-'} | {gains} |")  # fmt: skip
-    h = summary.get("heldout")
-    if h:
-        lines += ["", f"## Held-out evaluation: {h['runs']} draws, seed {h['seed']} (mean [95 % CI])", "",
-                  "| method | " + " | ".join(RANK_METRICS) + " | failed | peak N median |",
-                  "|---|" + "---|" * (len(RANK_METRICS) + 2)]  # fmt: skip
-        for name, st in h["stats"].items():
-            cells = [
-                f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]" for m in RANK_METRICS
-            ]
-            lines.append(f"| {name} | " + " | ".join(cells) +
-                         f" | {st['y_e_rmse']['failure_rate']:.1%} | {st['peak_N']['median']:.0f} |")  # fmt: skip
-        lines += ["", "Rankings by mean (best first):", ""]
-        for metric, rk in h["rankings"].items():
-            lines.append(f"- {metric}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}")
-    return "\n".join(lines) + "\n"
-
-
-def calibrate_all(methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path,
-                  jobs: int) -> dict[str, Any]:  # fmt: skip
+def calibrate_all(
+    methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int
+) -> dict[str, Any]:
     """Calibrate each method to the paper; report cells, tolerances, orderings, bounds and peak torques."""
-    from auvbench.report import INDICATORS, PAPER_VALUES, paper_value
-    from auvbench.results import atomic_write_text, write_json
-
     records = [calibrate(m, scenarios, budget, seed, out, jobs) for m in methods]
     cells = []
     for r in records:
         for case, rec in r["cells"].items():
-            for key, label in INDICATORS:
-                ref = paper_value(case, r["paper_name"], key)
+            for key, label in paper.INDICATORS:
+                ref = paper.paper_value(case, r["paper_name"], key)
                 ours = None if rec["diverged"] else rec[key]
                 rel = None if ours is None or ref is None else ours / ref - 1.0
-                cells.append({"method": r["method"], "case": case, "indicator": label, "key": key, "ours": ours,
-                              "paper": ref, "rel_error": rel})  # fmt: skip
+                cells.append(
+                    {
+                        "method": r["method"],
+                        "case": case,
+                        "indicator": label,
+                        "key": key,
+                        "ours": ours,
+                        "paper": ref,
+                        "rel_error": rel,
+                    }
+                )
     rels = [abs(c["rel_error"]) for c in cells if c["rel_error"] is not None]
     within = {f"{int(t * 100)}%": sum(v <= t for v in rels) for t in (0.10, 0.15, 0.25)}
-    orderings = []
-    names = {r["paper_name"]: r for r in records}
-    if set(PAPER_VALUES["case1"]) <= set(names):
-        for case in PAPER_VALUES:
-            for i, (key, label) in enumerate(INDICATORS):
-                if any(names[m]["cells"][case]["diverged"] for m in names):
-                    continue
-                ours = sorted(PAPER_VALUES[case], key=lambda m: names[m]["cells"][case][key])
-                theirs = sorted(PAPER_VALUES[case], key=lambda m: PAPER_VALUES[case][m][i])
-                orderings.append({"case": case, "indicator": label, "ours": ours, "paper": theirs,
-                                  "holds": ours == theirs})  # fmt: skip
-    summary = {"budget": budget, "seed": seed, "scenarios": [s.name for s in scenarios], "records": records,
-               "cells": cells, "n_cells": len(cells), "within": within, "orderings": orderings}  # fmt: skip
-    write_json(Path(out) / "calibration.json", summary)
-    atomic_write_text(Path(out) / "calibration.md", calibration_markdown(summary))
-    return summary
-
-
-def calibration_markdown(s: dict[str, Any]) -> str:
-    lines = ["# Calibration to the paper's Tables 2-3", "",
-             f"Per method, differential evolution ({s['budget']} simulations, seed {s['seed']}) minimising the sum of "
-             "squared log-ratios of its 8 cells to the paper's. Within 10 / 15 / 25 %: "
-             f"{s['within']['10%']} / {s['within']['15%']} / {s['within']['25%']} of {s['n_cells']} cells.", "",
-             "| method | case | indicator | ours | paper | error |", "|---|---|---|---|---|---|"]  # fmt: skip
-    for c in s["cells"]:
-        ours = "failed" if c["ours"] is None else f"{c['ours']:.4f}"
-        err = "-" if c["rel_error"] is None else f"{c['rel_error']:+.1%}"
-        lines.append(f"| {c['method']} | {c['case']} | {c['indicator']} | {ours} | {c['paper']:.4f} | {err} |")
-    lines += [
-        "",
-        "| method | loss | gains at a bound | peak X / M / N (case 1; case 2) | gains |",
-        "|---|---|---|---|---|",
+    by_paper_name = {r["paper_name"]: r for r in records}
+    ranked = {}
+    if set(paper.PAPER_METHODS) <= set(by_paper_name):
+        for case in paper.PAPER_CASES:
+            recs = {m: by_paper_name[m]["cells"].get(case) for m in paper.PAPER_METHODS}
+            if all(rec is not None and not rec["diverged"] for rec in recs.values()):
+                ranked[case] = recs
+    orderings = [
+        {
+            "case": row["case"],
+            "indicator": row["indicator"],
+            "ours": row["ours"],
+            "paper": row["paper"],
+            "holds": row["same_ranking"],
+        }
+        for row in paper.compare_rankings(ranked)
     ]
-    for r in s["records"]:
-        peaks = "; ".join("failed" if c["diverged"] else f"{c['peak_X']:.0f} / {c['peak_M']:.1f} / {c['peak_N']:.0f}"
-                          for c in r["cells"].values())  # fmt: skip
-        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
-        lines.append(
-            f"| {r['method']} | {r['objective']:.4f} | {', '.join(r['at_bound']) or '-'} | {peaks} | {gains} |"
-        )
-    if s["orderings"]:
-        held = sum(o["holds"] for o in s["orderings"])
-        lines += ["", f"The paper's full ranking holds in {held} of {len(s['orderings'])} cells:", ""]
-        for o in s["orderings"]:
-            lines.append(f"- {o['case']} {o['indicator']}: {'holds' if o['holds'] else 'differs'} "
-                         f"(ours {' < '.join(o['ours'])}; paper {' < '.join(o['paper'])})")  # fmt: skip
-    return "\n".join(lines) + "\n"
+    summary = {
+        "budget": budget,
+        "seed": seed,
+        "scenarios": [s.name for s in scenarios],
+        "records": records,
+        "cells": cells,
+        "n_cells": len(cells),
+        "within": within,
+        "orderings": orderings,
+    }
+    write_json(Path(out) / "calibration.json", summary)
+    return summary

@@ -12,13 +12,9 @@ from typing import NamedTuple
 from auvbench.jit import kernel
 
 #: Names of the Table 1 entries, in the order of the paper's table (units in the comments of Vehicle).
-TABLE1_FIELDS = (
-    "m", "L", "z_g", "G",
-    "X_u", "Y_v", "Z_w", "M_q", "N_r",
-    "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot",
-    "X_uu", "Y_vv", "Z_ww", "M_qq", "N_rr",
-    "I_yy", "I_zz",
-)  # fmt: skip
+TABLE1_FIELDS = tuple(
+    "m L z_g G X_u Y_v Z_w M_q N_r X_udot Y_vdot Z_wdot M_qdot N_rdot X_uu Y_vv Z_ww M_qq N_rr I_yy I_zz".split()
+)
 
 
 class Vehicle(NamedTuple):
@@ -108,10 +104,7 @@ def model_terms(veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, 
 
 
 @kernel
-def kinematics(
-    theta: float, psi: float, u_r: float, v_r: float, w_r: float, q: float, r: float,
-    cu: float, cv: float, cw: float,
-):  # fmt: skip
+def kinematics(theta, psi, u_r, v_r, w_r, q, r, cu, cv, cw):
     """Earth-frame position and attitude rates, eq. (3); (cu, cv, cw) is the earth-frame current [m/s].
 
     Returns (xdot, ydot, zdot, thetadot, psidot). psidot = r / cos(theta) is singular at |theta| = 90 deg,
@@ -126,11 +119,7 @@ def kinematics(
 
 
 @kernel
-def kinetics(
-    veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, q: float, r: float,
-    X: float, M: float, N: float,
-    tdu: float, tdv: float, tdw: float, tdq: float, tdr: float,
-):  # fmt: skip
+def kinetics(veh: Vehicle, theta, u_r, v_r, w_r, q, r, X, M, N, tdu, tdv, tdw, tdq, tdr):
     """Relative-velocity accelerations, eq. (4) with SPEC §1's fixes.
 
     X, M, N are the inputs X_tau [N], M_tau, N_tau [N m]; td* are the disturbances, as accelerations

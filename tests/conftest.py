@@ -5,7 +5,7 @@ matplotlib.use("Agg")
 import pytest  # noqa: E402
 
 from auvbench.config import load_method, load_scenario  # noqa: E402
-from auvbench.methods import PAPER_METHODS  # noqa: E402
+from auvbench.paper import PAPER_METHODS  # noqa: E402
 from auvbench.runner import run  # noqa: E402
 
 PAPER_CASES = ("case1", "case2")

@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import math
 
-from auvbench.control import SGN_TANH
 from auvbench.jit import kernel
+
+SGN_TANH = 0
+SGN_SIGN = 1
+#: Variant `sgn` of SPEC §5: names used in method files -> engine codes.
+SGN_VARIANTS = {"tanh": SGN_TANH, "sign": SGN_SIGN}
 
 
 @kernel

@@ -12,8 +12,17 @@ def test_stats_median_min_max():
 def test_quick_bench_writes_its_record(tmp_path, capsys):
     main(["--quick", "--out", str(tmp_path)])
     doc = json.loads((tmp_path / "bench-quick.json").read_text())
-    for key in ("us_per_rk4_step", "scaling", "memory", "study_8_runs_s", "batch_compiled", "batch_interpreted",
-                "compiled_over_interpreted", "startup_s", "cores"):  # fmt: skip
+    for key in (
+        "us_per_rk4_step",
+        "scaling",
+        "memory",
+        "study_8_runs_s",
+        "batch_compiled",
+        "batch_interpreted",
+        "compiled_over_interpreted",
+        "startup_s",
+        "cores",
+    ):
         assert key in doc
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
     assert doc["memory"]["stored_rows"] == 3001

@@ -56,8 +56,16 @@ def test_run_writes_every_file_and_the_manifest(short_results):
 
 
 def test_run_comma_separated_methods_and_paths(tmp_path):
-    res = invoke("run", str(ROOT / "case1.yaml"), "--method", "los-ndobs,ilos-ndobs", "--out", str(tmp_path),
-                 "--set", "case1.duration=1.0")  # fmt: skip
+    res = invoke(
+        "run",
+        str(ROOT / "case1.yaml"),
+        "--method",
+        "los-ndobs,ilos-ndobs",
+        "--out",
+        str(tmp_path),
+        "--set",
+        "case1.duration=1.0",
+    )
     assert res.exit_code == 0, res.output
     assert sorted(p.name for p in (tmp_path / "case1").iterdir()) == ["ilos-ndobs", "los-ndobs"]
 
@@ -87,8 +95,18 @@ def test_table_formats(short_results, fmt, marker):
 
 
 def test_failed_run_is_reported_and_exits_1(tmp_path):
-    res = invoke("run", "case1", "--method", "open-loop", "--out", str(tmp_path),
-                 "--set", "case1.duration=30.0", "--set", "case1.limits.cross_track=1.0")  # fmt: skip
+    res = invoke(
+        "run",
+        "case1",
+        "--method",
+        "open-loop",
+        "--out",
+        str(tmp_path),
+        "--set",
+        "case1.duration=30.0",
+        "--set",
+        "case1.limits.cross_track=1.0",
+    )
     assert res.exit_code == 1
     assert "case1/open-loop: FAILED at t =" in res.output
     metrics = json.loads((tmp_path / "case1" / "open-loop" / "metrics.json").read_text())
@@ -108,14 +126,16 @@ def _bad(tmp_path, mutate) -> str:
 @pytest.mark.parametrize(
     "mutate,message",
     [
-        (lambda d: d["current"]["u"][1]["terms"][0].update(omega="fast"),
-         "case2.yaml: current.u[1].terms[0].omega: expected a number, got 'fast'"),
+        (
+            lambda d: d["current"]["u"][1]["terms"][0].update(omega="fast"),
+            "case2.yaml: current.u[1].terms[0].omega: expected a number, got 'fast'",
+        ),
         (lambda d: d.update(speed=2.0), "case2.yaml: speed: unknown key"),
         (lambda d: d.update(dt=-0.01), "case2.yaml: dt: expected a number > 0.0, got -0.01"),
         (lambda d: d.update(dt=0.03), "case2.yaml: dt: expected a step that divides"),
         (lambda d: d["initial"].update(theta="level"), "case2.yaml: initial.theta: expected a number, got 'level'"),
     ],
-)  # fmt: skip
+)
 def test_bad_scenario_is_one_line_exit_2_and_writes_nothing(tmp_path, mutate, message):
     out = tmp_path / "out"
     res = invoke("run", _bad(tmp_path, mutate), "--method", "all", "--out", str(out))
@@ -130,14 +150,18 @@ def test_bad_scenario_is_one_line_exit_2_and_writes_nothing(tmp_path, mutate, me
     [
         (["run", "case2", "--method", "ndo-absk"], "error: unknown method 'ndo-absk' (did you mean 'ndo-absc'?)"),
         (["run", "case9"], "error: unknown scenario 'case9'"),
-        (["run", "case2", "-m", "los-ndobs", "--set", "ndo-absc.guidance.k_alpha=1"],
-         "error: --set ndo-absc.guidance.k_alpha=1: 'ndo-absc' is not a selected case or method"),
+        (
+            ["run", "case2", "-m", "los-ndobs", "--set", "ndo-absc.guidance.k_alpha=1"],
+            "error: --set ndo-absc.guidance.k_alpha=1: 'ndo-absc' is not a selected case or method",
+        ),
         (["run", "case2", "-m", "ndo-absc", "--set", "k_alpha=1"], "error: --set k_alpha=1: expected NAME.KEY=VALUE"),
-        (["run", "case2", "--method", "ndo-absc", "--set", "ndo-absc.guidance.k_alpha=fast"],
-         "error: ndo-absc.yaml (with --set): guidance.k_alpha: expected a number, got 'fast'"),
+        (
+            ["run", "case2", "--method", "ndo-absc", "--set", "ndo-absc.guidance.k_alpha=fast"],
+            "error: ndo-absc.yaml (with --set): guidance.k_alpha: expected a number, got 'fast'",
+        ),
         (["table", "--format", "html"], "error: --format: expected one of markdown, csv, latex, got 'html'"),
     ],
-)  # fmt: skip
+)
 def test_bad_command_lines(tmp_path, args, message):
     res = invoke(*args, "--out", str(tmp_path / "out"))
     assert res.exit_code == 2

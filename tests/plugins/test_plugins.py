@@ -33,7 +33,7 @@ def test_pid_runs_through_the_api_with_its_states():
     # the law's surge integrator integrates u_d - u_r: it grows while the vehicle accelerates from 0.15 m/s
     assert df["law.int_u"].iloc[50] > 0.0
     assert res.metrics["y_e_rmse"] > 0.0 and res.metrics["peak_N"] > 0.0
-    fig = res.plot("errors")
+    fig = api.plot(res, "errors")
     assert len(fig.axes) == 3
 
 
@@ -58,8 +58,9 @@ def test_thrust_limits_apply_to_a_user_law(tmp_path):
 
 
 def test_cli_compares_the_plugin_with_the_four(tmp_path):
-    res = CliRunner().invoke(app, ["run", "case2", "--method", f"all,{PID_FILE}", "--out", str(tmp_path),
-                                   "--set", "case2.duration=10.0"])  # fmt: skip
+    res = CliRunner().invoke(
+        app, ["run", "case2", "--method", f"all,{PID_FILE}", "--out", str(tmp_path), "--set", "case2.duration=10.0"]
+    )
     assert res.exit_code == 0, res.output
     assert json.loads((tmp_path / "case2" / "pid" / "metrics.json").read_text())["diverged"] is False
     table = CliRunner().invoke(app, ["table", "--out", str(tmp_path), "--paper"])
@@ -113,9 +114,25 @@ def test_a_factory_that_rejects_its_params_is_a_clear_error():
 
 
 def test_api_accepts_mappings_and_run_many_keeps_order():
-    sc = {"name": "straight", "description": "a line", "path": {"type": "line", "s_range": [0.0, 100.0]},
-          "initial": {"x": 0.0, "y": 2.0, "z": 1.0, "theta": 0.0, "psi": 0.1, "u_r": 1.0, "v_r": 0.0, "w_r": 0.0,
-                      "q": 0.0, "r": 0.0}, "duration": 20.0, "dt": 0.01}  # fmt: skip
+    sc = {
+        "name": "straight",
+        "description": "a line",
+        "path": {"type": "line", "s_range": [0.0, 100.0]},
+        "initial": {
+            "x": 0.0,
+            "y": 2.0,
+            "z": 1.0,
+            "theta": 0.0,
+            "psi": 0.1,
+            "u_r": 1.0,
+            "v_r": 0.0,
+            "w_r": 0.0,
+            "q": 0.0,
+            "r": 0.0,
+        },
+        "duration": 20.0,
+        "dt": 0.01,
+    }
     results = api.run_many(sc, ["los-ndobs", "ndo-absc"], jobs=2)
     assert [r.method for r in results] == ["los-ndobs", "ndo-absc"] and results[0].scenario == "straight"
     assert api.run(sc, "los-ndobs").metrics == results[0].metrics
@@ -129,8 +146,9 @@ def test_a_law_under_the_compiled_contract_runs_compiled_and_matches_the_interpr
     from auvbench.vehicle import make_vehicle, table1_of
 
     vehicle = make_vehicle(**table1_of(api.load_scenario("case2").vehicle))
-    assert isinstance(load_law(method.controller_params["entry"], method.controller_params["params"], vehicle),
-                      CompiledLaw)  # fmt: skip
+    assert isinstance(
+        load_law(method.controller_params["entry"], method.controller_params["params"], vehicle), CompiledLaw
+    )
     sc = _short(duration=30.0)
     fast, slow = api.run(sc, str(compiled_file)), api.run(sc, str(PID_FILE))
     assert fast.method == "pid-compiled"
@@ -175,15 +193,30 @@ def test_user_law_errors_are_one_line_exit_2(tmp_path):
         "        return 0.0, 0.0, 0.0, ()\n"
         "    return law\n"
     )
-    data = {"description": "raises", "name": "raiser", "guidance": {"type": "los"},
-            "controller": {"type": "python", "entry": "raising:make"}}  # fmt: skip
+    data = {
+        "description": "raises",
+        "name": "raiser",
+        "guidance": {"type": "los"},
+        "controller": {"type": "python", "entry": "raising:make"},
+    }
     (tmp_path / "raiser.yaml").write_text(yaml.safe_dump(data))
     import sys
 
     sys.path.insert(0, str(tmp_path))
     try:
-        res = CliRunner().invoke(app, ["run", "case2", "-m", str(tmp_path / "raiser.yaml"), "--out",
-                                       str(tmp_path / "o2"), "--set", "case2.duration=2.0"])  # fmt: skip
+        res = CliRunner().invoke(
+            app,
+            [
+                "run",
+                "case2",
+                "-m",
+                str(tmp_path / "raiser.yaml"),
+                "--out",
+                str(tmp_path / "o2"),
+                "--set",
+                "case2.duration=2.0",
+            ],
+        )
     finally:
         sys.path.remove(str(tmp_path))
     assert res.exit_code == 2

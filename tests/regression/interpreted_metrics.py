@@ -8,7 +8,7 @@ import sys
 
 from auvbench import jit
 from auvbench.config import load_method, load_scenario
-from auvbench.methods import PAPER_METHODS
+from auvbench.paper import PAPER_METHODS
 from auvbench.runner import run
 
 if __name__ == "__main__":

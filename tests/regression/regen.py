@@ -10,8 +10,8 @@ from pathlib import Path
 
 from auvbench import __version__
 from auvbench.config import load_method, load_scenario
-from auvbench.methods import PAPER_METHODS
 from auvbench.metrics import METRIC_KEYS
+from auvbench.paper import PAPER_METHODS
 from auvbench.runner import run
 
 GOLDEN = Path(__file__).with_name("golden_metrics.json")

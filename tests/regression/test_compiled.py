@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 from auvbench import jit
-from auvbench.methods import PAPER_METHODS
 from auvbench.metrics import METRIC_KEYS
+from auvbench.paper import PAPER_METHODS
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -26,7 +26,7 @@ def interpreted():
             env=env,
             stdout=subprocess.PIPE,
             text=True,
-        )  # fmt: skip
+        )
         for case in ("case1", "case2")
     }
     out = {}

@@ -5,9 +5,8 @@ import math
 
 import pytest
 
-from auvbench.methods import PAPER_METHODS
 from auvbench.metrics import METRIC_KEYS
-from auvbench.report import INDICATORS, paper_value
+from auvbench.paper import INDICATORS, PAPER_METHODS, paper_value
 from tests.regression.regen import CASES, GOLDEN, golden_record
 
 GOLD = json.loads(GOLDEN.read_text())

@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_study, parse_sweep
-from auvbench.study import collect, draw_conditions, execute, plan, run_study, study_folder
+from auvbench.study import draw_conditions, plan, read_chunks, run_chunks, run_study, study_folder
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -33,7 +33,7 @@ def _short_study(tmp_path, runs=4, chunk=2, duration=5.0, **changes):
 
 
 def _runs(folder):
-    return collect(folder, plan(load_study(str(folder.parent.parent.parent.parent / "study.yaml")), {}))
+    return read_chunks(folder, plan(load_study(str(folder.parent.parent.parent.parent / "study.yaml")), {}))
 
 
 def test_conditions_depend_only_on_seed_and_run(tmp_path):
@@ -50,25 +50,26 @@ def serial_reference(tmp_path_factory):
     study = load_study(_short_study(tmp))
     tasks = plan(study, {})
     folder = tmp / "out"
-    execute(tasks, folder, jobs=1)
-    return study, collect(folder, tasks)
+    run_chunks(tasks, folder, jobs=1)
+    return study, read_chunks(folder, tasks)
 
 
 def test_local_pool_with_two_workers_is_bit_identical(tmp_path, serial_reference):
     study, ref = serial_reference
     tasks = plan(study, {})
-    execute(tasks, tmp_path / "pool", jobs=2)
-    pd.testing.assert_frame_equal(collect(tmp_path / "pool", tasks), ref, check_exact=True)
+    run_chunks(tasks, tmp_path / "pool", jobs=2)
+    pd.testing.assert_frame_equal(read_chunks(tmp_path / "pool", tasks), ref, check_exact=True)
 
 
 def test_dask_local_cluster_is_bit_identical(tmp_path, serial_reference):
     distributed = pytest.importorskip("dask.distributed")
     study, ref = serial_reference
     tasks = plan(study, {})
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster:  # fmt: skip
-        execute(tasks, tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address)
-    pd.testing.assert_frame_equal(collect(tmp_path / "dask", tasks), ref, check_exact=True)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        run_chunks(tasks, tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address)
+    pd.testing.assert_frame_equal(read_chunks(tmp_path / "dask", tasks), ref, check_exact=True)
 
 
 def test_every_method_runs_on_the_same_conditions(serial_reference):
@@ -83,8 +84,7 @@ def test_resume_after_a_killed_study_equals_an_uninterrupted_one(tmp_path, seria
     study_path = _short_study(tmp_path, runs=200, chunk=1, duration=20.0)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "auvbench.cli", "montecarlo", study_path, "--out", str(out), "--jobs", "1"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)  # fmt: skip
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     study = load_study(study_path)
     chunks = study_folder(out, study, "montecarlo", {}) / "chunks"
     deadline = time.monotonic() + 240
@@ -94,19 +94,20 @@ def test_resume_after_a_killed_study_equals_an_uninterrupted_one(tmp_path, seria
     proc.wait()
     done = len(list(chunks.glob("*.csv")))
     assert 3 <= done < 200, "the study should have been killed part-way"
-    record = run_study(study, out, "montecarlo", {}, jobs=1, progress_bar=False)
+    record = run_study(study, out, "montecarlo", {}, jobs=1, progress_bar=False).record
     assert record["chunks_resumed"] == done
     tasks = plan(study, {})
-    resumed = collect(study_folder(out, study, "montecarlo", {}), tasks)
+    resumed = read_chunks(study_folder(out, study, "montecarlo", {}), tasks)
     full_out = tmp_path / "full"
-    execute(tasks, full_out, jobs=1)
-    pd.testing.assert_frame_equal(resumed, collect(full_out, tasks), check_exact=True)
+    run_chunks(tasks, full_out, jobs=1)
+    pd.testing.assert_frame_equal(resumed, read_chunks(full_out, tasks), check_exact=True)
 
 
 def test_montecarlo_command_writes_summary_runs_and_figures(tmp_path):
     study_path = _short_study(tmp_path, runs=3, chunk=2)
-    res = CliRunner().invoke(app, ["montecarlo", study_path, "--out", str(tmp_path / "o"), "--jobs", "1",
-                                   "--seed", "5"])  # fmt: skip
+    res = CliRunner().invoke(
+        app, ["montecarlo", study_path, "--out", str(tmp_path / "o"), "--jobs", "1", "--seed", "5"]
+    )
     assert res.exit_code == 0, res.output
     folder = next((tmp_path / "o" / "studies" / "study").iterdir())
     record = json.loads((folder / "study.json").read_text())
@@ -122,26 +123,30 @@ def test_montecarlo_command_writes_summary_runs_and_figures(tmp_path):
 
 def test_sweep_command_grid_and_figure(tmp_path):
     study_path = _short_study(tmp_path, runs=2, chunk=2)
-    res = CliRunner().invoke(app, ["sweep", study_path, "--param", "current.scale=0.5:1.5:3", "--out",
-                                   str(tmp_path / "o"), "--jobs", "2"])  # fmt: skip
+    res = CliRunner().invoke(
+        app, ["sweep", study_path, "--param", "current.scale=0.5:1.5:3", "--out", str(tmp_path / "o"), "--jobs", "2"]
+    )
     assert res.exit_code == 0, res.output
     folder = next((tmp_path / "o" / "studies" / "study").iterdir())
     assert folder.name.startswith("sweep-")
     record = json.loads((folder / "study.json").read_text())
     assert [p["current.scale"] for p in record["points"]] == [0.5, 1.0, 1.5]
-    runs = pd.read_parquet(folder / record["runs_table"]) if record["runs_table"].endswith("parquet") else \
-        pd.read_csv(folder / record["runs_table"])  # fmt: skip
+    runs = (
+        pd.read_parquet(folder / record["runs_table"])
+        if record["runs_table"].endswith("parquet")
+        else pd.read_csv(folder / record["runs_table"])
+    )
     assert len(runs) == 3 * 2 * 4
     assert (folder / "figures" / "sweep-current.scale.png").is_file()
 
 
 def test_sweep_scale_changes_the_current(tmp_path):
-    from auvbench.study import perturbed_inputs
+    from auvbench.runner import prepare
 
     study = load_study(_short_study(tmp_path))
     m = study.methods[0]
-    _, tab1, _, _ = perturbed_inputs(study, m, {}, {"current.scale": 1.0})
-    _, tab2, _, _ = perturbed_inputs(study, m, {}, {"current.scale": 2.0})
+    tab1 = prepare(study.scenario, m, {}, {"current.scale": 1.0}).schedules
+    tab2 = prepare(study.scenario, m, {}, {"current.scale": 2.0}).schedules
     assert abs(tab2.term_a).sum() > abs(tab1.term_a).sum()
 
 
@@ -167,13 +172,17 @@ def _bad_study(tmp_path, **changes):
         ({"methods": ["ndo-absk"]}, "study.yaml: unknown method 'ndo-absk' (did you mean 'ndo-absc'?)"),
         ({"draws/plant/keys": ["mass"]}, "study.yaml: draws.plant.keys[0]: not a Table 1 parameter: 'mass'"),
         ({"draws/initial/q0": {"uniform": [0, 1]}}, "study.yaml: draws.initial.q0: not an initial-state entry"),
-        ({"draws/current/amplitude_scale": {"uniform": [1.5, 0.5]}},
-         "study.yaml: draws.current.amplitude_scale.uniform: expected [low, high] with low <= high"),
-        ({"draws/current/amplitude_scale": {"uniform": ["a", 1]}},
-         "study.yaml: draws.current.amplitude_scale.uniform[0]: expected a number, got 'a'"),
+        (
+            {"draws/current/amplitude_scale": {"uniform": [1.5, 0.5]}},
+            "study.yaml: draws.current.amplitude_scale.uniform: expected [low, high] with low <= high",
+        ),
+        (
+            {"draws/current/amplitude_scale": {"uniform": ["a", 1]}},
+            "study.yaml: draws.current.amplitude_scale.uniform[0]: expected a number, got 'a'",
+        ),
         ({"sweep": {"current.scal": [0.5, 2.0, 4]}}, "study.yaml: sweep: current.scal: not a sweepable parameter"),
     ],
-)  # fmt: skip
+)
 def test_bad_study_files(tmp_path, changes, message):
     with pytest.raises(ConfigError) as exc:
         load_study(_bad_study(tmp_path, **changes))
@@ -184,9 +193,13 @@ def test_bad_study_files(tmp_path, changes, message):
 
 @pytest.mark.parametrize(
     "text,message",
-    [("current.scale=0.5:2", "expected NAME=LO:HI:N"), ("current.scale=a:2:3", "expected numbers"),
-     ("wind.scale=0:1:3", "not a sweepable parameter"), ("current.scale=0:1:1", "N >= 2")],
-)  # fmt: skip
+    [
+        ("current.scale=0.5:2", "expected NAME=LO:HI:N"),
+        ("current.scale=a:2:3", "expected numbers"),
+        ("wind.scale=0:1:3", "not a sweepable parameter"),
+        ("current.scale=0:1:1", "N >= 2"),
+    ],
+)
 def test_bad_sweep_params(text, message):
     with pytest.raises(ConfigError) as exc:
         parse_sweep(text)
@@ -194,6 +207,7 @@ def test_bad_sweep_params(text, message):
 
 
 def test_unknown_scheduler_is_a_clear_error(tmp_path):
-    res = CliRunner().invoke(app, ["montecarlo", _short_study(tmp_path), "--out", str(tmp_path / "o"),
-                                   "--scheduler", "tcp://127.0.0.1:9"])  # fmt: skip
+    res = CliRunner().invoke(
+        app, ["montecarlo", _short_study(tmp_path), "--out", str(tmp_path / "o"), "--scheduler", "tcp://127.0.0.1:9"]
+    )
     assert res.exit_code == 2 and res.output.startswith("error: tcp://127.0.0.1:9:")

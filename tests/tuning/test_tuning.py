@@ -98,8 +98,23 @@ def test_tune_and_calibrate_end_to_end(tmp_path):
     assert set(summary["heldout"]["stats"]) == {"ndo-absc", "alos-bs", "ndo-absc-tuned", "alos-bs-tuned"}
     assert "Held-out evaluation: 3 draws" in (out / "tuned" / "summary.md").read_text()
     cases = f"{tmp_path / 'case1.yaml'},{tmp_path / 'case2.yaml'}"
-    res = CliRunner().invoke(app, ["calibrate", "all", "--to", "paper", "--budget", str(POPULATION * 2),
-                                   "--cases", cases, "--out", str(out), "--jobs", "2"])  # fmt: skip
+    res = CliRunner().invoke(
+        app,
+        [
+            "calibrate",
+            "all",
+            "--to",
+            "paper",
+            "--budget",
+            str(POPULATION * 2),
+            "--cases",
+            cases,
+            "--out",
+            str(out),
+            "--jobs",
+            "2",
+        ],
+    )
     assert res.exit_code == 0, res.output
     cal = json.loads((out / "calibration.json").read_text())
     assert cal["n_cells"] == 32 and len(cal["orderings"]) == 8
@@ -113,11 +128,13 @@ def test_tune_and_calibrate_end_to_end(tmp_path):
     [
         (["calibrate", "ndo-absc", "--to", "table"], "error: --to: expected 'paper', got 'table'"),
         (["calibrate", "open-loop"], "error: open-loop: only the paper's methods have published values"),
-        (["tune", "open-loop", "--study", "tuning-case2", "--budget", "64"],
-         "error: open-loop: its method file declares no search space"),
+        (
+            ["tune", "open-loop", "--study", "tuning-case2", "--budget", "64"],
+            "error: open-loop: its method file declares no search space",
+        ),
         (["tune", "ndo-absc", "--study", "tuning-case3", "--budget", "64"], "error: unknown study 'tuning-case3'"),
     ],
-)  # fmt: skip
+)
 def test_tuning_errors(tmp_path, args, message):
     res = CliRunner().invoke(app, [*args, "--out", str(tmp_path)])
     assert res.exit_code == 2 and res.output.startswith(message), res.output

@@ -44,10 +44,16 @@ def test_case2_expresses_eq39_eq40_exactly():
     u = sc.schedules["current.u"]
     assert [p.start for p in u] == [0.0, 100.0, 200.0]
     assert [(t.kind, t.a, t.omega, t.phi) for p in u for t in p.terms] == [
-        ("sin", 0.2, 0.3, 0.0), ("cos", 0.3, 0.5, 0.0), ("cos", 0.15, 0.1, 0.0)]  # fmt: skip
+        ("sin", 0.2, 0.3, 0.0),
+        ("cos", 0.3, 0.5, 0.0),
+        ("cos", 0.15, 0.1, 0.0),
+    ]
     r = sc.schedules["disturbance.r"]
-    assert [(t.kind, t.a, t.omega) for p in r for t in p.terms] == [("sin", 0.25, 0.2), ("sin", 0.35, 0.3),
-                                                                   ("cos", 0.5, 0.5)]  # fmt: skip
+    assert [(t.kind, t.a, t.omega) for p in r for t in p.terms] == [
+        ("sin", 0.25, 0.2),
+        ("sin", 0.35, 0.3),
+        ("cos", 0.5, 0.5),
+    ]
     assert sc.n_steps == 30000 and sc.output_interval == 0.1
 
 
@@ -56,7 +62,14 @@ def test_method_defaults_are_spec6():
     c = m.controller_params
     assert (c["k_b"], c["k_1"], c["k_theta"], c["k_psi"], c["k_u"], c["k_q"], c["k_r"]) == (1, 1, 2, 4, 1, 1, 2)
     assert (c["h_1"], c["h_2"], c["h_3"], c["k_delta_1"], c["epsilon"], c["T_f"], c["u_d"]) == (
-        5, 5, 5, 0.01, 0.05, 0.05, 1.8)  # fmt: skip
+        5,
+        5,
+        5,
+        0.01,
+        0.05,
+        0.05,
+        1.8,
+    )
     assert c["observer"] is True and load_method("alos-bs").controller_params["observer"] is False
     assert load_method("ilos-ndobs").guidance_params == {"lookahead": 2.5, "sigma_y": 0.3, "sigma_z": 0.3}
 
@@ -74,7 +87,8 @@ def test_unknown_key_with_hint(tmp_path):
     data = _case2()
     data["initial"]["psii"] = 0.1
     assert "s.yaml: initial.psii: unknown key (did you mean 'psi'?)" == _error(
-        load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
+        load_scenario, _write(tmp_path, "s.yaml", data)
+    )
 
 
 def test_negative_step(tmp_path):
@@ -94,7 +108,8 @@ def test_missing_key_bool_as_number_and_bad_yaml(tmp_path):
     del data["initial"]["x"]
     assert _error(load_scenario, _write(tmp_path, "s.yaml", data)) == "s.yaml: initial.x: missing required key"
     assert _error(load_scenario, _write(tmp_path, "s.yaml", _case2(duration=True))).endswith(
-        "duration: expected a number, got true")  # fmt: skip
+        "duration: expected a number, got true"
+    )
     assert "s.yaml: not valid YAML (line 2, column 1)" in _error(
         load_scenario, _write(tmp_path, "s.yaml", "a: [1, 2\n")
     )
@@ -115,7 +130,8 @@ def test_unknown_names_with_hints(tmp_path):
     assert "s.yaml: path.type: expected one of s-curve, line" in _error(load_scenario, _write(tmp_path, "s.yaml", data))
     data["path"] = {"type": "s-curve", "amplitud": 3.0, "s_range": [0.0, 100.0]}
     assert _error(load_scenario, _write(tmp_path, "s.yaml", data)).startswith(
-        "s.yaml: path.amplitud: unknown key for a 's-curve' path (did you mean 'amplitude'?)")  # fmt: skip
+        "s.yaml: path.amplitud: unknown key for a 's-curve' path (did you mean 'amplitude'?)"
+    )
     data["vehicle"] = "table2"
     assert "unknown vehicle 'table2'" in _error(load_scenario, _write(tmp_path, "s.yaml", data))
 
@@ -124,32 +140,39 @@ def test_schedule_shape_errors(tmp_path):
     data = _case2()
     data["current"]["u"][0]["start"] = 5.0
     assert "current.u[0].start: the first piece must start at 0" in _error(
-        load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
+        load_scenario, _write(tmp_path, "s.yaml", data)
+    )
     data = _case2()
     data["current"]["u"][2]["start"] = 50.0
     assert "current.u[2].start: pieces must start in increasing order" in _error(
-        load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
+        load_scenario, _write(tmp_path, "s.yaml", data)
+    )
     data = _case2()
     data["current"]["u"][0]["terms"][0]["kind"] = "tan"
     assert "current.u[0].terms[0].kind: expected 'const', 'sin', 'cos' or 'gauss-markov', got 'tan'" in _error(
-        load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
+        load_scenario, _write(tmp_path, "s.yaml", data)
+    )
     data = _case2()
     del data["current"]["u"][0]["terms"][0]["omega"]
     assert "current.u[0].terms[0].omega: missing required key" in _error(
-        load_scenario, _write(tmp_path, "s.yaml", data))  # fmt: skip
+        load_scenario, _write(tmp_path, "s.yaml", data)
+    )
 
 
 def test_method_errors(tmp_path):
     base = yaml.safe_load((ROOT / "methods" / "los-ndobs.yaml").read_text())
     bad = {**base, "guidance": {"type": "los", "k_alpha": 1.0}}
     assert _error(load_method, _write(tmp_path, "m.yaml", bad)) == (
-        "m.yaml: guidance.k_alpha: not a parameter of 'los' (it takes: lookahead)")  # fmt: skip
+        "m.yaml: guidance.k_alpha: not a parameter of 'los' (it takes: lookahead)"
+    )
     bad = {**base, "guidance": {"type": "pursuit"}}
     assert "m.yaml: guidance.type: expected one of none, los, ilos, alos, got 'pursuit'" == _error(
-        load_method, _write(tmp_path, "m.yaml", bad))  # fmt: skip
+        load_method, _write(tmp_path, "m.yaml", bad)
+    )
     bad = {**base, "variants": {"frame": "paper"}}
     assert "m.yaml: variants.frame: expected 'standard' or 'paper-eq8', got 'paper'" == _error(
-        load_method, _write(tmp_path, "m.yaml", bad))  # fmt: skip
+        load_method, _write(tmp_path, "m.yaml", bad)
+    )
     bad = {**base, "controller": {"type": "backstepping", "k_u": "high"}}
     assert "m.yaml: controller.k_u: expected a number, got 'high'" == _error(
         load_method, _write(tmp_path, "m.yaml", bad)
@@ -192,8 +215,11 @@ def test_gauss_markov_terms_are_validated(tmp_path):
     assert (term.tau, term.bound, term.seed, term.step) == (20.0, 0.3, 4, 0.1)
     assert "terms[0].tau: missing required key" in _error(load_scenario, with_term({"kind": "gauss-markov", "a": 0.1}))
     assert "terms[0].tau: only a 'gauss-markov' term takes it" in _error(
-        load_scenario, with_term({"kind": "sin", "a": 0.1, "omega": 0.2, "tau": 3.0}))  # fmt: skip
+        load_scenario, with_term({"kind": "sin", "a": 0.1, "omega": 0.2, "tau": 3.0})
+    )
     assert "a 'gauss-markov' term takes a, tau, bound, seed, step" in _error(
-        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": 3.0, "omega": 1.0}))  # fmt: skip
+        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": 3.0, "omega": 1.0})
+    )
     assert "terms[0].tau: expected a number > 0.0" in _error(
-        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": -3.0}))  # fmt: skip
+        load_scenario, with_term({"kind": "gauss-markov", "a": 0.1, "tau": -3.0})
+    )

@@ -6,21 +6,21 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from auvbench import engine
+from auvbench import engine, layout
 from auvbench import environment as env
 from auvbench.config import load_method, load_scenario
-from auvbench.methods import method_params
 from auvbench.metrics import mae, rmse
-from auvbench.runner import build_problem, build_schedules, initial_state, run
+from auvbench.runner import prepare, run
 
 
-def _setup(case="case2", method="ndo-absc", overrides=None):
-    sc = load_scenario(case, overrides)
-    me = load_method(method)
-    pr = build_problem(sc, me)
-    tab = build_schedules(sc, me)
-    mp = method_params(me, sc.vehicle)
-    return sc, me, pr, tab, mp, initial_state(sc, pr, tab, mp)
+def _setup(case="case2", method="ndo-absc", overrides=None) -> engine.EngineInputs:
+    return prepare(load_scenario(case, overrides), load_method(method))
+
+
+def _simulate(inp: engine.EngineInputs, dt, n_steps, every, **problem) -> engine.EngineOutput:
+    """engine.simulate on inp with another step, count, storage interval and failure limits."""
+    pr = inp.problem._replace(**problem)
+    return engine.simulate(inp._replace(dt=dt, n_steps=n_steps, every=every, n_window=0, problem=pr))
 
 
 def test_rk4_tableau_invariants():
@@ -59,12 +59,12 @@ def test_rk4_fourth_order_on_a_known_ode():
 
 
 def test_rk4_fourth_order_on_the_closed_loop():
-    _, _, pr, tab, mp, X0 = _setup()
+    inp = _setup()
     T = 2.0
 
     def final(n):
-        T_, XS, *_rest, stored, _, _ = engine.simulate(X0, T / n, n, n, 0, pr, tab, mp)
-        return XS[stored - 1]
+        out = _simulate(inp, T / n, n, n)
+        return out.states[out.n_stored - 1]
 
     ref = final(6400)
     e1 = np.max(np.abs(final(400) - ref))
@@ -74,31 +74,33 @@ def test_rk4_fourth_order_on_the_closed_loop():
 
 def test_open_loop_plant_agrees_with_dop853():
     """Our RK4 at dt = 0.01 against solve_ivp(DOP853, rtol = atol = 1e-10) on the same right-hand side."""
-    sc, _, pr, tab, mp, X0 = _setup("case1", "open-loop")
-    dX, sig, E = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS), np.zeros(env.N_CHANNELS)
+    inp = _setup("case1", "open-loop")
+    dX, sig, E = np.zeros(layout.N_STATES), np.zeros(layout.N_SIGNALS), np.zeros(env.N_CHANNELS)
 
     def f(t, X):
-        env.schedule_values(tab, t, t, E)
-        engine.closed_loop(X, E, dX, sig, pr, mp)
+        env.schedule_values(inp.schedules, t, t, E)
+        engine.closed_loop(X, E, dX, sig, inp.problem, inp.method)
         return dX.copy()
 
     T, n = 60.0, 6000
-    _, XS, *_rest, stored, status, _ = engine.simulate(X0, T / n, n, n, 0, pr._replace(y_max=1e9, z_max=1e9), tab, mp)
-    ref = solve_ivp(f, (0.0, T), X0, method="DOP853", rtol=1e-10, atol=1e-10)
-    assert ref.success and status == engine.FAIL_NONE
-    np.testing.assert_allclose(XS[stored - 1, :10], ref.y[:10, -1], rtol=0, atol=1e-5)
-    assert np.max(np.abs(XS[stored - 1, :10])) > 1.0  # the vehicle really moved
+    out = _simulate(inp, T / n, n, n, y_max=1e9, z_max=1e9)
+    ref = solve_ivp(f, (0.0, T), inp.X0, method="DOP853", rtol=1e-10, atol=1e-10)
+    assert ref.success and out.status == engine.FAIL_NONE
+    final = out.states[out.n_stored - 1, :10]
+    np.testing.assert_allclose(final, ref.y[:10, -1], rtol=0, atol=1e-5)
+    assert np.max(np.abs(final)) > 1.0  # the vehicle really moved
 
 
 def test_initial_state_starts_filters_and_observer_at_rest():
-    _, _, pr, tab, mp, X0 = _setup()
-    dX, sig, E = np.zeros(engine.N_STATES), np.zeros(engine.N_SIGNALS), np.zeros(env.N_CHANNELS)
-    env.schedule_values(tab, 0.0, 0.0, E)
-    engine.closed_loop(X0, E, dX, sig, pr, mp)
+    inp = _setup()
+    X0 = inp.X0
+    dX, sig, E = np.zeros(layout.N_STATES), np.zeros(layout.N_SIGNALS), np.zeros(env.N_CHANNELS)
+    env.schedule_values(inp.schedules, 0.0, 0.0, E)
+    engine.closed_loop(X0, E, dX, sig, inp.problem, inp.method)
     for name in ("theta_d_dot", "psi_d_dot", "q_d_dot", "r_d_dot", "tau_hat_u", "tau_hat_q", "tau_hat_r"):
-        assert sig[engine.SIGNALS.index(name)] == pytest.approx(0.0, abs=1e-12), name
+        assert sig[layout.SIGNALS.index(name)] == pytest.approx(0.0, abs=1e-12), name
     assert X0[:10].tolist() == [2.0, 5.0, 0.0, 0.0, 0.2, 0.15, 0.0, 0.0, 0.0, 0.0]
-    assert X0[engine.IS] == 0.0 and X0[engine.IAH] == 0.0 and X0[engine.IBH] == 0.0
+    assert X0[layout.IS] == 0.0 and X0[layout.IAH] == 0.0 and X0[layout.IBH] == 0.0
 
 
 def test_streaming_metrics_equal_the_stored_trajectory_when_every_step_is_stored():
@@ -114,8 +116,9 @@ def test_streaming_metrics_equal_the_stored_trajectory_when_every_step_is_stored
 
 def test_metrics_window_skips_the_start():
     full = run(load_scenario("case1", {"duration": 20.0}), load_method("los-ndobs")).metrics
-    late = run(load_scenario("case1", {"duration": 20.0, "metrics": {"window_start": 10.0}}),
-               load_method("los-ndobs")).metrics  # fmt: skip
+    late = run(
+        load_scenario("case1", {"duration": 20.0, "metrics": {"window_start": 10.0}}), load_method("los-ndobs")
+    ).metrics
     assert full["n_samples"] == 2001 and late["n_samples"] == 1001
     assert late["peak_N"] < full["peak_N"]  # the start-up torque is outside the window
 
@@ -131,16 +134,15 @@ def test_a_run_past_its_limits_is_recorded_as_failed_with_its_time():
 
 
 def test_a_non_finite_state_is_a_failure_not_a_crash():
-    _, _, pr, tab, mp, X0 = _setup()
-    X0[engine.IU] = math.nan
-    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr, tab, mp)
-    assert status == engine.FAIL_NONFINITE and t_fail == 0.0
+    inp = _setup()
+    inp.X0[layout.IU] = math.nan
+    out = _simulate(inp, 0.01, 100, 10)
+    assert out.status == engine.FAIL_NONFINITE and out.t_fail == 0.0
 
 
 def test_pitch_limit_is_a_failure():
-    _, _, pr, tab, mp, X0 = _setup()
-    *_, status, t_fail = engine.simulate(X0, 0.01, 100, 10, 0, pr._replace(theta_max=1e-6), tab, mp)
-    assert status == engine.FAIL_PITCH and t_fail > 0.0
+    out = _simulate(_setup(), 0.01, 100, 10, theta_max=1e-6)
+    assert out.status == engine.FAIL_PITCH and out.t_fail > 0.0
 
 
 def test_runs_are_deterministic_bit_for_bit():
@@ -151,9 +153,11 @@ def test_runs_are_deterministic_bit_for_bit():
 
 
 def test_state_and_signal_tables_are_consistent():
-    assert len(engine.STATES) == engine.N_STATES == 28
-    assert len(set(engine.STATES + engine.SIGNALS)) == engine.N_STATES + engine.N_SIGNALS
-    assert engine.STATES[engine.ID3] == "delta_hat_3" and engine.SIGNALS[engine.S_BE] == "beta"
+    assert len(layout.STATES) == layout.N_STATES == 28
+    assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_STATES + layout.N_SIGNALS
+    assert layout.STATES[layout.ID3] == "delta_hat_3" and layout.SIGNALS[layout.S_BE] == "beta"
+    for table in (layout.STATE_TABLE, layout.SIGNAL_TABLE):  # every entry has a unit and a meaning
+        assert all(len(row) == 3 and row[1] and row[2] for row in table)
 
 
 def test_alos_projection_bounds_the_estimates_on_the_helix():
@@ -168,8 +172,9 @@ def test_alos_projection_bounds_the_estimates_on_the_helix():
 
 def test_saturation_and_rate_limits_are_honoured():
     sc = load_scenario("case2", {"duration": 30.0, "output_interval": 0.01})
-    limited = load_method("ndo-absc", {"thrust_limits": {"X": 40.0, "N": 30.0},
-                                       "thrust_rates": {"X": 20.0, "M": 10.0, "N": 50.0}})  # fmt: skip
+    limited = load_method(
+        "ndo-absc", {"thrust_limits": {"X": 40.0, "N": 30.0}, "thrust_rates": {"X": 20.0, "M": 10.0, "N": 50.0}}
+    )
     res = run(sc, limited)
     df = res.to_pandas()
     assert res.metrics["peak_X"] <= 40.0 and res.metrics["peak_N"] <= 30.0

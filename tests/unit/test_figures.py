@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from auvbench import figures
 from auvbench.cli import app
-from auvbench.report import figure_context, load_case
+from auvbench.report import figures
+from auvbench.report.cases import figure_context, load_case
 
 SHORT = ["--set", "case1.duration=20.0", "--set", "case2.duration=20.0"]
 
@@ -147,8 +147,9 @@ def test_every_figure_file_is_written(out):
 
 
 def test_plot_command_formats_and_methods(out):
-    res = CliRunner().invoke(app, ["plot", "case1", "--method", "ndo-absc,alos-bs", "--out", str(out),
-                                   "--format", "pdf", "--format", "svg"])  # fmt: skip
+    res = CliRunner().invoke(
+        app, ["plot", "case1", "--method", "ndo-absc,alos-bs", "--out", str(out), "--format", "pdf", "--format", "svg"]
+    )
     assert res.exit_code == 0, res.output
     for name in figures.FIGURES:
         assert (out / "case1" / "figures" / f"{name}.pdf").read_bytes().startswith(b"%PDF")

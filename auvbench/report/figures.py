@@ -18,7 +18,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from auvbench.methods import PAPER_LABELS, PAPER_METHODS, PAPER_NUMERALS  # noqa: E402
+from auvbench.io import atomic_write_bytes  # noqa: E402
+from auvbench.paper import PAPER_LABELS, PAPER_METHODS, PAPER_NUMERALS  # noqa: E402
 
 #: Okabe-Ito colours (distinguishable with colour-blindness), one style per paper method.
 METHOD_STYLE = {
@@ -75,8 +76,9 @@ def _legend(fig, axes) -> None:
 
 
 def _figure(nrows: int, ncols: int = 1, height: float = 2.1, width: float = 7.0):
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width, 0.9 + height * nrows), sharex=True, squeeze=False,
-                             layout="constrained")  # fmt: skip
+    fig, axes = plt.subplots(
+        nrows, ncols, figsize=(width, 0.9 + height * nrows), sharex=True, squeeze=False, layout="constrained"
+    )
     return fig, axes
 
 
@@ -101,7 +103,7 @@ def _time_panels(trajs: dict, columns: list[tuple[str, str]], title: str, refere
 def fig_path_3d(trajs: dict, case: str, ctx: dict | None = None):
     """The desired path and every method's trajectory in 3D (Figs 5a, 13a); z is drawn down.
 
-    ``ctx["desired"]`` is the desired path as (x, y, z) arrays (see :func:`auvbench.report.desired_path`).
+    ``ctx["desired"]`` is the desired path as (x, y, z) arrays (see :func:`auvbench.report.cases.desired_path`).
     """
     fig = plt.figure(figsize=(7.0, 5.6), layout="constrained")
     ax = fig.add_subplot(projection="3d")
@@ -194,10 +196,12 @@ def fig_angle_estimates(trajs: dict, case: str, ctx: dict | None = None):
     ilos_params = (ctx or {}).get("ilos", {})
     fig, axes = _figure(2, height=2.4)
     ref = trajs[_ordered(trajs)[0]]
-    axes[0, 0].plot(ref["t"].to_numpy(), -np.degrees(ref["alpha"].to_numpy()), label="true, -alpha / beta (eq 7)",
-                    **REFERENCE)  # fmt: skip
-    axes[1, 0].plot(ref["t"].to_numpy(), np.degrees(ref["beta"].to_numpy()), label="true, -alpha / beta (eq 7)",
-                    **REFERENCE)  # fmt: skip
+    axes[0, 0].plot(
+        ref["t"].to_numpy(), -np.degrees(ref["alpha"].to_numpy()), label="true, -alpha / beta (eq 7)", **REFERENCE
+    )
+    axes[1, 0].plot(
+        ref["t"].to_numpy(), np.degrees(ref["beta"].to_numpy()), label="true, -alpha / beta (eq 7)", **REFERENCE
+    )
     for m in _ordered(trajs):
         df = trajs[m]
         t = df["t"].to_numpy()
@@ -210,8 +214,9 @@ def fig_angle_estimates(trajs: dict, case: str, ctx: dict | None = None):
             axes[1, 0].plot(t, np.degrees(df["beta_hat"].to_numpy()), label=label(m), **style(m))
     axes[0, 0].set_ylabel("alpha_hat vs -alpha (deg)")
     axes[1, 0].set_ylabel("beta_hat vs beta (deg)")
-    axes[0, 0].set_title("alpha_hat converges to -alpha of eq 7: the paper's sign slip (SPEC §3)", fontsize=8,
-                         loc="left")  # fmt: skip
+    axes[0, 0].set_title(
+        "alpha_hat converges to -alpha of eq 7: the paper's sign slip (SPEC §3)", fontsize=8, loc="left"
+    )
     for ax in axes[:, 0]:
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t (s)")
@@ -263,8 +268,6 @@ DRAW = {
 
 def save(fig, path_stem: Path, formats) -> list[Path]:
     """Save a figure as each format (PNG at print resolution), atomically; returns the files."""
-    from auvbench.results import atomic_write_bytes
-
     written = []
     for fmt in formats:
         buf = io.BytesIO()
@@ -290,16 +293,23 @@ def draw_case(trajs: dict, case: str, folder: Path, formats=("png",), ctx: dict 
 # ------------------------------------------------------------------------------------ Monte Carlo figures
 
 METRIC_LABELS = {
-    "x_e_mae": "x_e MAE (m)", "x_e_rmse": "x_e RMSE (m)", "y_e_mae": "y_e MAE (m)", "y_e_rmse": "y_e RMSE (m)",
-    "z_e_mae": "z_e MAE (m)", "z_e_rmse": "z_e RMSE (m)", "peak_X": "peak |X_tau| (N)",
-    "peak_M": "peak |M_tau| (N m)", "peak_N": "peak |N_tau| (N m)",
-}  # fmt: skip
+    "x_e_mae": "x_e MAE (m)",
+    "x_e_rmse": "x_e RMSE (m)",
+    "y_e_mae": "y_e MAE (m)",
+    "y_e_rmse": "y_e RMSE (m)",
+    "z_e_mae": "z_e MAE (m)",
+    "z_e_rmse": "z_e RMSE (m)",
+    "peak_X": "peak |X_tau| (N)",
+    "peak_M": "peak |M_tau| (N m)",
+    "peak_N": "peak |N_tau| (N m)",
+}
 
 
 def _grid(n: int, ncols: int = 3, size=(3.0, 2.5)):
     nrows = -(-n // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(size[0] * ncols, 0.8 + size[1] * nrows), squeeze=False,
-                             layout="constrained")  # fmt: skip
+    fig, axes = plt.subplots(
+        nrows, ncols, figsize=(size[0] * ncols, 0.8 + size[1] * nrows), squeeze=False, layout="constrained"
+    )
     for ax in axes.ravel()[n:]:
         ax.set_visible(False)
     return fig, axes.ravel()[:n]
@@ -310,8 +320,9 @@ def fig_mc_boxes(df, metrics, methods, title: str):
     fig, axes = _grid(len(metrics))
     for ax, metric in zip(axes, metrics, strict=True):
         data = [df[(df["method"] == m) & ~df["diverged"].astype(bool)][metric].to_numpy() for m in methods]
-        boxes = ax.boxplot(data, patch_artist=True, showfliers=True, widths=0.6,
-                           flierprops={"markersize": 2, "alpha": 0.5})  # fmt: skip
+        boxes = ax.boxplot(
+            data, patch_artist=True, showfliers=True, widths=0.6, flierprops={"markersize": 2, "alpha": 0.5}
+        )
         for patch, m in zip(boxes["boxes"], methods, strict=True):
             patch.set_facecolor(style(m)["color"])
             patch.set_alpha(0.6)

@@ -1,0 +1,205 @@
+"""Method files: a guidance law and a controller from their registries, gains resolved, search spaces checked.
+
+The parameters a law takes and their defaults come from the registries (:data:`auvbench.guidance.GUIDANCE`,
+:data:`auvbench.control.CONTROLLERS`); this module only checks a file against them.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel
+
+from auvbench.config.files import overridden, read_source
+from auvbench.config.messages import validate
+from auvbench.config.scenario import dump_schedule, parse_schedule
+from auvbench.config.schema import MethodFile
+from auvbench.errors import ConfigError, PluginError
+from auvbench.io import atomic_write_text, dump_yaml
+
+if TYPE_CHECKING:
+    from auvbench import environment as env
+
+
+@dataclass(frozen=True)
+class Method:
+    """A validated method: guidance and controller types, every parameter resolved to its value."""
+
+    name: str
+    source: str
+    description: str
+    guidance: str
+    guidance_params: dict[str, float]
+    controller: str
+    controller_params: dict[str, Any]
+    frame: str
+    sgn: str
+    thrust_limits: dict[str, float | None]
+    thrust: dict[str, env.Schedule]  # open-loop thrust channels ("thrust.X", ...), empty otherwise
+    resolved: dict[str, Any]
+    search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
+    thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
+    actuator_time_constant: float = 0.05
+
+    def with_params(self, values: dict[str, float]) -> Method:
+        """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
+        g, c = dict(self.guidance_params), dict(self.controller_params)
+        if isinstance(c.get("params"), dict):
+            c["params"] = dict(c["params"])
+        for name, value in values.items():
+            for key in self.search[name]["keys"]:
+                section, param = key.split(".", 1)
+                if section == "controller" and param.startswith("params."):
+                    c["params"][param.split(".", 1)[1]] = float(value)  # a python law's own gain
+                else:
+                    (g if section == "guidance" else c)[param] = float(value)
+        resolved = {
+            **self.resolved,
+            "guidance": {**self.resolved["guidance"], **g},
+            "controller": {**self.resolved["controller"], **c},
+        }
+        return replace(self, guidance_params=g, controller_params=c, resolved=resolved)
+
+
+def _resolve_params(spec: BaseModel, allowed: dict[str, Any], source: str, section: str, kind: str):
+    """The parameters of one section: those given, checked against the type's list, and the defaults."""
+    out = dict(allowed)
+    for key in spec.model_fields_set - {"type"}:
+        if key not in allowed:
+            takes = ", ".join(allowed) or "no parameters"
+            raise ConfigError(f"{source}: {section}.{key}: not a parameter of '{kind}' (it takes: {takes})")
+        value = getattr(spec, key)
+        if value is None:
+            raise ConfigError(f"{source}: {section}.{key}: expected a value, got null")
+        out[key] = value
+    return out
+
+
+def _thrust(cparams: dict[str, Any], gtype: str, source: str) -> dict[str, env.Schedule]:
+    """The open-loop controller's thrust schedules (it takes guidance 'none')."""
+    tspec = cparams.pop("thrust")
+    if tspec is None:
+        raise ConfigError(f"{source}: controller.thrust: missing required key for an 'open-loop' controller")
+    thrust = {f"thrust.{ch}": parse_schedule(pieces, source, f"controller.thrust.{ch}") for ch, pieces in tspec}
+    if gtype != "none":
+        raise ConfigError(f"{source}: guidance.type: an 'open-loop' controller takes guidance 'none'")
+    return thrust
+
+
+def _check_entry(entry: Any, source: str) -> None:
+    """A python controller's entry: the form 'package.module:factory', importable now (before any run)."""
+    if not isinstance(entry, str) or not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", entry):
+        raise ConfigError(f"{source}: controller.entry: expected 'package.module:factory', got {entry!r}")
+    from auvbench.plugins import resolve_entry
+
+    try:
+        resolve_entry(entry)
+    except PluginError as exc:
+        raise ConfigError(f"{source}: controller.entry: {exc}") from None
+
+
+def _search(spec: MethodFile, gparams: dict, cparams: dict, ctype: str, source: str) -> dict[str, dict[str, Any]]:
+    """The declared search space: bounds in order (positive on a log scale), keys naming numeric gains."""
+    search = {}
+    for sname, sp in spec.search.items():
+        lo, hi = sp.bounds
+        if not lo < hi or (sp.scale == "log" and lo <= 0.0):
+            raise ConfigError(
+                f"{source}: search.{sname}.bounds: expected [low, high] with low < high "
+                f"(and low > 0 on a log scale), got [{lo}, {hi}]"
+            )
+        for i, key in enumerate(sp.keys):
+            section, _, param = key.partition(".")
+            pool = {"guidance": gparams, "controller": cparams}.get(section)
+            if section == "controller" and ctype == "python" and param.startswith("params."):
+                pool, param = cparams["params"], param.split(".", 1)[1]
+            numeric = pool is not None and param in pool and not isinstance(pool[param], bool)
+            if not numeric or not isinstance(pool[param], (int, float)):
+                raise ConfigError(
+                    f"{source}: search.{sname}.keys[{i}]: {key!r} is not a numeric guidance.* or "
+                    f"controller.* parameter of this method"
+                )
+        search[sname] = {"keys": list(sp.keys), "bounds": [lo, hi], "scale": sp.scale}
+    return search
+
+
+def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
+    """Load and validate a method (bundled name, path, entry-point name, or a mapping), with `--set` overrides."""
+    from auvbench.control import CONTROLLERS
+    from auvbench.guidance import GUIDANCE
+
+    data, source_name, path = read_source(ref, "methods", "method")
+    data, source = overridden(data, overrides, source_name)
+    spec: MethodFile = validate(MethodFile, data, source)
+
+    gtype = spec.guidance.type
+    if gtype not in GUIDANCE:
+        raise ConfigError(f"{source}: guidance.type: expected one of {', '.join(GUIDANCE)}, got {gtype!r}")
+    gparams = _resolve_params(spec.guidance, GUIDANCE[gtype].defaults, source, "guidance", gtype)
+    ctype = spec.controller.type
+    if ctype not in CONTROLLERS:
+        raise ConfigError(f"{source}: controller.type: expected one of {', '.join(CONTROLLERS)}, got {ctype!r}")
+    cparams = _resolve_params(spec.controller, CONTROLLERS[ctype].defaults, source, "controller", ctype)
+    thrust = _thrust(cparams, gtype, source) if ctype == "open-loop" else {}
+    if ctype == "python":
+        _check_entry(cparams["entry"], source)
+    search = _search(spec, gparams, cparams, ctype, source)
+    limits = spec.thrust_limits.model_dump()
+    rates = spec.thrust_rates.model_dump()
+    name = spec.name or path.stem
+    controller = {"type": ctype, **cparams}
+    if thrust:
+        controller["thrust"] = {k: dump_schedule(v) for k, v in thrust.items()}
+    resolved = {
+        "method": name,
+        "description": spec.description,
+        "guidance": {"type": gtype, **gparams},
+        "controller": controller,
+        "variants": spec.variants.model_dump(),
+        "thrust_limits": limits,
+    }
+    if any(v is not None for v in rates.values()):
+        resolved.update(thrust_rates=rates, actuator_time_constant=spec.actuator_time_constant)
+    if spec.provenance:
+        resolved["provenance"] = spec.provenance
+    return Method(
+        name=name,
+        source=str(path),
+        description=spec.description,
+        guidance=gtype,
+        guidance_params=gparams,
+        controller=ctype,
+        controller_params=cparams,
+        frame=spec.variants.frame,
+        sgn=spec.variants.sgn,
+        thrust_limits=limits,
+        thrust=thrust,
+        resolved=resolved,
+        search=search,
+        thrust_rates=rates,
+        actuator_time_constant=spec.actuator_time_constant,
+    )
+
+
+def write_method_file(method: Method, path: Path, name: str, provenance: dict[str, Any], description: str) -> Path:
+    """Write a method file (loadable by load_method) with the method's resolved gains and a provenance record."""
+    g = {"type": method.guidance, **{k: v for k, v in method.guidance_params.items() if v is not None}}
+    c = {"type": method.controller, **{k: v for k, v in method.controller_params.items() if v is not None}}
+    doc: dict[str, Any] = {
+        "description": description,
+        "name": name,
+        "guidance": g,
+        "controller": c,
+        "variants": {"frame": method.frame, "sgn": method.sgn},
+        "thrust_limits": method.thrust_limits,
+        "thrust_rates": method.thrust_rates,
+        "actuator_time_constant": method.actuator_time_constant,
+        "search": method.search,
+        "provenance": provenance,
+    }
+    text = "# Written by auvbench; the provenance section says how these gains were found.\n"
+    atomic_write_text(Path(path), text + dump_yaml(doc))
+    return Path(path)

@@ -1,0 +1,249 @@
+"""Scenario and vehicle files: validated once, at load, into the plain values the engine is built from.
+
+Validation has two layers: the pydantic schema (:mod:`auvbench.config.schema`), then what depends on the
+registries or on several keys at once (path parameters per type, dt against the switch times).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from auvbench.config.files import locate, overridden, read_source
+from auvbench.config.messages import did_you_mean, show, validate
+from auvbench.config.schema import PieceSpec, PlantSpec, ScenarioFile, VehicleFile
+from auvbench.errors import ConfigError
+from auvbench.io import read_yaml
+
+# The model modules load numba when first imported; they are imported only where a file is turned into model
+# objects, so that reading descriptions (`auvbench list`) stays instant.
+if TYPE_CHECKING:
+    from auvbench import environment as env
+    from auvbench.vehicle import Vehicle
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: everything the engine needs, in plain values."""
+
+    name: str
+    source: str
+    description: str
+    vehicle: Vehicle  # the controller's nominal model
+    plant: Vehicle  # the simulated vehicle (differs from `vehicle` under model uncertainty)
+    path_type: str
+    path_params: dict[str, Any]  # the type's numbers; a waypoint path also has "points"
+    s_range: tuple[float, float]
+    schedules: dict[str, env.Schedule]
+    initial: dict[str, float]
+    duration: float
+    dt: float
+    output_interval: float
+    window_start: float
+    limits: dict[str, float]
+    resolved: dict[str, Any]  # the fully resolved configuration, as recorded in the manifest
+
+    @property
+    def n_steps(self) -> int:
+        return round(self.duration / self.dt)
+
+
+def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
+    """A vehicle file (name or path) as a Vehicle and its resolved entries."""
+    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle
+
+    path = locate(ref, "vehicles", "vehicle")
+    spec = validate(VehicleFile, read_yaml(path), path.name)
+    table = {k: getattr(spec, k) for k in TABLE1_FIELDS}
+    limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
+    return make_vehicle(**table), {"name": path.stem, **table, "actuator_limits": limits}
+
+
+# ---------------------------------------------------------------------------------------- schedules
+
+
+def parse_schedule(pieces: list[PieceSpec], source: str, key: str) -> env.Schedule:
+    """A validated schedule (its pieces start at 0 and in increasing order; each term takes its keys)."""
+    from auvbench import environment as env
+
+    if not pieces:
+        raise ConfigError(f"{source}: {key}: expected at least one piece")
+    if pieces[0].start != 0.0:
+        raise ConfigError(f"{source}: {key}[0].start: the first piece must start at 0, got {pieces[0].start}")
+    out = []
+    for i, piece in enumerate(pieces):
+        if i and piece.start <= pieces[i - 1].start:
+            raise ConfigError(
+                f"{source}: {key}[{i}].start: pieces must start in increasing order, got {piece.start} "
+                f"after {pieces[i - 1].start}"
+            )
+        terms = []
+        for j, t in enumerate(piece.terms):
+            where = f"{source}: {key}[{i}].terms[{j}]"
+            gm_keys = [k for k in ("tau", "bound", "seed", "step") if getattr(t, k) is not None]
+            if t.kind == "const" and (t.omega is not None or t.phi is not None or gm_keys):
+                raise ConfigError(f"{where}: a 'const' term takes only 'a'")
+            if t.kind in ("sin", "cos"):
+                if t.omega is None:
+                    raise ConfigError(f"{where}.omega: missing required key")
+                if gm_keys:
+                    raise ConfigError(f"{where}.{gm_keys[0]}: only a 'gauss-markov' term takes it")
+            if t.kind == "gauss-markov":
+                if t.omega is not None or t.phi is not None:
+                    raise ConfigError(f"{where}: a 'gauss-markov' term takes a, tau, bound, seed, step")
+                if t.tau is None:
+                    raise ConfigError(f"{where}.tau: missing required key")
+                if t.a <= 0.0:
+                    raise ConfigError(f"{where}.a: expected the process's standard deviation > 0, got {t.a}")
+                bound = t.bound if t.bound is not None else math.inf
+                terms.append(env.Term(t.kind, t.a, 0.0, 0.0, t.tau, bound, t.seed or 0, t.step or 0.1))
+                continue
+            terms.append(env.Term(t.kind, t.a, t.omega or 0.0, t.phi or 0.0))
+        out.append(env.Piece(piece.start, tuple(terms)))
+    return tuple(out)
+
+
+def dump_schedule(sched: env.Schedule) -> list[dict[str, Any]]:
+    """A schedule as the plain data of its resolved configuration (the manifest)."""
+
+    def term(t):
+        if t.kind == "gauss-markov":
+            bound = None if math.isinf(t.bound) else t.bound
+            return {"kind": t.kind, "a": t.a, "tau": t.tau, "bound": bound, "seed": t.seed, "step": t.step}
+        return {"kind": t.kind, "a": t.a, "omega": t.omega, "phi": t.phi}
+
+    return [{"start": p.start, "terms": [term(t) for t in p.terms]} for p in sched]
+
+
+def is_multiple(value: float, step: float) -> bool:
+    """Whether value is a positive whole multiple of step (to 1e-9 relative)."""
+    k = round(value / step)
+    return k >= 1 and abs(k * step - value) <= 1e-9 * max(1.0, abs(value))
+
+
+# ---------------------------------------------------------------------------------------- scenarios
+
+
+def _path(spec: ScenarioFile, source: str) -> tuple[dict[str, Any], tuple[float, float]]:
+    """The resolved path parameters (the type's defaults, then the file's), checked by the path type."""
+    from auvbench.paths import PATH_TYPES
+
+    ptype = PATH_TYPES.get(spec.path.type)
+    if ptype is None:
+        raise ConfigError(f"{source}: path.type: expected one of {', '.join(PATH_TYPES)}, got {show(spec.path.type)}")
+    params: dict[str, Any] = dict(ptype.defaults)
+    extra = dict(spec.path.model_extra or {})
+    if ptype.takes_points:
+        params["points"] = extra.pop("points", None)
+    for key, value in extra.items():
+        if key not in ptype.params:
+            raise ConfigError(
+                f"{source}: path.{key}: unknown key for a '{spec.path.type}' path{did_you_mean(key, ptype.params)}"
+            )
+        if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+            raise ConfigError(f"{source}: path.{key}: expected a number, got {show(value)}")
+        params[key] = float(value)
+    problem = ptype.check(params)
+    if problem:
+        raise ConfigError(f"{source}: {problem}")
+    s0, s1 = spec.path.s_range
+    if not s1 > s0:
+        raise ConfigError(f"{source}: path.s_range: expected [start, end] with end > start, got [{s0}, {s1}]")
+    return params, (s0, s1)
+
+
+def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
+    """dt must divide the duration, every switch time and the window start; returns the output interval."""
+    dt = spec.dt
+    if not is_multiple(spec.duration, dt):
+        raise ConfigError(f"{source}: dt: expected a step that divides duration {spec.duration}, got {dt}")
+    for name, sched in schedules.items():
+        for i, piece in enumerate(sched):
+            if piece.start > 0.0 and not is_multiple(piece.start, dt):
+                raise ConfigError(
+                    f"{source}: dt: expected a step that divides every switch time, but {name}[{i}].start "
+                    f"= {piece.start} is not a multiple of {dt}"
+                )
+    out_dt = spec.output_interval if spec.output_interval is not None else default_output_interval(spec)
+    if not is_multiple(out_dt, dt):
+        raise ConfigError(f"{source}: output_interval: expected a multiple of dt = {dt}, got {out_dt}")
+    start = spec.metrics.window_start
+    if start >= spec.duration:
+        raise ConfigError(
+            f"{source}: metrics.window_start: expected a time before the end ({spec.duration}), got {start}"
+        )
+    if start > 0 and not is_multiple(start, dt):
+        raise ConfigError(f"{source}: metrics.window_start: expected a multiple of dt = {dt}, got {start}")
+    return out_dt
+
+
+def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
+    """Load and validate a scenario (bundled name, path, or a mapping), with optional `--set` overrides."""
+    from auvbench.vehicle import table1_of
+
+    data, source_name, path = read_source(ref, "", "scenario")
+    if isinstance(ref, dict):
+        data.pop("name", None)  # a mapping may carry its name (the results folder); files take their stem
+    data, source = overridden(data, overrides, source_name)
+    spec: ScenarioFile = validate(ScenarioFile, data, source)
+    vehicle, vehicle_resolved = load_vehicle(spec.vehicle)
+    plant = _perturbed(vehicle, spec.plant, source)
+    params, (s0, s1) = _path(spec, source)
+    schedules = {}
+    for group in ("current", "disturbance"):
+        for ch, pieces in getattr(spec, group):
+            schedules[f"{group}.{ch}"] = parse_schedule(pieces, source, f"{group}.{ch}")
+    out_dt = _check_times(spec, schedules, source)
+    points = params.get("points")
+    numbers = {k: v for k, v in params.items() if k != "points"}
+    resolved = {
+        "scenario": path.stem,
+        "description": spec.description,
+        "vehicle": vehicle_resolved,
+        "plant": table1_of(plant),
+        "path": {"type": spec.path.type, **numbers, **({"points": points} if points else {}), "s_range": [s0, s1]},
+        "schedules": {k: dump_schedule(v) for k, v in schedules.items()},
+        "initial": spec.initial.model_dump(),
+        "duration": spec.duration,
+        "dt": spec.dt,
+        "output_interval": out_dt,
+        "metrics": {"window_start": spec.metrics.window_start},
+        "limits": spec.limits.model_dump(),
+    }
+    return Scenario(
+        name=path.stem,
+        source=str(path),
+        description=spec.description,
+        vehicle=vehicle,
+        plant=plant,
+        path_type=spec.path.type,
+        path_params={**numbers, **({"points": points} if points else {})},
+        s_range=(s0, s1),
+        schedules=schedules,
+        initial=spec.initial.model_dump(),
+        duration=spec.duration,
+        dt=spec.dt,
+        output_interval=out_dt,
+        window_start=spec.metrics.window_start,
+        limits=spec.limits.model_dump(),
+        resolved=resolved,
+    )
+
+
+def default_output_interval(spec: ScenarioFile) -> float:
+    """Store about 3,000 rows per run whatever its length: the largest multiple of dt not above T/3000."""
+    k = max(1, math.floor(spec.duration / 3000.0 / spec.dt + 1e-9))
+    return k * spec.dt
+
+
+def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
+    from auvbench.vehicle import make_vehicle, table1_of
+
+    table = table1_of(vehicle)
+    for group, values in (("scale", spec.scale), ("set", spec.set)):
+        for key, value in values.items():
+            if key not in table:
+                raise ConfigError(f"{source}: plant.{group}.{key}: not a Table 1 parameter{did_you_mean(key, table)}")
+            table[key] = table[key] * value if group == "scale" else value
+    return make_vehicle(**table)

@@ -1,0 +1,276 @@
+"""The pydantic schemas of the file kinds: scenario, method, vehicle and study.
+
+Strict (a string is never a number), unknown keys are errors, and every model exports a JSON Schema for
+editors. What depends on registries or on several keys at once is checked by the loaders after this layer.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False, frozen=True, validate_default=True)
+
+
+def _number_to_schedule(value: Any) -> Any:
+    """A plain number as a schedule means a constant for all time."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return [{"start": 0.0, "terms": [{"kind": "const", "a": value}]}]
+    return value
+
+
+Positive = Annotated[float, Field(gt=0.0)]
+
+
+class TermSpec(_Strict):
+    kind: Literal["const", "sin", "cos", "gauss-markov"]
+    a: float
+    omega: float | None = None
+    phi: float | None = None
+    tau: Positive | None = None  # gauss-markov: correlation time (s)
+    bound: Positive | None = None  # gauss-markov: |value| <= bound
+    seed: Annotated[int, Field(ge=0)] | None = None  # gauss-markov
+    step: Positive | None = None  # gauss-markov: sampling grid (s), default 0.1
+
+
+class PieceSpec(_Strict):
+    start: Annotated[float, Field(ge=0.0)]
+    terms: list[TermSpec]
+
+
+ScheduleSpec = Annotated[list[PieceSpec], BeforeValidator(_number_to_schedule)]
+
+
+class CurrentSpec(_Strict):
+    u: ScheduleSpec = 0.0
+    v: ScheduleSpec = 0.0
+    w: ScheduleSpec = 0.0
+
+
+class DisturbanceSpec(_Strict):
+    u: ScheduleSpec = 0.0
+    v: ScheduleSpec = 0.0
+    w: ScheduleSpec = 0.0
+    q: ScheduleSpec = 0.0
+    r: ScheduleSpec = 0.0
+
+
+class ThrustSpec(_Strict):
+    X: ScheduleSpec = 0.0
+    M: ScheduleSpec = 0.0
+    N: ScheduleSpec = 0.0
+
+
+class InitialSpec(_Strict):
+    x: float
+    y: float
+    z: float
+    theta: float
+    psi: float
+    u_r: float
+    v_r: float
+    w_r: float
+    q: float
+    r: float
+
+
+class PathSpec(BaseModel):
+    # Type-specific parameters are checked against paths.PATH_TYPES after this layer.
+    model_config = ConfigDict(strict=True, extra="allow", allow_inf_nan=False, frozen=True)
+    type: str
+    s_range: Annotated[list[float], Field(min_length=2, max_length=2)]
+
+
+class PlantSpec(_Strict):
+    scale: dict[str, float] = {}
+    set: dict[str, float] = {}
+
+
+class MetricsSpec(_Strict):
+    window_start: Annotated[float, Field(ge=0.0)] = 0.0
+
+
+class LimitsSpec(_Strict):
+    cross_track: Positive = 50.0
+    vertical: Positive = 50.0
+    pitch_deg: Annotated[float, Field(gt=0.0, lt=90.0)] = 85.0
+
+
+class ScenarioFile(_Strict):
+    description: str
+    vehicle: str = "table1"
+    plant: PlantSpec = PlantSpec()
+    path: PathSpec
+    current: CurrentSpec = CurrentSpec()
+    disturbance: DisturbanceSpec = DisturbanceSpec()
+    initial: InitialSpec
+    duration: Positive
+    dt: Positive
+    output_interval: Positive | None = None
+    metrics: MetricsSpec = MetricsSpec()
+    limits: LimitsSpec = LimitsSpec()
+
+
+class GuidanceSpec(_Strict):
+    type: str
+    k_alpha: float | None = None
+    k_beta: float | None = None
+    k_ct: float | None = None
+    k_cu: float | None = None
+    projection: Positive | None = None
+    lookahead: Positive | None = None
+    sigma_y: float | None = None
+    sigma_z: float | None = None
+
+
+class ControllerSpec(_Strict):
+    type: str
+    observer: bool | None = None
+    k_b: float | None = None
+    k_1: float | None = None
+    k_theta: float | None = None
+    k_psi: float | None = None
+    k_u: float | None = None
+    k_q: float | None = None
+    k_r: float | None = None
+    h_1: float | None = None
+    h_2: float | None = None
+    h_3: float | None = None
+    k_delta_1: float | None = None
+    k_delta_2: float | None = None
+    k_delta_3: float | None = None
+    epsilon: Positive | None = None
+    T_f: Positive | None = None
+    u_d: float | None = None
+    thrust: ThrustSpec | None = None
+    entry: str | None = None  # python controllers: "package.module:factory"
+    params: dict[str, float | int | bool | str | list[float]] | None = None  # passed to the factory
+
+
+class VariantsSpec(_Strict):
+    frame: Literal["standard", "paper-eq8"] = "standard"
+    sgn: Literal["tanh", "sign"] = "tanh"
+
+
+class ThrustLimitsSpec(_Strict):
+    X: Positive | None = None
+    M: Positive | None = None
+    N: Positive | None = None
+
+
+class SearchParam(_Strict):
+    """One tunable gain (or several tied to one value): where it lives, its bounds and its scale."""
+
+    keys: Annotated[list[str], Field(min_length=1)]  # e.g. [controller.h_1, controller.h_2, controller.h_3]
+    bounds: Annotated[list[float], Field(min_length=2, max_length=2)]
+    scale: Literal["linear", "log"] = "linear"
+
+
+class MethodFile(_Strict):
+    description: str
+    name: str | None = None  # defaults to the file's stem
+    guidance: GuidanceSpec
+    controller: ControllerSpec
+    variants: VariantsSpec = VariantsSpec()
+    thrust_limits: ThrustLimitsSpec = ThrustLimitsSpec()
+    thrust_rates: ThrustLimitsSpec = ThrustLimitsSpec()  # N/s, N m/s: rate limits of the applied inputs
+    actuator_time_constant: Positive = 0.05  # s, of a rate-limited actuator
+    search: dict[str, SearchParam] = {}  # the search space of `auvbench tune` and `auvbench calibrate`
+    provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
+
+
+class ActuatorLimitsSpec(_Strict):
+    X: Positive
+    M: Positive
+    N: Positive
+
+
+class VehicleFile(_Strict):
+    description: str
+    actuator_limits: ActuatorLimitsSpec | None = None  # what the vehicle can deliver (N, N m); not a saturation
+    m: float
+    L: float
+    z_g: float
+    G: float
+    X_u: float
+    Y_v: float
+    Z_w: float
+    M_q: float
+    N_r: float
+    X_udot: float
+    Y_vdot: float
+    Z_wdot: float
+    M_qdot: float
+    N_rdot: float
+    X_uu: float
+    Y_vv: float
+    Z_ww: float
+    M_qq: float
+    N_rr: float
+    I_yy: float
+    I_zz: float
+
+
+class UniformSpec(_Strict):
+    uniform: Annotated[list[float], Field(min_length=2, max_length=2)]
+
+
+class NormalSpec(_Strict):
+    normal: Annotated[list[float], Field(min_length=2, max_length=2)]  # [mean, std]
+
+
+Distribution = UniformSpec | NormalSpec
+
+
+class ChannelDraws(_Strict):
+    """Per-run random factors of one group of schedule channels, drawn independently per channel."""
+
+    amplitude_scale: Distribution | None = None  # multiplies every term's a
+    omega_scale: Distribution | None = None  # multiplies every sinusoid's omega
+    phase_offset: Distribution | None = None  # rad, added to every sinusoid's phi
+    channels: list[str] | None = None  # which channels (default: every channel with terms)
+
+
+class PlantDraws(_Strict):
+    scale: Distribution  # one independent factor per listed Table 1 entry
+    keys: list[str] | None = None  # default: hydrodynamic coefficients, mass and inertia
+
+
+class DrawsSpec(_Strict):
+    current: ChannelDraws | None = None
+    disturbance: ChannelDraws | None = None
+    plant: PlantDraws | None = None
+    initial: dict[str, Distribution] = {}  # additive offsets of initial-state entries
+
+
+class ObjectiveSpec(_Strict):
+    """The tuning objective: mean over the training draws of the sum of `metrics`, plus penalties."""
+
+    metrics: Annotated[list[str], Field(min_length=1)] = ["y_e_rmse", "z_e_rmse"]
+    divergence_penalty: Annotated[float, Field(ge=0.0)] = 10.0  # added per failed draw (its metrics count as 0)
+    torque_penalty: Annotated[float, Field(ge=0.0)] = 1.0  # per unit of relative excess of a peak over the limit
+
+
+class StudyFile(_Strict):
+    description: str
+    scenario: str
+    methods: Annotated[list[str], Field(min_length=1)]
+    reference: str = "ndo-absc"
+    runs: Annotated[int, Field(ge=1)]
+    seed: Annotated[int, Field(ge=0)]
+    chunk_size: Annotated[int, Field(ge=1)] = 10
+    draws: DrawsSpec = DrawsSpec()
+    sweep: dict[str, Annotated[list[float], Field(min_length=3, max_length=3)]] = {}  # name: [lo, hi, n]
+    objective: ObjectiveSpec = ObjectiveSpec()  # for `auvbench tune`
+
+
+def json_schema() -> dict[str, Any]:
+    """JSON Schemas of the three file kinds, for editors that check YAML against a schema."""
+    return {
+        "scenario": ScenarioFile.model_json_schema(),
+        "method": MethodFile.model_json_schema(),
+        "vehicle": VehicleFile.model_json_schema(),
+    }

@@ -1,0 +1,155 @@
+"""Where every value of the engine lives: the augmented state and the signal vector, as documented tables.
+
+The engine integrates one flat float64 vector X (:data:`STATE_TABLE`: name, unit, meaning; the index is the
+position) and, with every evaluation of the closed loop, writes the signals (:data:`SIGNAL_TABLE`) into a
+second vector. The index constants are derived from the names (so they check themselves) and cost the
+compiled code nothing. trajectory.csv stores the time, then the states, then the signals, with these names.
+"""
+
+from __future__ import annotations
+
+STATE_TABLE = (
+    ("x", "m", "earth position, north"),
+    ("y", "m", "earth position, east"),
+    ("z", "m", "earth position, down"),
+    ("theta", "rad", "pitch"),
+    ("psi", "rad", "yaw"),
+    ("u_r", "m/s", "surge velocity relative to the water"),
+    ("v_r", "m/s", "sway velocity relative to the water"),
+    ("w_r", "m/s", "heave velocity relative to the water"),
+    ("q", "rad/s", "pitch rate"),
+    ("r", "rad/s", "yaw rate"),
+    ("s", "-", "path parameter of the virtual target, s' = u_F/|p'(s)| (SPEC §2)"),
+    ("alpha_hat", "rad", "ALOS angle-of-attack estimate, eq. (16)"),
+    ("beta_hat", "rad", "ALOS crab-angle estimate, eq. (16)"),
+    ("y_i", "m", "ILOS integral state, horizontal (SPEC §3)"),
+    ("z_i", "m", "ILOS integral state, vertical"),
+    ("xi_theta", "rad", "command filter of theta_d (SPEC §4)"),
+    ("xi_psi", "rad", "command filter of psi_d"),
+    ("xi_q", "rad/s", "command filter of q_d"),
+    ("xi_r", "rad/s", "command filter of r_d"),
+    ("z_1", "m/s^2", "NDO internal state, surge, eq. (22)"),
+    ("z_2", "rad/s^2", "NDO internal state, pitch, eq. (27)"),
+    ("z_3", "rad/s^2", "NDO internal state, yaw, eq. (32)"),
+    ("delta_hat_1", "m/s^2", "adaptive bound of the surge observation error, eq. (24)"),
+    ("delta_hat_2", "rad/s^2", "adaptive bound, pitch, eq. (29)"),
+    ("delta_hat_3", "rad/s^2", "adaptive bound, yaw, eq. (34)"),
+    ("X_act", "N", "input applied by a rate-limited actuator (only with thrust_rates; else unused)"),
+    ("M_act", "N m", "likewise, pitch moment"),
+    ("N_act", "N m", "likewise, yaw moment"),
+)
+STATES = tuple(name for name, _, _ in STATE_TABLE)
+N_STATES = len(STATES)
+#: The plant's own states (the rest belong to guidance, filters, observer and actuators).
+PLANT_STATES = STATES[: STATES.index("r") + 1]
+
+IX = STATES.index("x")
+IY = STATES.index("y")
+IZ = STATES.index("z")
+ITH = STATES.index("theta")
+IPS = STATES.index("psi")
+IU = STATES.index("u_r")
+IV = STATES.index("v_r")
+IW = STATES.index("w_r")
+IQ = STATES.index("q")
+IR = STATES.index("r")
+IS = STATES.index("s")
+IAH = STATES.index("alpha_hat")
+IBH = STATES.index("beta_hat")
+IYI = STATES.index("y_i")
+IZI = STATES.index("z_i")
+IXTH = STATES.index("xi_theta")
+IXPS = STATES.index("xi_psi")
+IXQ = STATES.index("xi_q")
+IXR = STATES.index("xi_r")
+IZ1 = STATES.index("z_1")
+IZ2 = STATES.index("z_2")
+IZ3 = STATES.index("z_3")
+ID1 = STATES.index("delta_hat_1")
+ID2 = STATES.index("delta_hat_2")
+ID3 = STATES.index("delta_hat_3")
+IXA = STATES.index("X_act")
+IMA = STATES.index("M_act")
+INA = STATES.index("N_act")
+
+SIGNAL_TABLE = (
+    ("x_e", "m", "along-track error, eq. (8)"),
+    ("y_e", "m", "cross-track error, eq. (8)"),
+    ("z_e", "m", "vertical error, eq. (8)"),
+    ("theta_f", "rad", "path-frame pitch, eq. (5)"),
+    ("psi_f", "rad", "path-frame yaw, eq. (5)"),
+    ("theta_d", "rad", "desired pitch (guidance)"),
+    ("psi_d", "rad", "desired yaw (guidance)"),
+    ("theta_e", "rad", "estimated pitch error angle (SPEC §3)"),
+    ("psi_e", "rad", "estimated yaw error angle (SPEC §3)"),
+    ("delta_theta", "m", "look-ahead distance in use, pitch"),
+    ("delta_psi", "m", "look-ahead distance in use, yaw"),
+    ("U_r", "m/s", "speed through the water"),
+    ("u_F", "m/s", "virtual-target speed, eq. (15)"),
+    ("q_d", "rad/s", "virtual pitch rate, eq. (15)"),
+    ("r_d", "rad/s", "virtual yaw rate, eq. (15)"),
+    ("theta_d_dot", "rad/s", "filtered derivative of theta_d (SPEC §4)"),
+    ("psi_d_dot", "rad/s", "filtered derivative of psi_d"),
+    ("q_d_dot", "rad/s^2", "filtered derivative of q_d"),
+    ("r_d_dot", "rad/s^2", "filtered derivative of r_d"),
+    ("tau_hat_u", "m/s^2", "NDO estimate, surge, eq. (22)"),
+    ("tau_hat_q", "rad/s^2", "NDO estimate, pitch, eq. (27)"),
+    ("tau_hat_r", "rad/s^2", "NDO estimate, yaw, eq. (32)"),
+    ("tau_u", "m/s^2", "true disturbance, surge (scenario)"),
+    ("tau_v", "m/s^2", "true disturbance, sway"),
+    ("tau_w", "m/s^2", "true disturbance, heave"),
+    ("tau_q", "rad/s^2", "true disturbance, pitch"),
+    ("tau_r", "rad/s^2", "true disturbance, yaw"),
+    ("X_tau", "N", "surge force applied to the plant"),
+    ("M_tau", "N m", "pitch moment applied to the plant"),
+    ("N_tau", "N m", "yaw moment applied to the plant"),
+    ("current_u", "m/s", "earth-frame current, north"),
+    ("current_v", "m/s", "earth-frame current, east"),
+    ("current_w", "m/s", "earth-frame current, down"),
+    ("alpha", "rad", "true angle of attack, eq. (7)"),
+    ("beta", "rad", "true crab angle, eq. (7)"),
+    ("X_cmd", "N", "the controller's surge command after saturation, before any rate limit"),
+    ("M_cmd", "N m", "likewise, pitch moment"),
+    ("N_cmd", "N m", "likewise, yaw moment"),
+)
+SIGNALS = tuple(name for name, _, _ in SIGNAL_TABLE)
+N_SIGNALS = len(SIGNALS)
+
+S_XE = SIGNALS.index("x_e")
+S_YE = SIGNALS.index("y_e")
+S_ZE = SIGNALS.index("z_e")
+S_THF = SIGNALS.index("theta_f")
+S_PSF = SIGNALS.index("psi_f")
+S_THD = SIGNALS.index("theta_d")
+S_PSD = SIGNALS.index("psi_d")
+S_THE = SIGNALS.index("theta_e")
+S_PSE = SIGNALS.index("psi_e")
+S_DTH = SIGNALS.index("delta_theta")
+S_DPS = SIGNALS.index("delta_psi")
+S_UR = SIGNALS.index("U_r")
+S_UF = SIGNALS.index("u_F")
+S_QD = SIGNALS.index("q_d")
+S_RD = SIGNALS.index("r_d")
+S_THDD = SIGNALS.index("theta_d_dot")
+S_PSDD = SIGNALS.index("psi_d_dot")
+S_QDD = SIGNALS.index("q_d_dot")
+S_RDD = SIGNALS.index("r_d_dot")
+S_THU = SIGNALS.index("tau_hat_u")
+S_THQ = SIGNALS.index("tau_hat_q")
+S_THR = SIGNALS.index("tau_hat_r")
+S_TU = SIGNALS.index("tau_u")
+S_TV = SIGNALS.index("tau_v")
+S_TW = SIGNALS.index("tau_w")
+S_TQ = SIGNALS.index("tau_q")
+S_TR = SIGNALS.index("tau_r")
+S_X = SIGNALS.index("X_tau")
+S_M = SIGNALS.index("M_tau")
+S_N = SIGNALS.index("N_tau")
+S_CU = SIGNALS.index("current_u")
+S_CV = SIGNALS.index("current_v")
+S_CW = SIGNALS.index("current_w")
+S_AL = SIGNALS.index("alpha")
+S_BE = SIGNALS.index("beta")
+S_XC = SIGNALS.index("X_cmd")
+S_MC = SIGNALS.index("M_cmd")
+S_NC = SIGNALS.index("N_cmd")

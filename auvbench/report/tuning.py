@@ -1,0 +1,189 @@
+"""The tuning and calibration sections: markdown of their summaries, and the report's ranking table."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from auvbench.paper import INDICATORS, PAPER_CASES, numeral, paper_ranking, rank
+from auvbench.report.claims import cell_values
+from auvbench.report.tables import stored_metrics
+from auvbench.tuning import POPULATION, RANK_METRICS
+
+
+def tuning_markdown(summary: dict[str, Any]) -> str:
+    """results/tuned/summary.md: budgets, objectives and gains, then the held-out evaluation."""
+
+    lines = [
+        f"# Equal-budget tuning on {summary['study']}",
+        "",
+        f"Budget: {summary['budget']} simulations per method (differential evolution, population "
+        f"{POPULATION}, seed {summary['seed']}).",
+        "",
+        "| method | simulations | objective default -> tuned | gains at a bound | tuned gains |",
+        "|---|---|---|---|---|",
+    ]
+    for r in summary["tuned"]:
+        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
+        lines.append(
+            f"| {r['method']} | {r['simulations']} | {r['default_objective']:.4f} -> {r['objective']:.4f} | "
+            f"{', '.join(r['at_bound']) or '-'} | {gains} |"
+        )
+    h = summary.get("heldout")
+    if h:
+        lines += [
+            "",
+            f"## Held-out evaluation: {h['runs']} draws, seed {h['seed']} (mean [95 % CI])",
+            "",
+            "| method | " + " | ".join(RANK_METRICS) + " | failed | peak N median |",
+            "|---|" + "---|" * (len(RANK_METRICS) + 2),
+        ]
+        for name, st in h["stats"].items():
+            cells = [
+                f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]" for m in RANK_METRICS
+            ]
+            lines.append(
+                f"| {name} | "
+                + " | ".join(cells)
+                + f" | {st['y_e_rmse']['failure_rate']:.1%} | {st['peak_N']['median']:.0f} |"
+            )
+        lines += ["", "Rankings by mean (best first):", ""]
+        for metric, rk in h["rankings"].items():
+            lines.append(f"- {metric}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}")
+    return "\n".join(lines) + "\n"
+
+
+def calibration_markdown(s: dict[str, Any]) -> str:
+    """results/calibration.md: every cell beside the paper's, losses, bounds, peaks and orderings."""
+    lines = [
+        "# Calibration to the paper's Tables 2-3",
+        "",
+        f"Per method, differential evolution ({s['budget']} simulations, seed {s['seed']}) minimising the sum of "
+        "squared log-ratios of its 8 cells to the paper's. Within 10 / 15 / 25 %: "
+        f"{s['within']['10%']} / {s['within']['15%']} / {s['within']['25%']} of {s['n_cells']} cells.",
+        "",
+        "| method | case | indicator | ours | paper | error |",
+        "|---|---|---|---|---|---|",
+    ]
+    for c in s["cells"]:
+        ours = "failed" if c["ours"] is None else f"{c['ours']:.4f}"
+        err = "-" if c["rel_error"] is None else f"{c['rel_error']:+.1%}"
+        lines.append(f"| {c['method']} | {c['case']} | {c['indicator']} | {ours} | {c['paper']:.4f} | {err} |")
+    lines += [
+        "",
+        "| method | loss | gains at a bound | peak X / M / N (case 1; case 2) | gains |",
+        "|---|---|---|---|---|",
+    ]
+    for r in s["records"]:
+        peaks = "; ".join(
+            "failed" if c["diverged"] else f"{c['peak_X']:.0f} / {c['peak_M']:.1f} / {c['peak_N']:.0f}"
+            for c in r["cells"].values()
+        )
+        gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
+        lines.append(
+            f"| {r['method']} | {r['objective']:.4f} | {', '.join(r['at_bound']) or '-'} | {peaks} | {gains} |"
+        )
+    if s["orderings"]:
+        held = sum(o["holds"] for o in s["orderings"])
+        lines += ["", f"The paper's full ranking holds in {held} of {len(s['orderings'])} cells:", ""]
+        for o in s["orderings"]:
+            lines.append(
+                f"- {o['case']} {o['indicator']}: {'holds' if o['holds'] else 'differs'} "
+                f"(ours {' < '.join(o['ours'])}; paper {' < '.join(o['paper'])})"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def _peaks(rec) -> str:
+    if not rec or rec.get("diverged"):
+        return "failed"
+    return f"{rec['peak_X']:.0f} / {rec['peak_M']:.1f} / {rec['peak_N']:.0f}"
+
+
+def _ranking_text(names) -> str:
+    return " < ".join(numeral(m) for m in names)
+
+
+def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
+    """'How the ranking depends on tuning': default, calibrated and equal-budget-tuned rankings side by side."""
+    import pandas as pd
+
+    cal_path, tuned_path = Path(out) / "calibration.json", Path(out) / "tuned" / "summary.json"
+    if not cal_path.is_file() and not tuned_path.is_file():
+        return []
+    blocks: list[tuple[str, Any]] = [("h2", "How the ranking depends on tuning")]
+    _, _, by_key = stored_metrics(out)
+    cal = json.loads(cal_path.read_text()) if cal_path.is_file() else None
+    rows = []
+    for case in PAPER_CASES:
+        for key, label in INDICATORS:
+            row = {"case": case, "indicator": label, "paper": _ranking_text(paper_ranking(case, key))}
+            cells = cell_values(by_key, case, key)
+            row["default gains"] = _ranking_text(rank(cells)) if cells else "-"
+            if cal:
+                got = {c["method"]: c["ours"] for c in cal["cells"] if c["case"] == case and c["key"] == key}
+                ok = len(got) == 4 and all(v is not None for v in got.values())
+                row["calibrated to the paper"] = _ranking_text(rank(got)) if ok else "-"
+            rows.append(row)
+    blocks.append(
+        ("p", "Rankings best first (I ALOS+BS, II LOS+NDOBS, III ILOS+NDOBS, IV NDO-ABSC) on the paper's cases.")
+    )
+    blocks.append(("table", pd.DataFrame(rows)))
+    if cal:
+        w = cal["within"]
+        held = sum(o["holds"] for o in cal["orderings"])
+        blocks.append(
+            (
+                "p",
+                f"Calibration ({cal['budget']} simulations per method): {w['10%']} / {w['15%']} / {w['25%']} "
+                f"of {cal['n_cells']} cells within 10 / 15 / 25 % of the paper; the paper's full ranking "
+                f"holds in {held} of {len(cal['orderings'])} cells. Gains at a bound and peak torques:",
+            )
+        )
+        table = [
+            {
+                "method": r["method"],
+                "gains at a bound": ", ".join(r["at_bound"]) or "-",
+                "peak X / M / N, case 1": _peaks(r["cells"].get("case1")),
+                "peak X / M / N, case 2": _peaks(r["cells"].get("case2")),
+            }
+            for r in cal["records"]
+        ]
+        blocks.append(("table", pd.DataFrame(table)))
+    if tuned_path.is_file():
+        t = json.loads(tuned_path.read_text())
+        h = t.get("heldout")
+        blocks.append(
+            (
+                "p",
+                f"Equal-budget tuning on {t['study']}: {t['budget']} simulations per method; judged on "
+                f"{h['runs'] if h else 0} held-out draws (seed {h['seed'] if h else '-'}).",
+            )
+        )
+        if h:
+            trows = []
+            for name, st in h["stats"].items():
+                ci = {
+                    m: f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]"
+                    for m in ("y_e_rmse", "z_e_rmse")
+                }
+                trows.append(
+                    {
+                        "method": name,
+                        **ci,
+                        "failed": f"{st['y_e_rmse']['failure_rate']:.1%}",
+                        "peak N median (N m)": f"{st['peak_N']['median']:.0f}",
+                    }
+                )
+            blocks.append(("table", pd.DataFrame(trows)))
+            blocks.append(
+                (
+                    "list",
+                    [
+                        f"{m}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}"
+                        for m, rk in h["rankings"].items()
+                    ],
+                )
+            )
+    return blocks
