@@ -67,7 +67,7 @@ def _check_helix(params: dict) -> str | None:
 
 
 def _is_number(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
 def _check_waypoints(params: dict) -> str | None:
@@ -76,7 +76,7 @@ def _check_waypoints(params: dict) -> str | None:
     ok = ok and all(isinstance(p, list) and len(p) == 3 and all(_is_number(v) for v in p) for p in points)
     if not ok:
         shown = repr(points) if isinstance(points, str) else json.dumps(points, default=str)
-        return f"path.points: expected at least 3 waypoints [x, y, z], got {shown}"
+        return f"path.points: expected at least 3 waypoints [x, y, z] of finite numbers, got {shown}"
     if any(a == b for a, b in zip(points, points[1:], strict=False)):
         return "path.points: two consecutive waypoints are the same"
     return None

@@ -68,6 +68,52 @@ def make_vehicle(**table1: float) -> Vehicle:
     )
 
 
+#: What makes a Table 1 vehicle physical (SPEC §1): positive mass, length, weight and inertias; positive
+#: effective masses m1..m5 (label, entry, added-mass entry); and dissipative damping (<= 0, Fossen's sign).
+POSITIVE = ("m", "L", "G", "I_yy", "I_zz")
+EFFECTIVE = (
+    ("m - X_udot", "m", "X_udot"),
+    ("m - Y_vdot", "m", "Y_vdot"),
+    ("m - Z_wdot", "m", "Z_wdot"),
+    ("I_yy - M_qdot", "I_yy", "M_qdot"),
+    ("I_zz - N_rdot", "I_zz", "N_rdot"),
+)
+DISSIPATIVE = ("X_u", "Y_v", "Z_w", "M_q", "N_r", "X_uu", "Y_vv", "Z_ww", "M_qq", "N_rr")
+
+
+def physical_problems(table: dict[str, float]) -> list[str]:
+    """Why a set of Table 1 entries is not a physical vehicle (empty if it is one), one phrase per problem."""
+    out = [f"{k}: expected a finite number, got {table[k]}" for k in TABLE1_FIELDS if not math.isfinite(table[k])]
+    out += [f"{k}: expected a number > 0, got {table[k]:g}" for k in POSITIVE if not table[k] > 0.0]
+    for label, a, b in EFFECTIVE:
+        if not table[a] - table[b] > 0.0:
+            out.append(f"{label}: expected an effective mass or inertia > 0, got {table[a] - table[b]:.4g}")
+    out += [
+        f"{k}: expected a damping coefficient <= 0 (dissipative), got {table[k]:g}"
+        for k in DISSIPATIVE
+        if not table[k] <= 0.0
+    ]
+    return out
+
+
+def scaled_problems(table: dict[str, float], keys, low: float, high: float) -> list[str]:
+    """Why some plant with each entry in ``keys`` multiplied by its own factor in [low, high] is not physical.
+
+    Factors > 0 keep every sign; only an effective mass (linear in two factors) can then turn, so its worst
+    corner is checked.
+    """
+    if not low > 0.0:
+        return [f"expected factors > 0 (a factor <= 0 makes a mass, inertia or damping non-physical), got {low:g}"]
+    out = []
+    for label, a, b in EFFECTIVE:
+        fa = (low, high) if a in keys else (1.0,)
+        fb = (low, high) if b in keys else (1.0,)
+        worst = min(table[a] * x - table[b] * y for x in fa for y in fb)
+        if not worst > 0.0:
+            out.append(f"{label} can reach {worst:.4g} with factors in [{low:g}, {high:g}]: expected > 0")
+    return out
+
+
 def table1_of(veh: Vehicle) -> dict[str, float]:
     """The 21 Table 1 entries of a vehicle (the inverse of :func:`make_vehicle`)."""
     return {k: getattr(veh, k) for k in TABLE1_FIELDS}

@@ -15,7 +15,7 @@ from typing import Any
 from auvbench import plugins
 from auvbench.config.messages import did_you_mean
 from auvbench.errors import ConfigError
-from auvbench.io import read_yaml
+from auvbench.io import IDENTIFIER, is_identifier, read_yaml
 
 #: Bundled file kinds: folder under auvbench.scenarios ('' is the scenarios themselves).
 KINDS = {"scenario": "", "method": "methods", "vehicle": "vehicles", "study": "studies"}
@@ -66,8 +66,10 @@ def describe(ref: str, folder: str) -> str:
 def read_source(ref: Any, folder: str, what: str) -> tuple[Any, str, Path]:
     """(raw data, source name for messages, path) of a name, a path, or an already-parsed mapping."""
     if isinstance(ref, dict):
-        name = str(ref.get("name", f"custom-{what}"))
-        return copy.deepcopy(ref), f"<{what} mapping>", Path(f"{name}.yaml")
+        name = ref.get("name", f"custom-{what}")
+        source_name = f"<{what} mapping>"
+        check_name(name, source_name)
+        return copy.deepcopy(ref), source_name, Path(f"{name}.yaml")
     path = locate(str(ref), folder, what)
     return read_yaml(path), path.name, path
 
@@ -94,3 +96,15 @@ def overridden(data: Any, overrides: dict[str, Any] | None, source_name: str) ->
         return data, source_name
     data = apply_overrides(data if isinstance(data, dict) else {}, overrides, source_name)
     return data, f"{source_name} (with --set)"
+
+
+def check_name(name: str, source: str, from_file: Path | None = None) -> str:
+    """A name that becomes a results path, refused unless it is an identifier (io.NAME_PATTERN).
+
+    ``from_file`` names the file a name was taken from (its stem), so the message says to rename it.
+    """
+    if not is_identifier(name):
+        if from_file is not None:
+            raise ConfigError(f"{from_file.name}: the file's name gives the name {name!r}: expected {IDENTIFIER}")
+        raise ConfigError(f"{source}: name: expected {IDENTIFIER}, got {name!r}")
+    return name

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel
 
-from auvbench.config.files import overridden, read_source
+from auvbench.config.files import check_name, overridden, read_source
 from auvbench.config.messages import validate
 from auvbench.config.scenario import dump_schedule, parse_schedule
 from auvbench.config.schema import MethodFile
@@ -149,7 +149,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     search = _search(spec, gparams, cparams, ctype, source)
     limits = spec.thrust_limits.model_dump()
     rates = spec.thrust_rates.model_dump()
-    name = spec.name or path.stem
+    name = check_name(spec.name, source) if spec.name is not None else check_name(path.stem, source, path)
     controller = {"type": ctype, **cparams}
     if thrust:
         controller["thrust"] = {k: dump_schedule(v) for k, v in thrust.items()}

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from auvbench.config.files import locate, overridden, read_source
+from auvbench.config.files import check_name, locate, overridden, read_source
 from auvbench.config.messages import did_you_mean, show, validate
 from auvbench.config.schema import PieceSpec, PlantSpec, ScenarioFile, VehicleFile
 from auvbench.errors import ConfigError
@@ -51,11 +51,14 @@ class Scenario:
 
 def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     """A vehicle file (name or path) as a Vehicle and its resolved entries."""
-    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle
+    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle, physical_problems
 
     path = locate(ref, "vehicles", "vehicle")
     spec = validate(VehicleFile, read_yaml(path), path.name)
     table = {k: getattr(spec, k) for k in TABLE1_FIELDS}
+    problems = physical_problems(table)
+    if problems:
+        raise ConfigError(f"{path.name}: {problems[0]}")
     limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
     return make_vehicle(**table), {"name": path.stem, **table, "actuator_limits": limits}
 
@@ -153,9 +156,30 @@ def _path(spec: ScenarioFile, source: str) -> tuple[dict[str, Any], tuple[float,
     return params, (s0, s1)
 
 
+def _check_work(spec: ScenarioFile, schedules: dict, out_dt: float, source: str) -> None:
+    """Steps, stored rows, Gauss-Markov points and memory of one run, each within its limit."""
+    from auvbench import limits
+    from auvbench.layout import N_SIGNALS, N_STATES
+
+    steps = spec.duration / spec.dt
+    limits.check("STEPS", steps, f"{source}: duration / dt")
+    rows = steps / max(1.0, round(out_dt / spec.dt)) + 2
+    limits.check("ROWS", rows, f"{source}: duration / output_interval")
+    points = sum(
+        spec.duration / t.step + 2 for s in schedules.values() for p in s for t in p.terms if t.kind == "gauss-markov"
+    )
+    limits.check("SCHEDULE_POINTS", points, f"{source}: duration / gauss-markov step")
+    # stored rows as arrays, as CSV text (~17 characters a value) and the Gauss-Markov series
+    memory = rows * (1 + N_STATES + N_SIGNALS) * (8 + 17) + points * 8
+    limits.check("MEMORY_MB", memory / 1e6, f"{source}: the run")
+
+
 def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
     """dt must divide the duration, every switch time and the window start; returns the output interval."""
+    from auvbench import limits
+
     dt = spec.dt
+    limits.check("STEPS", spec.duration / dt, f"{source}: duration / dt")
     if not is_multiple(spec.duration, dt):
         raise ConfigError(f"{source}: dt: expected a step that divides duration {spec.duration}, got {dt}")
     for name, sched in schedules.items():
@@ -168,6 +192,7 @@ def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
     out_dt = spec.output_interval if spec.output_interval is not None else default_output_interval(spec)
     if not is_multiple(out_dt, dt):
         raise ConfigError(f"{source}: output_interval: expected a multiple of dt = {dt}, got {out_dt}")
+    _check_work(spec, schedules, out_dt, source)
     start = spec.metrics.window_start
     if start >= spec.duration:
         raise ConfigError(
@@ -183,6 +208,7 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
     from auvbench.vehicle import table1_of
 
     data, source_name, path = read_source(ref, "", "scenario")
+    check_name(path.stem, source_name, None if isinstance(ref, dict) else path)
     if isinstance(ref, dict):
         data.pop("name", None)  # a mapping may carry its name (the results folder); files take their stem
     data, source = overridden(data, overrides, source_name)
@@ -238,7 +264,7 @@ def default_output_interval(spec: ScenarioFile) -> float:
 
 
 def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
-    from auvbench.vehicle import make_vehicle, table1_of
+    from auvbench.vehicle import make_vehicle, physical_problems, table1_of
 
     table = table1_of(vehicle)
     for group, values in (("scale", spec.scale), ("set", spec.set)):
@@ -246,4 +272,7 @@ def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
             if key not in table:
                 raise ConfigError(f"{source}: plant.{group}.{key}: not a Table 1 parameter{did_you_mean(key, table)}")
             table[key] = table[key] * value if group == "scale" else value
+    problems = physical_problems(table)
+    if problems:
+        raise ConfigError(f"{source}: plant: the simulated vehicle is not physical: {problems[0]}")
     return make_vehicle(**table)

@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from auvbench.config.files import locate
+from auvbench.config.files import check_name, locate
 from auvbench.config.messages import did_you_mean, validate
 from auvbench.config.method import Method, load_method
 from auvbench.config.scenario import Scenario, load_scenario
@@ -89,6 +89,33 @@ def _dig(d: dict[str, Any], keys: tuple[str, ...]) -> dict[str, Any]:
     return d
 
 
+def _factor_range(dist: dict[str, list[float]]) -> tuple[float, float, str]:
+    """The range a drawn factor can take (a normal one: mean +- 6 std) and how the message names it."""
+    if "uniform" in dist:
+        lo, hi = dist["uniform"]
+        return lo, hi, "uniform"
+    mean, std = dist["normal"]
+    return mean - 6.0 * std, mean + 6.0 * std, "normal (mean +- 6 std)"
+
+
+def plant_scale_range(draws: dict[str, Any], sweep: tuple[float, float] | None = None) -> tuple[float, float] | None:
+    """The range of the factor a study can apply to a plant entry: its draw times its plant.scale sweep."""
+    plant = draws.get("plant")
+    lo, hi = _factor_range(plant["scale"])[:2] if plant else (1.0, 1.0)
+    if sweep is not None:
+        corners = [a * b for a in (lo, hi) for b in sweep]
+        lo, hi = min(corners), max(corners)
+    return (lo, hi) if plant or sweep is not None else None
+
+
+def _check_plant_factors(scenario: Scenario, keys, low: float, high: float, where: str) -> None:
+    from auvbench.vehicle import scaled_problems, table1_of
+
+    problems = scaled_problems(table1_of(scenario.plant), keys, low, high)
+    if problems:
+        raise ConfigError(f"{where}: the plant would not be physical: {problems[0]}")
+
+
 def _check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None:
     from auvbench import environment as env
     from auvbench.vehicle import TABLE1_FIELDS
@@ -113,6 +140,26 @@ def _check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None
         mean_std = dist.get("normal")
         if mean_std is not None and mean_std[1] < 0:
             raise ConfigError(f"{source}: draws.{dist_key}.normal: expected [mean, std] with std >= 0")
+    if "plant" in draws:
+        lo, hi, how = _factor_range(draws["plant"]["scale"])
+        keys = draws["plant"].get("keys") or PLANT_DRAW_KEYS
+        _check_plant_factors(scenario, keys, lo, hi, f"{source}: draws.plant.scale ({how})")
+
+
+def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: str) -> None:
+    """A sweep grid within the limits (points, simulations) whose plant.scale keeps the plant physical."""
+    import math as _math
+
+    from auvbench import limits
+
+    points = _math.prod(n for _, _, n in grid.values()) if grid else 1
+    limits.check("SWEEP_POINTS", points, f"{where}: the sweep grid")
+    limits.check("SIMULATIONS", points * study.runs * len(study.methods), f"{where}: the sweep")
+    if "plant.scale" in grid:
+        lo, hi, _ = grid["plant.scale"]
+        rng = plant_scale_range(study.draws, (lo, hi))
+        keys = (study.draws.get("plant") or {}).get("keys") or PLANT_DRAW_KEYS
+        _check_plant_factors(study.scenario, keys, rng[0], rng[1], f"{where}: plant.scale")
 
 
 def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> Study:
@@ -121,6 +168,7 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
 
     path = locate(ref, "studies", "study")
     source = path.name
+    check_name(path.stem, source, path)
     spec: StudyFile = validate(StudyFile, read_yaml(path), source)
     try:
         scenario = load_scenario(spec.scenario)
@@ -144,6 +192,10 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
         sweep[name] = (lo, hi, int(n))
     runs = spec.runs if runs is None else runs
     seed = spec.seed if seed is None else seed
+    from auvbench import limits
+
+    limits.check("RUNS", runs, f"{source}: runs (or --n)")
+    limits.check("SIMULATIONS", runs * len(methods), f"{source}: runs x methods")
     resolved = {
         "study": path.stem,
         "description": spec.description,
