@@ -90,9 +90,12 @@ def split_names(values: list[str]) -> list[str]:
     return out
 
 
-def expand(refs: list[str], every: tuple[str, ...]) -> list[str]:
-    """Names with 'all' replaced by ``every``, each kept once, in order."""
-    return list(dict.fromkeys(n for ref in split_names(refs) for n in (every if ref == "all" else (ref,))))
+def expand(refs: list[str], every: tuple[str, ...], what: str = "name") -> list[str]:
+    """Names with 'all' replaced by ``every``, each kept once, in order; selecting nothing is a mistake."""
+    names = list(dict.fromkeys(n for ref in split_names(refs) for n in (every if ref == "all" else (ref,))))
+    if not names:
+        raise UsageError(f"no {what} selected (got {', '.join(repr(r) for r in refs) or 'nothing'})")
+    return names
 
 
 def parse_sets(sets: list[str], targets: list[str]) -> dict[str, dict[str, object]]:
@@ -118,8 +121,8 @@ def resolve_runs(cases: list[str], methods: list[str], sets: list[str]):
     """
     from auvbench.plugins import check_methods
 
-    case_refs = expand(cases, PAPER_CASES)
-    method_refs = expand(methods, PAPER_METHODS)
+    case_refs = expand(cases, PAPER_CASES, "case")
+    method_refs = expand(methods, PAPER_METHODS, "method")
     overrides = parse_sets(sets, [Path(r).stem for r in case_refs + method_refs])
     scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
     meths = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
@@ -134,7 +137,7 @@ def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list
     from auvbench.results import stored_runs
 
     stored = stored_runs(out)
-    names = split_names(cases)
+    names = expand(cases, ("all",), "case")
     chosen = sorted(stored) if "all" in names else names
     missing = [c for c in chosen if c not in stored]
     if missing or not chosen:
@@ -152,18 +155,23 @@ def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list
 
 
 def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params: list[str] | None, scheduler):
-    """A study and its sweep grid, checked before any run (user laws built, dask importable)."""
+    """A study and its sweep grid, checked before any run (bounds, user laws built, dask importable)."""
     from auvbench.config import parse_sweep
+    from auvbench.config.study import check_grid
     from auvbench.plugins import check_methods
 
     study = load_study(ref, runs=n, seed=seed)
-    check_methods(study.methods, study.scenario.vehicle)
     grid: dict = {}
     if kind == "sweep":
         grid = dict(parse_sweep(p) for p in params) if params else dict(study.sweep)
         if not grid:
             raise UsageError(f"{study.name}: no sweep: give --param NAME=LO:HI:N or a `sweep:` section")
+        check_grid(study, grid, "--param" if params else f"{Path(study.source).name}: sweep")
+    check_methods(study.methods, study.scenario.vehicle)
     if scheduler:
+        from auvbench.batch import check_scheduler_address
+
+        check_scheduler_address(scheduler)
         try:
             import dask.distributed  # noqa: F401
         except ImportError:
@@ -171,12 +179,21 @@ def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params:
     return study, grid
 
 
-def study(study: Study, out: Path, kind: str, grid, jobs: int, scheduler: str | None = None, progress_bar=True):
+def study(
+    study: Study,
+    out: Path,
+    kind: str,
+    grid,
+    jobs: int,
+    scheduler: str | None = None,
+    progress_bar=True,
+    connect_timeout: float = 10.0,
+):
     """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md)."""
     from auvbench.report.studies import write_study_report
     from auvbench.study import run_study
 
-    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar)
+    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar, connect_timeout)
     write_study_report(result)
     return result
 

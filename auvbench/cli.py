@@ -8,6 +8,8 @@ modules are imported inside the commands so that `--help` and `list` answer at o
 
 from __future__ import annotations
 
+import os
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -16,9 +18,12 @@ from typer.core import TyperGroup
 
 from auvbench.errors import AuvbenchError, UsageError
 
+INTERRUPTED = 130  # the shell's code for a process ended by Ctrl-C
+
 
 class _Commands(TyperGroup):
-    """The command group: turns every AuvbenchError into one line on stderr and its exit code."""
+    """The command group: every AuvbenchError, and every mistake on the command line that click finds (an
+    option that is not a number, an unknown option), becomes one line on stderr and its exit code."""
 
     def invoke(self, ctx):
         try:
@@ -26,6 +31,25 @@ class _Commands(TyperGroup):
         except AuvbenchError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(exc.exit_code) from None
+
+    def main(self, *args, standalone_mode: bool = True, **kwargs):
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        try:
+            code = super().main(*args, standalone_mode=False, **kwargs)
+        except typer.exceptions.TyperException as exc:  # click's errors (typer carries its own click)
+            if type(exc).__name__ == "NoArgsIsHelpError":
+                exc.show()
+            else:
+                message = getattr(exc, "format_message", lambda: str(exc))()
+                typer.echo(f"error: {' '.join(message.split())}", err=True)
+            sys.exit(getattr(exc, "exit_code", 2))
+        except typer.Abort:
+            typer.echo("error: interrupted", err=True)
+            sys.exit(INTERRUPTED)
+        if code == INTERRUPTED:
+            typer.echo("error: interrupted", err=True)
+        sys.exit(code if isinstance(code, int) else 0)
 
 
 app = typer.Typer(
@@ -37,7 +61,8 @@ app = typer.Typer(
 )
 
 OutOption = Annotated[Path, typer.Option("--out", "-o", help="Results folder (read and written).")]
-JobsOption = Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Local workers (default: all cores).")]
+JobsOption = Annotated[int | None, typer.Option("--jobs", "-j", help="Local workers (default: all cores).")]
+SeedOption = Annotated[int | None, typer.Option("--seed", help="Seed (default: the study's).")]
 SchedulerOption = Annotated[
     str | None,
     typer.Option(
@@ -46,6 +71,22 @@ SchedulerOption = Annotated[
         help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes.",
     ),
 ]
+TimeoutOption = Annotated[
+    float, typer.Option("--connect-timeout", help="Seconds to reach the Dask scheduler before giving up.")
+]
+
+
+def _at_least(value, low, option: str, kind: str = "an integer"):
+    """An option's value, refused in one line below its lower bound (None passes: the default applies)."""
+    if value is not None and not value >= low:
+        raise UsageError(f"{option}: expected {kind} >= {low}, got {value}")
+    return value
+
+
+def _positive(value: float, option: str) -> float:
+    if not value > 0:
+        raise UsageError(f"{option}: expected a number of seconds > 0, got {value}")
+    return value
 
 
 def _version(value: bool) -> None:
@@ -68,7 +109,13 @@ def _main(
 def _jobs(jobs: int | None) -> int:
     from auvbench.batch import default_jobs
 
-    return jobs or default_jobs()
+    return _at_least(jobs, 1, "--jobs") or default_jobs()
+
+
+def _destination(out: Path) -> None:
+    from auvbench.io import check_destination
+
+    check_destination(out)
 
 
 @app.command()
@@ -82,13 +129,15 @@ def run(
     set_: Annotated[
         list[str], typer.Option("--set", help="Override a parameter: NAME.KEY=VALUE (NAME: a case or method).")
     ] = [],  # noqa: B006
-    jobs: Annotated[int | None, typer.Option("--jobs", "-j", min=1, help="Parallel runs (default: all cores).")] = None,
+    jobs: Annotated[int | None, typer.Option("--jobs", "-j", help="Parallel runs (default: all cores).")] = None,
     figures: Annotated[bool, typer.Option("--figures", help="Also draw the figures of each case (PNG).")] = False,
 ) -> None:
     """Simulate every (case, method) pair and write results/<case>/<method>/."""
     from auvbench import api
 
+    n_jobs = _jobs(jobs)
     scenarios, methods, overrides = api.resolve_runs(cases, method, set_)  # everything validated: nothing written
+    _destination(out)
 
     from tqdm import tqdm
 
@@ -102,7 +151,7 @@ def run(
     failed = []
     pairs = [(s, m) for s in scenarios for m in methods]
     with tqdm(total=len(pairs), desc="runs", unit="run", disable=None) as bar:
-        for scenario, meth, m, manifest in run_pairs(pairs, out, _jobs(jobs), provenance):
+        for scenario, meth, m, manifest in run_pairs(pairs, out, n_jobs, provenance):
             bar.update()
             name = f"{scenario.name}/{meth.name}"
             if m["diverged"]:
@@ -189,15 +238,19 @@ def report(out: OutOption = Path("results")) -> None:
         typer.echo(f"wrote {path}")
 
 
-def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
+def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, params=None):
     from auvbench import api
 
+    _at_least(n, 1, "--n")
+    _at_least(seed, 0, "--seed")
+    n_jobs, timeout = _jobs(jobs), _positive(timeout, "--connect-timeout")
     study, grid = api.load_study_for(study_ref, n, seed, kind, params, scheduler)
-    try:
-        result = api.study(study, out, kind, grid, _jobs(jobs), scheduler)
-    except OSError as exc:  # e.g. the scheduler cannot be reached
-        raise UsageError(f"{scheduler or 'executor'}: {exc}") from None
+    _destination(out)
+    result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout)
     record = result.record
+    if record["chunks_damaged"]:
+        damaged = ", ".join(f"{d['chunk']} ({d['why']})" for d in record["chunks_damaged"])
+        typer.echo(f"recomputed {len(record['chunks_damaged'])} damaged chunk(s): {damaged}", err=True)
     rate = record["simulations_per_s"]
     typer.echo(
         f"{record['simulations']} simulations in {record['wall_time_s']:.1f} s"
@@ -205,22 +258,27 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, kind, params=None):
         + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
     )
     typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")
-    failed = int(result.runs["diverged"].astype(bool).sum())
-    if failed:
-        typer.echo(f"{failed} simulation(s) failed (recorded with their conditions)", err=True)
+    failed = result.runs[result.runs["diverged"].astype(bool)]
+    if len(failed):
+        by_method = ", ".join(f"{m} {k}" for m, k in failed.groupby("method", sort=False).size().items())
+        typer.echo(f"{len(failed)} simulation(s) failed ({by_method}), recorded with their conditions", err=True)
+    if len(failed) == len(result.runs):
+        typer.echo("error: every simulation of the study failed: its results say nothing about the methods", err=True)
+        raise typer.Exit(1)
 
 
 @app.command()
 def montecarlo(
     study: Annotated[str, typer.Argument(help="A study name (scenarios/studies/) or a path.")],
-    n: Annotated[int | None, typer.Option("--n", min=1, help="Runs per method (default: the study's).")] = None,
-    seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
+    n: Annotated[int | None, typer.Option("--n", help="Runs per method (default: the study's).")] = None,
+    seed: SeedOption = None,
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
+    connect_timeout: TimeoutOption = 10.0,
 ) -> None:
     """Run every method on the same N random conditions; write per-run metrics, a summary and figures."""
-    _study_command(study, n, seed, out, jobs, scheduler, "montecarlo")
+    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "montecarlo")
 
 
 @app.command()
@@ -229,16 +287,15 @@ def sweep(
     param: Annotated[
         list[str], typer.Option("--param", "-p", help="NAME=LO:HI:N, e.g. current.scale=0.5:2.0:7; repeat for a grid.")
     ] = [],  # noqa: B006
-    n: Annotated[
-        int | None, typer.Option("--n", min=1, help="Runs per point and method (default: the study's).")
-    ] = None,
-    seed: Annotated[int | None, typer.Option("--seed", min=0, help="Seed (default: the study's).")] = None,
+    n: Annotated[int | None, typer.Option("--n", help="Runs per point and method (default: the study's).")] = None,
+    seed: SeedOption = None,
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
+    connect_timeout: TimeoutOption = 10.0,
 ) -> None:
     """Metrics against swept parameters, one line per method (a band where the study draws conditions)."""
-    _study_command(study, n, seed, out, jobs, scheduler, "sweep", param)
+    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "sweep", param)
 
 
 def _methods_arg(refs: list[str], overrides=None):
@@ -246,7 +303,7 @@ def _methods_arg(refs: list[str], overrides=None):
     from auvbench.config import load_method
     from auvbench.paper import PAPER_METHODS
 
-    return [load_method(r, overrides) for r in api.expand(refs, PAPER_METHODS)]
+    return [load_method(r, overrides) for r in api.expand(refs, PAPER_METHODS, "method")]
 
 
 def _searchable(methods) -> None:
@@ -259,28 +316,35 @@ def _searchable(methods) -> None:
 def tune(
     methods: Annotated[list[str], typer.Argument(help="Method names or paths; 'all' means the paper's four.")],
     study: Annotated[str, typer.Option("--study", help="The study whose draws are the training set.")],
-    budget: Annotated[int, typer.Option("--budget", min=1, help="Simulations per method (the same for all).")],
-    seed: Annotated[int, typer.Option("--seed", min=0, help="Seed of the search.")] = 0,
-    train: Annotated[
-        int | None, typer.Option("--train", min=1, help="Training draws (default: the study's runs).")
-    ] = None,
-    heldout: Annotated[int, typer.Option("--heldout", min=0, help="Held-out draws to judge the tuned gains on.")] = 200,
+    budget: Annotated[int, typer.Option("--budget", help="Simulations per method (the same for all).")],
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the search.")] = 0,
+    train: Annotated[int | None, typer.Option("--train", help="Training draws (default: the study's runs).")] = None,
+    heldout: Annotated[int, typer.Option("--heldout", help="Held-out draws to judge the tuned gains on.")] = 200,
     heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
 ) -> None:
     """Tune each method with the same simulation budget on training draws; judge it on held-out draws."""
-    from auvbench import api
+    from auvbench import api, limits
     from auvbench.config import load_study
     from auvbench.plugins import check_methods
 
+    _at_least(budget, 1, "--budget")
+    _at_least(seed, 0, "--seed")
+    _at_least(train, 1, "--train")
+    _at_least(heldout, 0, "--heldout")
+    _at_least(heldout_seed, 0, "--heldout-seed")
+    n_jobs = _jobs(jobs)
+    limits.check("RUNS", heldout, "--heldout")
     st = load_study(study, runs=train)
     meths = _methods_arg(methods)
+    limits.check("SIMULATIONS", budget * len(meths) + heldout * 2 * len(meths), "--budget and --heldout")
     _searchable(meths)
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
+    _destination(out)
     try:
-        summary = api.tune(st, meths, budget, seed, out, _jobs(jobs), heldout, h_seed)
+        summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     for r in summary["tuned"]:
@@ -295,8 +359,8 @@ def tune(
 def calibrate(
     methods: Annotated[list[str], typer.Argument(help="Method names or paths; 'all' means the paper's four.")],
     to: Annotated[str, typer.Option("--to", help="What to calibrate to: 'paper' (Tables 2-3).")] = "paper",
-    budget: Annotated[int, typer.Option("--budget", min=1, help="Simulations per method.")] = 1600,
-    seed: Annotated[int, typer.Option("--seed", min=0, help="Seed of the search.")] = 0,
+    budget: Annotated[int, typer.Option("--budget", help="Simulations per method.")] = 1600,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the search.")] = 0,
     frame: Annotated[str | None, typer.Option("--frame", help="Variant frame: standard or paper-eq8.")] = None,
     window_start: Annotated[float | None, typer.Option("--window-start", help="Metrics window start (s).")] = None,
     cases: Annotated[str, typer.Option("--cases", help="The two scenarios, comma-separated.")] = "case1,case2",
@@ -304,21 +368,29 @@ def calibrate(
     jobs: JobsOption = None,
 ) -> None:
     """Gains that bring each method's 8 metrics closest to the paper's Tables 2-3 (a fidelity probe)."""
-    from auvbench import api
+    from auvbench import api, limits
     from auvbench.config import load_scenario
-    from auvbench.paper import PAPER_METHODS
+    from auvbench.paper import PAPER_CASES, PAPER_METHODS
 
     if to != "paper":
         raise UsageError(f"--to: expected 'paper', got {to!r}")
+    _at_least(budget, 1, "--budget")
+    _at_least(seed, 0, "--seed")
+    n_jobs = _jobs(jobs)
     meths = _methods_arg(methods, {"variants.frame": frame} if frame else None)
+    limits.check("SIMULATIONS", budget * len(meths), "--budget")
     for m in meths:
         if m.name not in PAPER_METHODS:
             raise UsageError(f"{m.name}: only the paper's methods have published values ({', '.join(PAPER_METHODS)})")
     _searchable(meths)
     sc_over = {"metrics": {"window_start": window_start}} if window_start is not None else None
     scenarios = tuple(load_scenario(c, sc_over) for c in api.split_names([cases]))
+    if sorted(sc.name for sc in scenarios) != sorted(PAPER_CASES):
+        names = ", ".join(sc.name for sc in scenarios) or "none"
+        raise UsageError(f"--cases: expected the paper's two cases (scenarios named case1 and case2), got {names}")
+    _destination(out)
     try:
-        s = api.calibrate(meths, scenarios, budget, seed, out, _jobs(jobs))
+        s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     w = s["within"]
@@ -352,6 +424,7 @@ def schema(
     from auvbench.config.schema import json_schema
     from auvbench.io import atomic_write_text
 
+    _destination(out)
     for kind, sch in json_schema().items():
         path = out / f"auvbench-{kind}.schema.json"
         atomic_write_text(path, json.dumps(sch, indent=2) + "\n")
@@ -359,7 +432,16 @@ def schema(
 
 
 def main() -> None:
-    app()
+    """The console script: on Ctrl-C, end at once with 130 (every file is written atomically, so nothing is
+    left half-written; a simulation still running in a thread is abandoned, not waited for)."""
+    try:
+        app()
+    except SystemExit as exc:
+        if exc.code == INTERRUPTED:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(INTERRUPTED)
+        raise
 
 
 if __name__ == "__main__":

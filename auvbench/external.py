@@ -42,18 +42,28 @@ def python_law_stage(t, X, E, dX, sig, pr, ctx: PythonLaw) -> None:
     signals = dict(zip(SIGNALS, sig.tolist(), strict=True))
     try:
         out = ctx.law(t, x[:10].copy(), signals, X[N_STATES:].copy())
-    except Exception as exc:  # noqa: BLE001 - the user's code: reported in one line with the time
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - the user's code: reported in one line with the time
         raise PluginError(f"the law raised {type(exc).__name__}: {exc} (at t = {t:.3f} s)") from None
     try:
         Xt, Mt, Nt, dz = out
     except (TypeError, ValueError):
         raise PluginError("the law must return (X, M, N, dz)") from None
-    Eu[env.THR_X], Eu[env.THR_M], Eu[env.THR_N] = Xt, Mt, Nt
+    Eu[env.THR_X], Eu[env.THR_M], Eu[env.THR_N] = _number(Xt, "X", t), _number(Mt, "M", t), _number(Nt, "N", t)
     engine.closed_loop(x, Eu, dX[:N_STATES], sig, pr, ctx.method)
-    dz = np.asarray(dz, dtype=float).reshape(-1)
+    try:
+        dz = np.asarray(dz, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise PluginError(f"the law returned a non-number among its state derivatives (at t = {t:.3f} s)") from None
     if dz.shape[0] != ctx.n_law:
         raise PluginError(f"the law returned {dz.shape[0]} state derivatives for {ctx.n_law} states")
     dX[N_STATES:] = dz
+
+
+def _number(value, name: str, t: float) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise PluginError(f"the law returned a non-number for {name}: {value!r} (at t = {t:.3f} s)") from None
 
 
 _python_loop = engine.specialise(python_law_stage, "simulate_python_law", compiled=False)
@@ -68,8 +78,12 @@ def initial_law_state(law, X0, inp: engine.EngineInputs) -> np.ndarray:
     sig = np.zeros(len(SIGNALS))
     engine.closed_loop(X0, E, np.zeros(N_STATES), sig, inp.problem, inp.method)
     names = tuple(getattr(law, "state_names", ()))
-    z0 = getattr(law, "initial_state", lambda s: [])(dict(zip(SIGNALS, sig.tolist(), strict=True)))
-    Xa = np.concatenate([X0, np.asarray(z0, dtype=float).reshape(-1)])
+    try:
+        z0 = getattr(law, "initial_state", lambda s: [])(dict(zip(SIGNALS, sig.tolist(), strict=True)))
+        z0 = np.asarray(z0, dtype=float).reshape(-1)
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - the user's code, in one line
+        raise PluginError(f"law.initial_state failed: {type(exc).__name__}: {exc}") from None
+    Xa = np.concatenate([X0, z0])
     if Xa.shape[0] != N_STATES + len(names):
         raise PluginError(f"law.initial_state gave {Xa.shape[0] - N_STATES} values for {len(names)} states")
     return Xa

@@ -51,7 +51,7 @@ def resolve_entry(entry: str):
     module_name, _, attr = entry.partition(":")
     try:
         module = importlib.import_module(module_name)
-    except Exception as exc:  # noqa: BLE001 - a user's import error, reported in one line
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - a user's import error (or exit), in one line
         raise PluginError(f"cannot import {module_name!r}: {type(exc).__name__}: {exc}") from None
     factory = getattr(module, attr, None)
     if not callable(factory):
@@ -66,7 +66,7 @@ def load_law(entry: str, params: dict[str, Any], vehicle):
         return None
     try:
         law = factory(dict(params), vehicle)
-    except Exception as exc:  # noqa: BLE001
+    except (Exception, SystemExit) as exc:  # noqa: BLE001
         raise PluginError(f"{entry}: the factory failed: {type(exc).__name__}: {exc}") from None
     if isinstance(law, CompiledLaw):
         if len(tuple(law.initial_state)) != len(law.state_names):

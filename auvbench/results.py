@@ -27,6 +27,9 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import secrets
+import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,9 +37,10 @@ from typing import Any
 import numpy as np
 
 from auvbench.errors import ResultsError
-from auvbench.io import atomic_write_text, write_json
+from auvbench.io import WriteError, atomic_write_text, inside, remove_stale_temporaries, replace_folder, write_json
+from auvbench.metrics import METRIC_KEYS
 
-__all__ = ["ResultsError", "RunResult", "read_manifest", "read_metrics", "read_trajectory", "write_run"]
+__all__ = ["ResultsError", "RunResult", "read_manifest", "read_metrics", "read_run", "read_trajectory", "write_run"]
 
 
 @dataclass
@@ -81,7 +85,8 @@ class RunResult:
 
 
 def run_dir(out: Path, scenario: str, method: str) -> Path:
-    return Path(out) / scenario / method
+    """``<out>/<scenario>/<method>``, refused if it would lie outside out."""
+    return inside(out, scenario, method)
 
 
 #: Significant digits of trajectory.csv (the metrics are computed in the engine at full precision).
@@ -97,47 +102,164 @@ def trajectory_csv(result: RunResult) -> str:
 
 
 def write_run(out: Path, result: RunResult) -> Path:
-    """Write one run's trajectory, metrics and manifest; returns its folder."""
+    """Write one run's trajectory, metrics and manifest as a unit; returns its folder.
+
+    The three files are written into a temporary sibling folder, which then replaces the run's folder in
+    one step (a folder exchange), so a reader sees the old run or the new one, never a mix. The manifest
+    records the trajectory's row count and columns, which the readers check.
+    """
     folder = run_dir(out, result.scenario, result.method)
-    atomic_write_text(folder / "trajectory.csv", trajectory_csv(result))
-    write_json(folder / "metrics.json", result.metrics)
-    write_json(folder / "manifest.json", result.manifest)
+    parent = folder.parent
+    remove_stale_temporaries(parent)
+    tmp = parent / f".{folder.name}.tmp-{os.getpid()}-{secrets.token_hex(4)}"
+    try:
+        tmp.mkdir(parents=True)
+    except OSError as exc:
+        raise WriteError(f"cannot write {tmp}: {exc.strerror or exc}") from None
+    try:
+        atomic_write_text(tmp / "trajectory.csv", trajectory_csv(result))
+        write_json(tmp / "metrics.json", result.metrics)
+        write_json(
+            tmp / "manifest.json", {**result.manifest, "rows": int(result.t.shape[0]), "columns": result.columns}
+        )
+        replace_folder(tmp, folder)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
     return folder
 
 
+# ------------------------------------------------------------------------------------ reading, checked
+
+#: What a metrics.json holds: key -> accepted types (None: may be null).
+_METRICS_TYPES: dict[str, tuple] = {
+    "scenario": (str,),
+    "method": (str,),
+    **{k: (int, float, type(None)) for k in METRIC_KEYS},
+    "diverged": (bool,),
+    "t_diverged": (int, float, type(None)),
+    "failure": (str, type(None)),
+    "window_start": (int, float),
+    "window_end": (int, float),
+    "n_samples": (int,),
+    "dt": (int, float),
+    "frame": (str,),
+    "sgn": (str,),
+    "config_hash": (str,),
+}
+_MANIFEST_TYPES: dict[str, tuple] = {
+    "scenario": (str,),
+    "method": (str,),
+    "config_hash": (str,),
+    "scenario_config": (dict,),
+    "method_config": (dict,),
+    "rows": (int,),
+    "columns": (list,),
+}
+
+
+def _regenerate(folder: Path) -> str:
+    return f"regenerate it with `auvbench run {folder.parent.name} --method {folder.name}`"
+
+
+def _damaged(path: Path, why: str) -> ResultsError:
+    return ResultsError(f"{path}: {why}; {_regenerate(path.parent)}")
+
+
+def _read_record(path: Path, kind: str, types: dict[str, tuple]) -> dict[str, Any]:
+    """A JSON object with the keys and types a run folder's file must have."""
+    try:
+        rec = json.loads(path.read_bytes().decode("utf-8"))
+    except FileNotFoundError:
+        raise _damaged(path, f"missing (the folder has no {kind})") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise _damaged(path, f"not a readable {kind} ({type(exc).__name__})") from None
+    if not isinstance(rec, dict):
+        raise _damaged(path, f"not a {kind} (expected a JSON object, got {type(rec).__name__})")
+    for key, accepted in types.items():
+        if key not in rec:
+            raise _damaged(path, f"not a {kind} (no {key!r})")
+        if not isinstance(rec[key], accepted) or (isinstance(rec[key], bool) and bool not in accepted):
+            raise _damaged(path, f"not a {kind} ({key!r} has the wrong type)")
+    return rec
+
+
+def read_run(folder: Path, trajectory: bool = True) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The metrics and manifest of one run folder, after checking that its files belong together.
+
+    Checked: each file's schema, the config hash shared by metrics.json and manifest.json, the names against
+    the folder, and (with ``trajectory``) trajectory.csv's header and row count against the manifest.
+    """
+    folder = Path(folder)
+    metrics = _read_record(folder / "metrics.json", "metrics record", _METRICS_TYPES)
+    manifest = _read_record(folder / "manifest.json", "run manifest", _MANIFEST_TYPES)
+    if metrics["config_hash"] != manifest["config_hash"]:
+        raise _damaged(folder / "metrics.json", "its config hash differs from manifest.json's (a foreign file)")
+    for rec, name in ((metrics, "metrics.json"), (manifest, "manifest.json")):
+        if (rec["scenario"], rec["method"]) != (folder.parent.name, folder.name):
+            raise _damaged(folder / name, f"it belongs to {rec['scenario']}/{rec['method']}, not to this folder")
+    if trajectory:
+        _check_trajectory(folder / "trajectory.csv", manifest)
+    return metrics, manifest
+
+
+def _check_trajectory(path: Path, manifest: dict[str, Any]) -> None:
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise _damaged(path, f"not readable ({exc.strerror or exc})") from None
+    header = ",".join(manifest["columns"]).encode()
+    if not raw.startswith(header + b"\n"):
+        raise _damaged(path, "its header is not the manifest's columns (empty, damaged or foreign)")
+    if not raw.endswith(b"\n"):
+        raise _damaged(path, "truncated in the middle of a row")
+    rows = raw.count(b"\n") - 1
+    if rows != manifest["rows"]:
+        raise _damaged(path, f"{rows} rows, but the manifest says {manifest['rows']}")
+
+
+def run_folders(out: Path) -> list[Path]:
+    """Every ``<out>/<case>/<method>`` folder holding any run file (temporaries, named .*, are ignored)."""
+    found = []
+    for case in sorted(Path(out).iterdir()) if Path(out).is_dir() else []:
+        if not case.is_dir() or case.name.startswith("."):
+            continue
+        for folder in sorted(case.iterdir()):
+            names = ("metrics.json", "manifest.json", "trajectory.csv")
+            if folder.is_dir() and not folder.name.startswith(".") and any((folder / n).exists() for n in names):
+                found.append(folder)
+    return found
+
+
 def read_metrics(out: Path) -> list[dict[str, Any]]:
-    """Every metrics.json under out (``<out>/<case>/<method>/metrics.json``)."""
-    records = []
-    for path in sorted(Path(out).glob("*/*/metrics.json")):
-        try:
-            records.append(json.loads(path.read_text(encoding="utf-8")))
-        except (OSError, json.JSONDecodeError) as exc:
-            raise ResultsError(f"{path}: not a readable metrics file ({exc})") from None
-    return records
+    """Every run's metrics record under out, each folder checked (read_run)."""
+    return [read_run(folder)[0] for folder in run_folders(out)]
 
 
 def read_manifest(out: Path, scenario: str, method: str) -> dict[str, Any]:
-    """The manifest of one run."""
-    path = run_dir(out, scenario, method) / "manifest.json"
-    try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as exc:
-        raise ResultsError(f"{path}: not a readable manifest ({exc})") from None
+    """The manifest of one run (its folder checked)."""
+    return read_run(run_dir(out, scenario, method), trajectory=False)[1]
 
 
 def stored_runs(out: Path) -> dict[str, list[str]]:
-    """Cases and, per case, the methods with a stored trajectory under out."""
+    """Cases and, per case, the methods with a stored run under out."""
     runs: dict[str, list[str]] = {}
-    for path in sorted(Path(out).glob("*/*/trajectory.csv")):
-        runs.setdefault(path.parent.parent.name, []).append(path.parent.name)
+    for folder in run_folders(out):
+        runs.setdefault(folder.parent.name, []).append(folder.name)
     return runs
 
 
 def read_trajectory(out: Path, scenario: str, method: str):
-    """The stored trajectory of one run as a DataFrame."""
+    """The stored trajectory of one run as a DataFrame (its folder checked first)."""
     import pandas as pd
 
-    path = run_dir(out, scenario, method) / "trajectory.csv"
-    if not path.is_file():
-        raise ResultsError(f"{path}: no such trajectory; run `auvbench run {scenario} --method {method}` first")
-    return pd.read_csv(path)
+    folder = run_dir(out, scenario, method)
+    if not (folder / "trajectory.csv").is_file():
+        raise ResultsError(
+            f"{folder / 'trajectory.csv'}: no such trajectory; run `auvbench run {scenario} --method {method}` first"
+        )
+    _, manifest = read_run(folder)
+    df = pd.read_csv(folder / "trajectory.csv")
+    if not all(pd.api.types.is_numeric_dtype(t) for t in df.dtypes):
+        raise _damaged(folder / "trajectory.csv", "a value is not a number")
+    return df

@@ -19,12 +19,13 @@ from auvbench._version import __version__
 from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
 from auvbench.control import control_params
 from auvbench.control.actuators import actuator_params
+from auvbench.errors import PluginError
 from auvbench.guidance import guidance_params
 from auvbench.layout import N_STATES, PLANT_STATES, SIGNALS, STATES
-from auvbench.metrics import METRIC_KEYS, from_accumulators
+from auvbench.metrics import A_N, METRIC_KEYS, from_accumulators
 from auvbench.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.results import RunResult
-from auvbench.vehicle import make_vehicle, table1_of
+from auvbench.vehicle import make_vehicle, physical_problems, table1_of
 
 
 def method_params(method: Method, vehicle) -> engine.MethodParams:
@@ -81,6 +82,10 @@ def _perturbed_schedules(tab: env.ScheduleTable, conditions: dict[str, float], s
     return tab._replace(term_a=a, term_omega=omega, term_phi=phi)
 
 
+class NonPhysicalPlant(Exception):
+    """A run's drawn plant is not a physical vehicle (the study's checks at load make this rare)."""
+
+
 def _perturbed_plant(scenario: Scenario, conditions: dict[str, float], sweep: dict[str, float], plant_keys):
     """The simulated vehicle with a run's drawn factors, then a sweep point's plant.scale, applied."""
     table = table1_of(scenario.plant)
@@ -90,6 +95,9 @@ def _perturbed_plant(scenario: Scenario, conditions: dict[str, float], sweep: di
     if "plant.scale" in sweep:
         for key in plant_keys:
             table[key] *= sweep["plant.scale"]
+    problems = physical_problems(table)
+    if problems:
+        raise NonPhysicalPlant(problems[0])
     return make_vehicle(**table)
 
 
@@ -134,10 +142,18 @@ def simulate(method: Method, inp: engine.EngineInputs, vehicle) -> tuple[engine.
     from auvbench.plugins import CompiledLaw, load_law
 
     c = method.controller_params
-    law = load_law(c["entry"], c["params"], vehicle)
-    if isinstance(law, CompiledLaw):
-        return external.simulate_compiled(law, inp), tuple(law.state_names)
-    return external.simulate_python(law, inp), tuple(getattr(law, "state_names", ()))
+    law = None
+    try:
+        law = load_law(c["entry"], c["params"], vehicle)
+        if isinstance(law, CompiledLaw):
+            return external.simulate_compiled(law, inp), tuple(law.state_names)
+        return external.simulate_python(law, inp), tuple(getattr(law, "state_names", ()))
+    except PluginError as exc:
+        raise PluginError(f"{method.name} ({c['entry']}): {exc}") from None
+    except (Exception, SystemExit) as exc:  # noqa: BLE001 - a compiled law that raised inside the loop
+        if not isinstance(law, CompiledLaw):
+            raise
+        raise PluginError(f"{method.name} ({c['entry']}): the law raised {type(exc).__name__}: {exc}") from None
 
 
 def outcome(out: engine.EngineOutput, missing=None) -> dict[str, Any]:
@@ -152,6 +168,18 @@ def outcome(out: engine.EngineOutput, missing=None) -> dict[str, Any]:
     }
 
 
+def early_failure_hint(out: engine.EngineOutput, inp: engine.EngineInputs) -> str:
+    """Why a run that failed in its first 1 % of steps may be the step's fault, not the vehicle's (or '')."""
+    if out.status == engine.FAIL_NONE:
+        return ""
+    step = round(out.t_fail / inp.dt)
+    if step > 0.01 * inp.n_steps:
+        return ""
+    return (
+        f" (at step {step} of {inp.n_steps}, in the first 1 % of the run: the step dt = {inp.dt:g} s may be too large)"
+    )
+
+
 def run(scenario: Scenario, method: Method) -> RunResult:
     """Simulate one (scenario, method) pair with the fixed-step RK4 engine."""
     start = time.perf_counter()
@@ -159,6 +187,8 @@ def run(scenario: Scenario, method: Method) -> RunResult:
     out, law_names = simulate(method, inp, scenario.vehicle)
     wall = time.perf_counter() - start
     result = outcome(out)
+    if result["failure"]:
+        result["failure"] += early_failure_hint(out, inp)
     metrics = {
         "scenario": scenario.name,
         "method": method.name,
@@ -168,7 +198,7 @@ def run(scenario: Scenario, method: Method) -> RunResult:
         "failure": result["failure"],
         "window_start": scenario.window_start,
         "window_end": scenario.duration,
-        "n_samples": int(out.acc[0]),
+        "n_samples": int(out.acc[A_N]),
         "dt": scenario.dt,
         "frame": method.frame,
         "sgn": method.sgn,

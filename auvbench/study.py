@@ -13,8 +13,11 @@ the report layer draws the figures and writes summary.md.
 
 from __future__ import annotations
 
+import hashlib
+import io
 import itertools
 import os
+import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,9 +27,10 @@ import numpy as np
 
 from auvbench import batch
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
-from auvbench.io import atomic_write_bytes, atomic_write_text, write_json
+from auvbench.errors import ResultsError
+from auvbench.io import atomic_write_bytes, atomic_write_text, remove_stale_temporaries, write_json
 from auvbench.metrics import METRIC_KEYS
-from auvbench.runner import outcome, prepare, simulate
+from auvbench.runner import NonPhysicalPlant, outcome, prepare, simulate
 
 #: The metrics a study summarises (peak inputs included: an unrealistic torque is part of the comparison).
 STUDY_METRICS = METRIC_KEYS
@@ -96,7 +100,16 @@ def plant_keys(study: Study) -> tuple[str, ...]:
 def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float]) -> dict[str, Any]:
     """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record."""
     sc = study.scenario
-    inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False)
+    try:
+        inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False)
+    except NonPhysicalPlant as exc:  # recorded as a failed run at t = 0, with its conditions
+        nan = float("nan")
+        return {
+            **dict.fromkeys(METRIC_KEYS, nan),
+            "diverged": True,
+            "t_diverged": 0.0,
+            "failure": f"the drawn plant is not physical: {exc}",
+        }
     out, _ = simulate(method, inp, sc.vehicle)
     return outcome(out, missing=float("nan"))
 
@@ -145,26 +158,78 @@ def _chunk_path(folder: Path, task: Task) -> Path:
     return folder / "chunks" / f"{task.key}.csv"
 
 
+#: The first line of a chunk file: its row count and the sha256 of the CSV text after this line.
+_CHUNK_HEADER = "#auvbench-chunk rows={rows} sha256={digest}\n"
+
+
 def _write_chunk(folder: Path, task: Task, rows: list[dict[str, Any]]) -> None:
     import pandas as pd
 
-    atomic_write_text(_chunk_path(folder, task), pd.DataFrame(rows).to_csv(index=False, float_format="%.17g"))
+    body = pd.DataFrame(rows).to_csv(index=False, float_format="%.17g")
+    digest = hashlib.sha256(body.encode()).hexdigest()
+    atomic_write_text(_chunk_path(folder, task), _CHUNK_HEADER.format(rows=len(rows), digest=digest) + body)
 
 
-def run_chunks(tasks: list[Task], folder: Path, jobs: int, scheduler: str | None = None, progress=None) -> dict:
-    """Run every task whose chunk is not on disk yet; returns counts and the executor used."""
-    todo = [t for t in tasks if not _chunk_path(folder, t).is_file()]
+def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
+    """The CSV text of a finished chunk, or None and why it cannot be used (missing or damaged)."""
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        return None, "missing"
+    except (OSError, UnicodeDecodeError):
+        return None, "not readable text"
+    head, _, body = text.partition("\n")
+    m = re.fullmatch(r"#auvbench-chunk rows=(\d+) sha256=([0-9a-f]{64})", head)
+    if not m:
+        return None, "no checksum line"
+    if hashlib.sha256(body.encode()).hexdigest() != m.group(2):
+        return None, "checksum mismatch"
+    want = (task.last - task.first) * len(task.study.methods)
+    if int(m.group(1)) != want or body.count("\n") != want + 1:
+        return None, f"{m.group(1)} rows, expected {want}"
+    return body, ""
+
+
+def run_chunks(
+    tasks: list[Task], folder: Path, jobs: int, scheduler: str | None = None, progress=None, connect_timeout=10.0
+) -> dict:
+    """Run every task whose chunk is not on disk yet, or is damaged (recomputed); returns counts, the damaged
+    chunks with the reason, and the executor used."""
+    remove_stale_temporaries(folder / "chunks")
+    damaged = []
+    todo = []
+    for t in tasks:
+        path = _chunk_path(folder, t)
+        if not path.exists():
+            todo.append(t)
+            continue
+        body, why = _chunk_body(path, t)
+        if body is None:
+            damaged.append((t.key, why))
+            path.unlink(missing_ok=True)
+            todo.append(t)
     n_methods = len(tasks[0].study.methods)
     computed = sum(t.last - t.first for t in todo) * n_methods
     on_disk = sum(t.last - t.first for t in tasks) * n_methods - computed
-    counts = {"chunks": len(tasks), "resumed_from": len(tasks) - len(todo), "simulations_computed": computed}
+    counts = {
+        "chunks": len(tasks),
+        "resumed_from": len(tasks) - len(todo),
+        "simulations_computed": computed,
+        "damaged": damaged,
+    }
     if progress is not None:
         progress.update(on_disk)
     if not todo:
         return {**counts, "executor": "none (all chunks on disk)"}
     processes = batch.needs_processes(tasks[0].study.methods)
     for task, rows in batch.map_unordered(
-        run_task, todo, jobs, processes, scheduler, key=lambda t: f"auvbench-{folder.name}-{t.key}"
+        run_task,
+        todo,
+        jobs,
+        processes,
+        scheduler,
+        key=lambda t: f"auvbench-{folder.name}-{t.key}",
+        connect_timeout=connect_timeout,
     ):
         _write_chunk(folder, task, rows)
         if progress is not None:
@@ -176,15 +241,19 @@ def read_chunks(folder: Path, tasks: list[Task]):
     """Every chunk of the study, in (point, run, method) order, as one DataFrame."""
     import pandas as pd
 
-    frames = [
-        pd.read_csv(
-            _chunk_path(folder, t),
-            keep_default_na=False,
-            na_values=["nan", "NaN", ""],
-            dtype={"failure": str, "method": str},
+    frames = []
+    for t in tasks:
+        body, why = _chunk_body(_chunk_path(folder, t), t)
+        if body is None:
+            raise ResultsError(f"{_chunk_path(folder, t)}: {why}; rerun the study's command to recompute it")
+        frames.append(
+            pd.read_csv(
+                io.StringIO(body),
+                keep_default_na=False,
+                na_values=["nan", "NaN", ""],
+                dtype={"failure": str, "method": str},
+            )
         )
-        for t in tasks
-    ]
     df = pd.concat(frames, ignore_index=True)
     order = {m.name: i for i, m in enumerate(tasks[0].study.methods)}
     df["_m"] = df["method"].map(order)
@@ -233,8 +302,6 @@ def paired_table(df, study: Study):
 def write_runs_table(folder: Path, df) -> Path:
     """The per-run table: Parquet if pyarrow is installed, else CSV."""
     try:
-        import io
-
         import pyarrow  # noqa: F401
 
         buf = io.BytesIO()
@@ -272,6 +339,7 @@ def run_study(
     jobs: int,
     scheduler: str | None = None,
     progress_bar: bool = True,
+    connect_timeout: float = 10.0,
 ) -> StudyResult:
     """Plan, execute (resuming), collect and summarise one study; writes its data files."""
     from tqdm import tqdm
@@ -281,7 +349,7 @@ def run_study(
     total = sum(t.last - t.first for t in tasks) * len(study.methods)
     start = time.perf_counter()
     with tqdm(total=total, desc=f"{study.name} ({kind})", unit="run", disable=None if progress_bar else True) as bar:
-        info = run_chunks(tasks, folder, jobs, scheduler, bar)
+        info = run_chunks(tasks, folder, jobs, scheduler, bar, connect_timeout)
     wall = time.perf_counter() - start
     df = read_chunks(folder, tasks)
     runs_path = write_runs_table(folder, df)
@@ -304,6 +372,7 @@ def run_study(
         "simulations": total,
         "chunks": info["chunks"],
         "chunks_resumed": info["resumed_from"],
+        "chunks_damaged": [{"chunk": k, "why": w} for k, w in info["damaged"]],
         "executor": info["executor"],
         "wall_time_s": wall,
         "simulations_per_s": (computed / wall) if computed > 0 and wall > 0 else None,

@@ -164,6 +164,14 @@ class CachedMap:
             self._pool.shutdown()
 
 
+def generations_of(budget: int, sims_per_eval: int) -> int:
+    """How many whole generations a budget of simulations buys (at least one, else a one-line error)."""
+    generations = budget // (POPULATION * sims_per_eval)
+    if generations < 1:
+        raise ValueError(f"budget {budget} is below one generation ({POPULATION * sims_per_eval} simulations)")
+    return generations
+
+
 def run_search(
     func, method: Method, budget: int, sims_per_eval: int, seed: int, checkpoint: Path, jobs: int, desc: str
 ) -> dict[str, Any]:
@@ -173,9 +181,8 @@ def run_search(
     from tqdm import tqdm
 
     bounds = search_bounds(method)
-    generations = budget // (POPULATION * sims_per_eval)
-    if generations < 1:
-        raise ValueError(f"budget {budget} is below one generation ({POPULATION * sims_per_eval} simulations)")
+    generations = generations_of(budget, sims_per_eval)
+    checkpoint.parent.mkdir(parents=True, exist_ok=True)
     lo, hi = np.array([b[0] for b in bounds]), np.array([b[1] for b in bounds])
     init = qmc.scale(qmc.LatinHypercube(d=len(bounds), seed=seed).random(POPULATION), lo, hi)
     used = generations * POPULATION * sims_per_eval
@@ -235,7 +242,6 @@ def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: 
     folder = Path(out) / "tuned"
     key = config_hash(study.resolved, method.resolved, budget, seed)[:12]
     checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
-    checkpoint.parent.mkdir(parents=True, exist_ok=True)
     func = TuningObjective(study, method)
     found = run_search(func, method, budget, study.runs, seed, checkpoint, jobs, f"tune {method.name}")
     default = func(_encode(method))
@@ -275,7 +281,6 @@ def calibrate(
     folder = Path(out) / "calibrated"
     key = config_hash([s.resolved for s in scenarios], method.resolved, budget, seed)[:12]
     checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
-    checkpoint.parent.mkdir(parents=True, exist_ok=True)
     func = CalibrationObjective(tuple(scenarios), method, paper_name)
     found = run_search(func, method, budget, len(scenarios), seed, checkpoint, jobs, f"calibrate {method.name}")
     calibrated = method.with_params(found["values"])
@@ -333,6 +338,7 @@ def tune_all(
 
     if heldout_runs > 0 and heldout_seed == study.seed:
         raise ValueError("the held-out seed must differ from the training seed")
+    generations_of(budget, study.runs)
     records = [tune(study, m, budget, seed, out, jobs) for m in methods]
     summary: dict[str, Any] = {"study": study.name, "budget": budget, "seed": seed, "tuned": records}
     result = None
@@ -368,6 +374,7 @@ def calibrate_all(
     methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int
 ) -> dict[str, Any]:
     """Calibrate each method to the paper; report cells, tolerances, orderings, bounds and peak torques."""
+    generations_of(budget, len(scenarios))
     records = [calibrate(m, scenarios, budget, seed, out, jobs) for m in methods]
     cells = []
     for r in records:

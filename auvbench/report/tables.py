@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.errors import ResultsError
-from auvbench.io import atomic_write_text
+from auvbench.io import atomic_write_text, remove_stale_temporaries
 from auvbench.metrics import relative_deviation
 from auvbench.paper import INDICATORS, PAPER_CASES, method_label, ordered, paper_value
 from auvbench.results import read_metrics
@@ -113,6 +113,7 @@ def write_tables(out: Path, paper: bool = False) -> dict[str, Path]:
     """Write results/table.{md,csv,tex}; returns the paths by format."""
     df = metrics_table(out, paper=paper)
     note = window_note(out)
+    remove_stale_temporaries(Path(out))
     written = {}
     for fmt in FORMATS:
         path = Path(out) / f"table.{_SUFFIX[fmt]}"
