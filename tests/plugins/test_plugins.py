@@ -220,5 +220,5 @@ def test_user_law_errors_are_one_line_exit_2(tmp_path):
     finally:
         sys.path.remove(str(tmp_path))
     assert res.exit_code == 2
-    assert "error: the law raised ZeroDivisionError: oops (at t = 0.5" in res.output
+    assert "error: raiser (raising:make): the law raised ZeroDivisionError: oops (at t = 0.5" in res.output
     assert "Traceback" not in res.output
