@@ -41,7 +41,7 @@ class _Commands(TyperGroup):
             if type(exc).__name__ == "NoArgsIsHelpError":
                 exc.show()
             else:
-                message = getattr(exc, "format_message", lambda: str(exc))()
+                message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
                 typer.echo(f"error: {' '.join(message.split())}", err=True)
             sys.exit(getattr(exc, "exit_code", 2))
         except typer.Abort:
