@@ -25,6 +25,7 @@ then the whole loop is compiled with the law inlined (specialised per law, compi
 from __future__ import annotations
 
 import importlib
+import sys
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,22 +47,29 @@ class CompiledLaw:
     initial_state: Any = ()  # sequence of floats
 
 
-def resolve_entry(entry: str):
-    """The factory named by 'package.module:factory'."""
+def resolve_entry(entry: str, folder: str | None = None):
+    """The factory named by 'package.module:factory', its module looked for first in ``folder`` (the method
+    file's, so that a law next to its method file needs no installing), then in the installed packages."""
     module_name, _, attr = entry.partition(":")
+    added = folder is not None and folder not in sys.path
+    if added:
+        sys.path.insert(0, folder)
     try:
         module = importlib.import_module(module_name)
     except (Exception, SystemExit) as exc:  # noqa: BLE001 - a user's import error (or exit), in one line
         raise PluginError(f"cannot import {module_name!r}: {type(exc).__name__}: {exc}") from None
+    finally:
+        if added:
+            sys.path.remove(folder)
     factory = getattr(module, attr, None)
     if not callable(factory):
         raise PluginError(f"{module_name!r} has no callable {attr!r}")
     return factory
 
 
-def load_law(entry: str, params: dict[str, Any], vehicle):
+def load_law(entry: str, params: dict[str, Any], vehicle, folder: str | None = None):
     """Build a law from its factory and check the contract; with vehicle None only the import is checked."""
-    factory = resolve_entry(entry)
+    factory = resolve_entry(entry, folder)
     if vehicle is None:
         return None
     try:
@@ -96,6 +104,6 @@ def check_methods(methods, vehicle) -> None:
         if m.controller == "python":
             c = m.controller_params
             try:
-                load_law(c["entry"], c["params"], vehicle)
+                load_law(c["entry"], c["params"], vehicle, m.law_folder)
             except PluginError as exc:
                 raise PluginError(f"{m.name}: {exc}") from None

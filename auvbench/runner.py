@@ -144,7 +144,7 @@ def simulate(method: Method, inp: engine.EngineInputs, vehicle) -> tuple[engine.
     c = method.controller_params
     law = None
     try:
-        law = load_law(c["entry"], c["params"], vehicle)
+        law = load_law(c["entry"], c["params"], vehicle, method.law_folder)
         if isinstance(law, CompiledLaw):
             return external.simulate_compiled(law, inp), tuple(law.state_names)
         return external.simulate_python(law, inp), tuple(getattr(law, "state_names", ()))

@@ -6,6 +6,7 @@ The parameters a law takes and their defaults come from the registries (:data:`a
 
 from __future__ import annotations
 
+import os
 import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -43,6 +44,7 @@ class Method:
     search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
     thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
     actuator_time_constant: float = 0.05
+    law_folder: str | None = None  # a python law: the absolute folder its module is imported from first
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
@@ -89,14 +91,14 @@ def _thrust(cparams: dict[str, Any], gtype: str, source: str) -> dict[str, env.S
     return thrust
 
 
-def _check_entry(entry: Any, source: str) -> None:
+def _check_entry(entry: Any, folder: str, source: str) -> None:
     """A python controller's entry: the form 'package.module:factory', importable now (before any run)."""
     if not isinstance(entry, str) or not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", entry):
         raise ConfigError(f"{source}: controller.entry: expected 'package.module:factory', got {entry!r}")
     from auvbench.plugins import resolve_entry
 
     try:
-        resolve_entry(entry)
+        resolve_entry(entry, folder)
     except PluginError as exc:
         raise ConfigError(f"{source}: controller.entry: {exc}") from None
 
@@ -144,8 +146,10 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         raise ConfigError(f"{source}: controller.type: expected one of {', '.join(CONTROLLERS)}, got {ctype!r}")
     cparams = _resolve_params(spec.controller, CONTROLLERS[ctype].defaults, source, "controller", ctype)
     thrust = _thrust(cparams, gtype, source) if ctype == "open-loop" else {}
+    law_folder = None
     if ctype == "python":
-        _check_entry(cparams["entry"], source)
+        law_folder = str((path.parent / cparams["path"]).resolve())
+        _check_entry(cparams["entry"], law_folder, source)
     search = _search(spec, gparams, cparams, ctype, source)
     limits = spec.thrust_limits.model_dump()
     rates = spec.thrust_rates.model_dump()
@@ -181,6 +185,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         search=search,
         thrust_rates=rates,
         actuator_time_constant=spec.actuator_time_constant,
+        law_folder=law_folder,
     )
 
 
@@ -188,6 +193,8 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
     """Write a method file (loadable by load_method) with the method's resolved gains and a provenance record."""
     g = {"type": method.guidance, **{k: v for k, v in method.guidance_params.items() if v is not None}}
     c = {"type": method.controller, **{k: v for k, v in method.controller_params.items() if v is not None}}
+    if method.law_folder is not None:  # the law's module stays where it is: point at it from the new file
+        c["path"] = os.path.relpath(method.law_folder, Path(path).resolve().parent)
     doc: dict[str, Any] = {
         "description": description,
         "name": name,

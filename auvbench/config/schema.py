@@ -147,6 +147,7 @@ class ControllerSpec(_Strict):
     u_d: float | None = None
     thrust: ThrustSpec | None = None
     entry: str | None = None  # python controllers: "package.module:factory"
+    path: str | None = None  # python controllers: folder of the entry's module, relative to the method file
     params: dict[str, float | int | bool | str | list[float]] | None = None  # passed to the factory
 
 

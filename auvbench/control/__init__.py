@@ -61,7 +61,9 @@ CONTROLLERS: dict[str, Controller] = {
     # a user's law (auvbench.plugins): the benchmark still moves the virtual target (k_b, k_1 of eq 15) and
     # runs the chosen guidance and command filters (T_f); the law turns them into X, M, N
     "python": Controller(
-        SCHEDULE, {"entry": None, "params": {}, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0}, "a user's law (plugins)"
+        SCHEDULE,
+        {"entry": None, "params": {}, "path": ".", "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
+        "a user's law (plugins); `path`: the folder its module is imported from, relative to the method file",
     ),
 }
 
