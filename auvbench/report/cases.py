@@ -21,8 +21,15 @@ def desired_path(manifest: dict[str, Any], s_max: float, n: int = 2000):
     return pts[:, 0], pts[:, 1], pts[:, 2]
 
 
+def switch_times(scenario_config: dict[str, Any]) -> list[float]:
+    """Every time after 0 at which a schedule of the scenario switches piece (eqs 39-40: 100 s, 200 s)."""
+    starts = {p["start"] for pieces in scenario_config.get("schedules", {}).values() for p in pieces}
+    return sorted(s for s in starts if s > 0.0)
+
+
 def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
-    """What the figures need beyond the trajectories: the desired path, and each ILOS method's gains."""
+    """What the figures need beyond the trajectories: the desired path, each ILOS method's gains, the vehicle's
+    actuator limits and the schedule switch times."""
     manifests = {m: read_manifest(out, case, m) for m in trajs}
     first = next(iter(manifests.values()))
     s_max = max(float(df["s"].max()) for df in trajs.values())
@@ -32,7 +39,12 @@ def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
         if g["type"] == "ilos":
             length = man["scenario_config"]["vehicle"]["L"]
             ilos[m] = (g["sigma_y"], g["sigma_z"], g["lookahead"] * length)
-    return {"desired": desired_path(first, s_max), "ilos": ilos}
+    return {
+        "desired": desired_path(first, s_max),
+        "ilos": ilos,
+        "limits": first["scenario_config"]["vehicle"].get("actuator_limits"),
+        "switches": switch_times(first["scenario_config"]),
+    }
 
 
 def load_case(out: Path, case: str, methods: list[str] | None = None) -> dict:

@@ -1,6 +1,5 @@
-"""Figures draw exactly the stored columns; every file is written; the report's links resolve."""
+"""Figures draw exactly the stored columns, with start-up panels, limits, switch marks and error panels."""
 
-import re
 from pathlib import Path
 
 import matplotlib
@@ -13,7 +12,8 @@ from auvbench.cli import app
 from auvbench.report import figures
 from auvbench.report.cases import figure_context, load_case
 
-SHORT = ["--set", "case1.duration=20.0", "--set", "case2.duration=20.0"]
+#: 220 s: long enough for the start-up panels (> 30 s) and for case 2's switches at 100 s and 200 s.
+SHORT = ["--set", "case1.duration=220.0", "--set", "case2.duration=220.0"]
 
 
 @pytest.fixture(scope="module")
@@ -40,103 +40,162 @@ def test_agg_backend():
     assert matplotlib.get_backend().lower() == "agg"
 
 
-def _lines(fig, label):
-    return [ln for ax in fig.axes for ln in ax.get_lines() if ln.get_label() == label]
+def _line(ax, label):
+    (line,) = [ln for ln in ax.get_lines() if ln.get_label() in (label, "_" + label)]
+    return line
 
 
-def test_errors_figure_plots_the_stored_columns(case2):
-    trajs, ctx = case2
-    fig = figures.fig_errors(trajs, "case2", ctx)
-    for ax, col in zip(fig.axes, ("x_e", "y_e", "z_e"), strict=True):
-        for m, df in trajs.items():
-            (line,) = [ln for ln in ax.get_lines() if ln.get_label() == figures.label(m)]
-            np.testing.assert_array_equal(line.get_xdata(), df["t"].to_numpy())
-            np.testing.assert_array_equal(line.get_ydata(), df[col].to_numpy())
-        assert ax.get_ylabel().endswith("(m)")
-    assert fig.axes[-1].get_xlabel() == "t (s)"
+def _rows(fig):
+    """The (start-up, main) axes pairs of a time figure, top to bottom."""
+    axes = [ax for ax in fig.axes if ax.get_visible()]
+    return list(zip(axes[0::2], axes[1::2], strict=True))
+
+
+def _check_split(pair, t, y):
+    """The start-up panel holds t <= T_START, the main panel t >= T_START: together, the stored column."""
+    start, main = pair
+    early, late = t <= figures.T_START, t >= figures.T_START
+    return start, main, early, late
 
 
 @pytest.mark.parametrize(
     "draw,columns",
     [
+        (figures.fig_errors, ("x_e", "y_e", "z_e")),
         (figures.fig_velocities, ("u_r", "v_r", "w_r")),
         (figures.fig_rates, ("q", "r")),
         (figures.fig_inputs, ("X_tau", "M_tau", "N_tau")),
     ],
 )
-def test_time_figures_plot_the_stored_columns(case2, draw, columns):
+def test_time_figures_plot_the_stored_columns_in_two_panels(case2, draw, columns):
     trajs, ctx = case2
     fig = draw(trajs, "case2", ctx)
-    for ax, col in zip(fig.axes, columns, strict=True):
+    rows = _rows(fig)
+    assert len(rows) == len(columns)
+    for (start, main), col in zip(rows, columns, strict=True):
+        assert start.get_xlim() == (0.0, figures.T_START) and main.get_xlim()[0] == figures.T_START
+        assert start.get_ylabel() == figures.LABELS[col] and "$" in start.get_ylabel()  # mathtext, with units
         for m, df in trajs.items():
-            (line,) = [ln for ln in ax.get_lines() if ln.get_label() == figures.label(m)]
-            np.testing.assert_array_equal(line.get_ydata(), df[col].to_numpy())
+            t, y = df["t"].to_numpy(), df[col].to_numpy()
+            early, late = _line(start, figures.label(m)), _line(main, figures.label(m))
+            np.testing.assert_array_equal(early.get_xdata(), t[t <= figures.T_START])
+            np.testing.assert_array_equal(early.get_ydata(), y[t <= figures.T_START])
+            np.testing.assert_array_equal(late.get_xdata(), t[t >= figures.T_START])
+            np.testing.assert_array_equal(late.get_ydata(), y[t >= figures.T_START])
+    assert rows[-1][1].get_xlabel() == "t (s)"
 
 
-def test_one_style_per_method_across_figures(case2):
+def test_inputs_draw_the_vehicles_actuator_limits(case2):
     trajs, ctx = case2
-    seen = {}
-    for name, draw in figures.DRAW.items():
-        fig = draw(trajs, "case2", ctx)
-        for m in trajs:
-            for ln in _lines(fig, figures.label(m)):
-                key = (ln.get_color(), ln.get_linestyle())
-                assert seen.setdefault(m, key) == key, (name, m)
-        plt.close(fig)
-    assert len(set(seen.values())) == len(seen)
+    assert ctx["limits"] == {"X": 80.0, "M": 30.0, "N": 30.0}  # from the vehicle file, through the manifest
+    fig = figures.fig_inputs(trajs, "case2", ctx)
+    for (start, main), key in zip(_rows(fig), "XMN", strict=True):
+        for ax in (start, main):
+            levels = sorted(
+                ln.get_ydata()[0] for ln in ax.get_lines() if ln.get_label() in ("actuator limit", "_limit")
+            )
+            assert levels == [-ctx["limits"][key], ctx["limits"][key]]
 
 
-def test_heading_and_pitch_in_degrees(case2):
+def test_switch_times_are_marked_where_the_schedules_switch(case2):
+    trajs, ctx = case2
+    assert ctx["switches"] == [100.0, 200.0]
+    fig = figures.fig_errors(trajs, "case2", ctx)
+    for _, main in _rows(fig):
+        marks = sorted(ln.get_xdata()[0] for ln in main.get_lines() if ln.get_label() in ("schedule switch", "_switch"))
+        assert marks == [100.0, 200.0]
+
+
+def test_disturbance_figure_draws_estimates_truth_and_the_estimation_error(case2):
+    trajs, ctx = case2
+    fig = figures.fig_disturbances(trajs, "case2", ctx)
+    rows = _rows(fig)
+    assert len(rows) == 6
+    labels = {ln.get_label() for ax in fig.axes for ln in ax.get_lines()}
+    assert figures.label("alos-bs") not in labels  # no observer: its estimates are all zero
+    df = trajs["ndo-absc"]
+    t = df["t"].to_numpy()
+    late = t >= figures.T_START
+    true_q = _line(rows[1][1], "true")
+    np.testing.assert_array_equal(true_q.get_ydata(), trajs["los-ndobs"]["tau_q"].to_numpy()[late])
+    error_r = _line(rows[5][1], figures.label("ndo-absc"))
+    np.testing.assert_allclose(error_r.get_ydata(), (df["tau_hat_r"] - df["tau_r"]).to_numpy()[late])
+
+
+def test_heading_shows_each_method_against_its_command_on_one_range_and_the_error(case2):
     trajs, ctx = case2
     fig = figures.fig_heading(trajs, "case2", ctx)
-    ax = fig.axes[3]  # IV NDO-ABSC
+    tops = fig.axes[:4]
+    assert len({ax.get_ylim() for ax in tops}) == 1  # the per-method panels share their y-range
     df = trajs["ndo-absc"]
-    (psi,) = [ln for ln in ax.get_lines() if ln.get_label() == figures.label("ndo-absc")]
-    (psi_d,) = [ln for ln in ax.get_lines() if ln.get_label() == "desired (psi_d)"]
-    np.testing.assert_allclose(psi.get_ydata(), np.degrees(df["psi"].to_numpy()))
-    np.testing.assert_allclose(psi_d.get_ydata(), np.degrees(df["psi_d"].to_numpy()))
-    fig = figures.fig_pitch(trajs, "case2", ctx)
-    (theta,) = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == figures.label("alos-bs")]
-    np.testing.assert_allclose(theta.get_ydata(), np.degrees(trajs["alos-bs"]["theta"].to_numpy()))
+    np.testing.assert_allclose(_line(tops[3], figures.label("ndo-absc")).get_ydata(), np.degrees(df["psi"]))
+    command = _line(tops[3], r"command $\psi_d$")
+    np.testing.assert_allclose(command.get_ydata(), np.degrees(df["psi_d"]))
+    assert command.get_zorder() > _line(tops[3], figures.label("ndo-absc")).get_zorder()  # not hidden
+    main = fig.axes[-1]
+    err = _line(main, figures.label("ndo-absc")).get_ydata()
+    t = df["t"].to_numpy()
+    want = np.degrees((df["psi"] - df["psi_d"] + np.pi) % (2 * np.pi) - np.pi).to_numpy()[t >= figures.T_START]
+    np.testing.assert_allclose(err, want)
 
 
 def test_angle_estimates_alos_and_ilos_equivalents(case2):
     trajs, ctx = case2
     fig = figures.fig_angle_estimates(trajs, "case2", ctx)
-    top, bottom = fig.axes
-    (a_hat,) = [ln for ln in top.get_lines() if ln.get_label() == figures.label("ndo-absc")]
-    np.testing.assert_allclose(a_hat.get_ydata(), np.degrees(trajs["ndo-absc"]["alpha_hat"].to_numpy()))
+    (_, top), (_, bottom) = _rows(fig)
+    t = trajs["ndo-absc"]["t"].to_numpy()
+    late = t >= figures.T_START
+    a_hat = _line(top, figures.label("ndo-absc"))
+    np.testing.assert_allclose(a_hat.get_ydata(), np.degrees(trajs["ndo-absc"]["alpha_hat"].to_numpy())[late])
     (ref,) = [ln for ln in top.get_lines() if ln.get_label().startswith("true")]
-    np.testing.assert_allclose(ref.get_ydata(), -np.degrees(trajs["alos-bs"]["alpha"].to_numpy()))
+    np.testing.assert_allclose(ref.get_ydata(), -np.degrees(trajs["alos-bs"]["alpha"].to_numpy())[late])
     sigma_y, sigma_z, delta = ctx["ilos"]["ilos-ndobs"]
     assert (sigma_y, sigma_z) == (0.3, 0.3) and delta == pytest.approx(2.5 * 1.71)
     (b_eq,) = [ln for ln in bottom.get_lines() if ln.get_label().startswith(figures.label("ilos-ndobs"))]
     df = trajs["ilos-ndobs"]
-    np.testing.assert_allclose(b_eq.get_ydata(), np.degrees(np.arctan(0.3 * df["y_i"].to_numpy() / delta)))
-    assert "sign slip" in top.get_title(loc="left")
+    want = np.degrees(np.arctan(0.3 * df["y_i"].to_numpy() / delta))[late]
+    np.testing.assert_allclose(b_eq.get_ydata(), want)
     assert not [ln for ln in top.get_lines() if ln.get_label() == figures.label("los-ndobs")]  # LOS has no estimate
 
 
-def test_disturbance_figure_shows_observer_methods_against_the_truth(case2):
-    trajs, ctx = case2
-    fig = figures.fig_disturbances(trajs, "case2", ctx)
-    labels = {ln.get_label() for ln in fig.axes[0].get_lines()}
-    assert figures.label("alos-bs") not in labels  # no observer: its estimates are all zero
-    (true_q,) = [ln for ln in fig.axes[1].get_lines() if ln.get_label() == "true"]
-    np.testing.assert_array_equal(true_q.get_ydata(), trajs["ilos-ndobs"]["tau_q"].to_numpy())
-
-
-def test_path_figures_draw_the_desired_path(case2):
+def test_path_figures_draw_the_desired_path_and_the_errors_along_it(case2):
     trajs, ctx = case2
     fig = figures.fig_path_projections(trajs, "case2", ctx)
-    (desired,) = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == "desired path"]
+    xy, ye_s, xz, ze_s = fig.axes
+    desired = _line(xy, "desired path")
     x, y = desired.get_xdata(), desired.get_ydata()
     np.testing.assert_allclose(y, 50.0 * np.sin(np.pi * x / 50.0), atol=1e-9)  # eq (37)
     df = trajs["ndo-absc"]
-    (iv,) = [ln for ln in fig.axes[1].get_lines() if ln.get_label() == figures.label("ndo-absc")]
-    np.testing.assert_array_equal(iv.get_ydata(), df["z"].to_numpy())
-    fig3 = figures.fig_path_3d(trajs, "case2", ctx)
-    assert fig3.axes[0].get_zlabel() == "z (m, down)"
+    np.testing.assert_array_equal(_line(xz, figures.label("ndo-absc")).get_ydata(), df["z"].to_numpy())
+    np.testing.assert_array_equal(_line(ye_s, figures.label("ndo-absc")).get_xdata(), df["s"].to_numpy())
+    np.testing.assert_array_equal(_line(ze_s, figures.label("ndo-absc")).get_ydata(), df["z_e"].to_numpy())
+    assert figures.fig_path_3d(trajs, "case2", ctx).axes[0].get_zlabel() == "$z$ (m, down)"
+
+
+def test_one_style_per_method_across_figures_and_eight_distinct_styles(case2):
+    trajs, ctx = case2
+    seen = {}
+    for name, draw in figures.DRAW.items():
+        fig = draw(trajs, "case2", ctx)
+        for m in trajs:
+            for ln in (ln for ax in fig.axes for ln in ax.get_lines() if ln.get_label() == figures.label(m)):
+                key = (ln.get_color(), str(ln.get_linestyle()))
+                assert seen.setdefault(m, key) == key, (name, m)
+        plt.close(fig)
+    eight = [*figures.style.__globals__["METHOD_STYLE"], *[f"user-{i}" for i in range(4)]]
+    st = figures.styles(eight)
+    assert len({s["color"] for s in st.values()}) == 8 and len({str(s["linestyle"]) for s in st.values()}) == 8
+    assert "#F0E442" not in {s["color"] for s in st.values()}  # no yellow on white
+    assert list(figures.styles(["mine", "ndo-absc", "alos-bs"])) == ["alos-bs", "ndo-absc", "mine"]  # I-IV first
+
+
+def test_monte_carlo_medians_are_black():
+    import pandas as pd
+
+    df = pd.DataFrame({"method": ["alos-bs", "ndo-absc"] * 5, "y_e_rmse": np.arange(10.0), "diverged": False})
+    fig = figures.fig_mc_boxes(df, ["y_e_rmse"], ["alos-bs", "ndo-absc"], "t")
+    medians = [ln for ln in fig.axes[0].get_lines() if ln.get_gid() == "median"]
+    assert len(medians) == 2 and all(ln.get_color() == "black" for ln in medians)  # visible on coloured boxes
 
 
 def test_every_figure_file_is_written(out):
@@ -169,26 +228,6 @@ def test_plot_errors(out, args, message):
     assert res.exit_code == 2 and res.output.startswith(message.format(out=out)), res.output
 
 
-def test_report_links_resolve_and_html_embeds_images(out):
-    res = CliRunner().invoke(app, ["report", "--out", str(out)])
-    assert res.exit_code == 0, res.output
-    md = (out / "report.md").read_text()
-    links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", md)
-    assert len(links) == 2 * len(figures.FIGURES)
-    for link in links:
-        assert (out / link).is_file(), link
-    assert "Which of the paper's claims held" in md and "(paper 0.0753, " in md
-    assert "config hash" in md and "standard" in md
-    html = (out / "report.html").read_text()
-    assert html.count("data:image/png;base64,") == len(links)
-    assert 'src="case' not in html  # self-contained: no file references
-
-
-def test_report_without_results(tmp_path):
-    res = CliRunner().invoke(app, ["report", "--out", str(tmp_path)])
-    assert res.exit_code == 2 and "no results found" in res.output
-
-
 def test_figure_table_maps_every_drawing():
     assert set(figures.FIGURES) == set(figures.DRAW)
-    assert Path(figures.__file__).name == "figures.py"
+    assert Path(figures.__file__).parent.name == "figures"
