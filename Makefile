@@ -4,10 +4,15 @@ PYTHON ?= python3
 .PHONY: install run test regen lint bench
 
 install:
+	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
 	$(PYTHON) -m pip install -q -e '.[dev]'
 
+# The paper's study: the 8 runs with their figures, the paired Monte Carlo studies of both cases (the
+# report judges near-ties with them), the table beside the paper, and the report.
 run: install
 	auvbench run all --method all --figures
+	auvbench montecarlo robustness-case1
+	auvbench montecarlo robustness-case2
 	auvbench table --paper
 	auvbench report
 

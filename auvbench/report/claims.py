@@ -1,4 +1,10 @@
-"""The paper's claims about Tables 2-3 and Figs 12/18, each checked against our stored results."""
+"""The paper's claims about Tables 2-3 and Figs 12/18, each checked against our stored results.
+
+A claim about the order of methods is a set of pairwise requirements ("IV is better than I, II and III");
+each pair is judged by :class:`auvbench.report.evidence.Cell` — over the paired Monte Carlo draws of the case
+where a study was run, else on the nominal values with a relative tolerance. The claim is HELD when every
+requirement is met, NOT HELD when one is reversed, and a TIE otherwise.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +12,14 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.errors import ResultsError
-from auvbench.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings, numeral, rank
+from auvbench.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings, numeral
+from auvbench.report.evidence import TOLERANCE, Cell, paper_studies
 from auvbench.report.tables import stored_metrics
 from auvbench.results import read_trajectory
+
+HELD, NOT_HELD, TIE = "HELD", "NOT HELD", "TIE"
+#: The NDO claim's criterion: RMS estimation error below this share of the disturbance's RMS after 10 s.
+NDO_CRITERION = 0.2
 
 
 def cell_values(by_key, case: str, key: str) -> dict[str, float] | None:
@@ -35,7 +46,22 @@ def orderings(out: Path) -> list[dict[str, Any]]:
     return compare_rankings(paper_cells(by_key))
 
 
-def _estimation_claim(out: Path, case: str) -> dict[str, Any] | None:
+def judge(cell: Cell, better: list[tuple[str, str]]) -> tuple[str, str]:
+    """The verdict on requirements (a better than b, ...) in one cell, and the evidence of each pair."""
+    signs, parts = [], []
+    for a, b in better:
+        sign, text = cell.compare(a, b)
+        signs.append(sign)
+        parts.append(text)
+    verdict = HELD if all(s < 0 for s in signs) else (NOT_HELD if any(s > 0 for s in signs) else TIE)
+    return verdict, "; ".join(parts)
+
+
+def _row(claim: str, verdict: str, evidence: str, judged: str) -> dict[str, Any]:
+    return {"claim": claim, "verdict": verdict, "held": verdict == HELD, "evidence": evidence, "judged": judged}
+
+
+def _ndo_claim(out: Path, case: str) -> dict[str, Any] | None:
     import numpy as np
 
     try:
@@ -49,67 +75,80 @@ def _estimation_claim(out: Path, case: str) -> dict[str, Any] | None:
         ref = np.sqrt(np.mean(late[f"tau_{c}"] ** 2))
         worst = max(worst, err / ref)
         parts.append(f"tau_d{c}: {err / ref:.1%}")
-    return {
-        "claim": f"{case}: the NDO estimates the disturbances well (Figs 12, 18); criterion: RMS estimation "
-        "error below 20 % of the disturbance's RMS after t = 10 s",
-        "held": bool(worst < 0.2),
-        "evidence": "IV, relative RMS error " + ", ".join(parts),
-    }
+    return _row(
+        f"{case}: the NDO estimates the disturbances well (Figs 12, 18)",
+        HELD if worst < NDO_CRITERION else NOT_HELD,
+        "IV, relative RMS estimation error " + ", ".join(parts),
+        f"criterion: below {NDO_CRITERION:.0%} of the disturbance's RMS after t = 10 s",
+    )
+
+
+def _growth_claim(c1: dict[str, float], c2: dict[str, float], lab: str) -> dict[str, Any]:
+    rise = {m: c2[m] - c1[m] for m in PAPER_METHODS}
+    others = [m for m in PAPER_METHODS if m != PROPOSED]
+    scale = max(abs(v) for v in c2.values())
+    gaps = [rise[m] - rise[PROPOSED] for m in others]
+    verdict = (
+        HELD
+        if all(g > TOLERANCE * scale for g in gaps)
+        else (NOT_HELD if any(g < -TOLERANCE * scale for g in gaps) else TIE)
+    )
+    return _row(
+        f"case2 vs case1: the proposed method's {lab} grows least under time-varying currents (Sec. IV-B)",
+        verdict,
+        ", ".join(f"{numeral(m)} {rise[m]:+.4f}" for m in PAPER_METHODS),
+        f"nominal values, tie within {TOLERANCE:.0%} of the largest case-2 value",
+    )
 
 
 def claims(out: Path) -> list[dict[str, Any]]:
-    """Every checked claim: what the paper says (and where), whether it held, and the evidence."""
+    """Every checked claim: what the paper says (and where), the verdict, the evidence and how it was judged."""
     _, _, by_key = stored_metrics(out)
+    studies = paper_studies(out)
     rows: list[dict[str, Any]] = []
+    cells = {}
+    for case in PAPER_CASES:
+        for key, _ in INDICATORS:
+            nominal = cell_values(by_key, case, key)
+            if nominal is not None:
+                cells[case, key] = Cell(case, key, nominal, studies.get(case))
+    others = [m for m in PAPER_METHODS if m != PROPOSED]
     for case in PAPER_CASES:
         for key, lab in INDICATORS:
-            cells = cell_values(by_key, case, key)
-            if cells is None:
-                continue
-            ranking = rank(cells)
-            rows.append(
-                {
-                    "claim": f"{case}: the proposed method (IV) has the smallest {lab} (Tables 2-3)",
-                    "held": ranking[0] == PROPOSED,
-                    "evidence": "ours: " + " < ".join(f"{numeral(m)} {cells[m]:.4f}" for m in ranking),
-                }
+            if (case, key) in cells:
+                cell = cells[case, key]
+                verdict, evidence = judge(cell, [(PROPOSED, m) for m in others])
+                rows.append(
+                    _row(
+                        f"{case}: the proposed method (IV) has the smallest {lab} (Tables 2-3)",
+                        verdict,
+                        evidence,
+                        cell.judged_by,
+                    )
+                )
+    for key, lab in INDICATORS:
+        if ("case1", key) not in cells:
+            continue
+        cell = cells["case1", key]
+        verdict, evidence = judge(cell, [(m, "los-ndobs") for m in PAPER_METHODS if m != "los-ndobs"])
+        rows.append(
+            _row(f"case1: method II (LOS) has the worst {lab} (text after Table 2)", verdict, evidence, cell.judged_by)
+        )
+        pairs = [(PROPOSED, "ilos-ndobs"), ("ilos-ndobs", "alos-bs"), ("ilos-ndobs", "los-ndobs")]
+        verdict, evidence = judge(cell, pairs)
+        rows.append(
+            _row(
+                f"case1: method III (ILOS) is second only to the proposed method in {lab} (text after Table 2)",
+                verdict,
+                evidence,
+                cell.judged_by,
             )
-    for key, lab in INDICATORS:
-        cells = cell_values(by_key, "case1", key)
-        if cells is None:
-            continue
-        ranking = rank(cells)
-        worst = ranking[-1]
-        rows.append(
-            {
-                "claim": f"case1: method II (LOS) has the worst {lab} (text after Table 2)",
-                "held": worst == "los-ndobs",
-                "evidence": f"worst is {numeral(worst)} ({cells[worst]:.4f})",
-            }
-        )
-        rows.append(
-            {
-                "claim": f"case1: method III (ILOS) is the closest to the proposed method in {lab} "
-                "(text after Table 2)",
-                "held": ranking[:2] == [PROPOSED, "ilos-ndobs"],
-                "evidence": "ours: " + " < ".join(numeral(m) for m in ranking),
-            }
         )
     for key, lab in INDICATORS:
-        c1, c2 = cell_values(by_key, "case1", key), cell_values(by_key, "case2", key)
-        if c1 is None or c2 is None:
-            continue
-        rise = {m: c2[m] - c1[m] for m in PAPER_METHODS}
-        rows.append(
-            {
-                "claim": f"case2 vs case1: the proposed method's {lab} grows least under time-varying currents "
-                "(Sec. IV-B)",
-                "held": rank(rise)[0] == PROPOSED,
-                "evidence": ", ".join(f"{numeral(m)} {rise[m]:+.4f}" for m in PAPER_METHODS),
-            }
-        )
+        if ("case1", key) in cells and ("case2", key) in cells:
+            rows.append(_growth_claim(cells["case1", key].nominal, cells["case2", key].nominal, lab))
     for case in PAPER_CASES:
-        row = _estimation_claim(out, case)
+        row = _ndo_claim(out, case)
         if row is not None:
             rows.append(row)
     return rows

@@ -47,8 +47,8 @@ def study_markdown(record: dict, summary, pairs, study) -> str:
         study.description,
         "",
         f"{record['simulations']} simulations ({record['runs']} runs x {len(record['methods'])} methods"
-        f" x {len(record['points'])} point(s)), seed {record['seed']}, executor: {record['executor']}, "
-        f"wall {record['wall_time_s']:.1f} s.",
+        f" x {len(record['points'])} point(s)), seed {record['seed']} (the executor and wall time are in "
+        "study.json).",
         "",
         "Statistics over the runs that did not fail; [95 % CI] bootstrap (BCa) for mean, median, p95, CVaR95 "
         "(mean of the worst 5 %), Wilson for the failure rate. Paired: the share of runs where the "

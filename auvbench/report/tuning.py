@@ -105,8 +105,30 @@ def _ranking_text(names) -> str:
     return " < ".join(numeral(m) for m in names)
 
 
+def _tuned_name(name: str) -> str:
+    return name[: -len("-tuned")] if name.endswith("-tuned") else name
+
+
+def _objective_text(t: dict[str, Any], limits: dict[str, float] | None) -> str:
+    """What the tuner minimised, and how much of the default gains' objective was the torque penalty."""
+    first = t["tuned"][0]["provenance"]["objective"]
+    metrics = " + ".join(first["metrics"])
+    lim = f" ({limits['X']:g} N, {limits['M']:g} N m, {limits['N']:g} N m)" if limits else ""
+    defaults = [r["default_objective"] for r in t["tuned"]]
+    return (
+        f"Equal-budget tuning on {t['study']}: {t['budget']} simulations per method (differential evolution, "
+        f"population {POPULATION}, seed {t['seed']}). The objective is the mean over the training draws of "
+        f"{metrics}, plus {first['divergence_penalty']:g} per failed draw, plus {first['torque_penalty']:g} x the "
+        f"relative excess of each peak |X_tau|, |M_tau|, |N_tau| over the vehicle's actuator limits{lim}. With "
+        f"the default gains the objective is {min(defaults):.2f}-{max(defaults):.2f}, mostly that penalty (their "
+        "errors alone are well below 1): the tuner buys torques inside the limits with accuracy, which is why "
+        "the tuned methods' cross-track errors are larger than the defaults' below."
+    )
+
+
 def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
-    """'How the ranking depends on tuning': default, calibrated and equal-budget-tuned rankings side by side."""
+    """'How the ranking depends on tuning': default, calibrated and equal-budget-tuned rankings side by side,
+    the tuning objective and its penalty, and the peak torques beside the errors."""
     import pandas as pd
 
     cal_path, tuned_path = Path(out) / "calibration.json", Path(out) / "tuned" / "summary.json"
@@ -115,6 +137,8 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
     blocks: list[tuple[str, Any]] = [("h2", "How the ranking depends on tuning")]
     _, _, by_key = stored_metrics(out)
     cal = json.loads(cal_path.read_text()) if cal_path.is_file() else None
+    tuned = json.loads(tuned_path.read_text()) if tuned_path.is_file() else None
+    heldout = (tuned or {}).get("heldout")
     rows = []
     for case in PAPER_CASES:
         for key, label in INDICATORS:
@@ -125,9 +149,17 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
                 got = {c["method"]: c["ours"] for c in cal["cells"] if c["case"] == case and c["key"] == key}
                 ok = len(got) == 4 and all(v is not None for v in got.values())
                 row["calibrated to the paper"] = _ranking_text(rank(got)) if ok else "-"
+            if heldout:
+                order = [_tuned_name(n) for n in heldout["rankings"][key]["tuned"]]
+                row["tuned (held-out case-2 draws)"] = _ranking_text(order) if case == "case2" else "-"
             rows.append(row)
     blocks.append(
-        ("p", "Rankings best first (I ALOS+BS, II LOS+NDOBS, III ILOS+NDOBS, IV NDO-ABSC) on the paper's cases.")
+        (
+            "p",
+            "Rankings best first (I ALOS+BS, II LOS+NDOBS, III ILOS+NDOBS, IV NDO-ABSC). The default and "
+            "calibrated columns are the nominal paper cases; the tuned column ranks the held-out means over "
+            "perturbed case-2 draws, the only case the tuning study covers.",
+        )
     )
     blocks.append(("table", pd.DataFrame(rows)))
     if cal:
@@ -151,29 +183,34 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
             for r in cal["records"]
         ]
         blocks.append(("table", pd.DataFrame(table)))
-    if tuned_path.is_file():
-        t = json.loads(tuned_path.read_text())
-        h = t.get("heldout")
-        blocks.append(
-            (
-                "p",
-                f"Equal-budget tuning on {t['study']}: {t['budget']} simulations per method; judged on "
-                f"{h['runs'] if h else 0} held-out draws (seed {h['seed'] if h else '-'}).",
+    if tuned:
+        limits = None
+        if by_key:
+            from auvbench.results import read_manifest
+
+            limits = read_manifest(out, *next(iter(by_key)))["scenario_config"]["vehicle"].get("actuator_limits")
+        blocks.append(("p", _objective_text(tuned, limits)))
+        if heldout:
+            blocks.append(
+                (
+                    "p",
+                    f"Judged on {heldout['runs']} held-out draws (seed {heldout['seed']}): mean [95 % CI], "
+                    "failure rate, and the median peak torques beside the errors.",
+                )
             )
-        )
-        if h:
             trows = []
-            for name, st in h["stats"].items():
+            for name, st in heldout["stats"].items():
                 ci = {
                     m: f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]"
                     for m in ("y_e_rmse", "z_e_rmse")
                 }
+                lim = f" (limit {limits['N']:g})" if limits else ""
                 trows.append(
                     {
                         "method": name,
                         **ci,
                         "failed": f"{st['y_e_rmse']['failure_rate']:.1%}",
-                        "peak N median (N m)": f"{st['peak_N']['median']:.0f}",
+                        f"peak N median, N m{lim}": f"{st['peak_N']['median']:.0f}",
                     }
                 )
             blocks.append(("table", pd.DataFrame(trows)))
@@ -182,7 +219,7 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
                     "list",
                     [
                         f"{m}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}"
-                        for m, rk in h["rankings"].items()
+                        for m, rk in heldout["rankings"].items()
                     ],
                 )
             )

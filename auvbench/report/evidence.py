@@ -1,0 +1,109 @@
+"""What a verdict rests on: the paired Monte Carlo study of a paper case where one was run, else the nominal
+values with a stated relative tolerance.
+
+Two methods are compared in one cell (a case and a metric) by :meth:`Cell.compare`, which says which is
+better or that they are tied, and why:
+
+- over a study's paired draws: the share of draws in which one beats the other (ties and failed runs left
+  out), with its 95 % Wilson interval; one is better if the interval lies above one half, a tie if it
+  contains one half;
+- without a study: the nominal values; within :data:`TOLERANCE` of each other (relative to the smaller)
+  they are a tie.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from auvbench.errors import AuvbenchError
+from auvbench.paper import PAPER_CASES, PAPER_METHODS, numeral
+from auvbench.results import read_manifest
+from auvbench.stats import wilson
+
+#: Relative difference below which two nominal values are a tie (where no paired study exists).
+TOLERANCE = 0.05
+
+
+@dataclass(frozen=True)
+class Study:
+    """A finished Monte Carlo study of a paper case: its record and its runs table."""
+
+    name: str
+    folder: Path
+    runs: int
+    table: Any  # DataFrame: point, run, method, metrics, diverged, ...
+
+    @property
+    def summary_link(self) -> str:
+        return (self.folder / "summary.md").as_posix()
+
+
+def _read_runs(folder: Path, record: dict):
+    import pandas as pd
+
+    path = folder / record["runs_table"]
+    return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+
+
+def paper_studies(out: Path) -> dict[str, Study]:
+    """Per paper case, the Monte Carlo study (the most runs) of exactly its stored scenario with the four methods."""
+    found: dict[str, Study] = {}
+    for path in sorted(Path(out).glob("studies/*/montecarlo-*/study.json")):
+        try:
+            record = json.loads(path.read_text(encoding="utf-8"))
+            case = record["config"]["scenario"]["scenario"]
+            if case not in PAPER_CASES or not set(PAPER_METHODS) <= set(record["methods"]):
+                continue
+            if record["config"]["scenario"] != read_manifest(out, case, PAPER_METHODS[0])["scenario_config"]:
+                continue  # a study of another version of the case says nothing about these runs
+            if case in found and found[case].runs >= record["runs"]:
+                continue
+            found[case] = Study(
+                record["study"], path.parent.relative_to(out), record["runs"], _read_runs(path.parent, record)
+            )
+        except (OSError, KeyError, ValueError, TypeError, AuvbenchError):
+            continue  # not a finished study of ours: it is no evidence
+    return found
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One (case, metric) of the paper's tables: our nominal values, and the paired draws if a study exists."""
+
+    case: str
+    key: str
+    nominal: dict[str, float]
+    study: Study | None = None
+
+    def pairs(self, a: str, b: str):
+        """The values of a and b over the study's draws in which both ran without failing."""
+        df = self.study.table
+        df = df[df["point"] == 0] if "point" in df else df
+        ok = df[~df["diverged"].astype(bool)]
+        wide = ok.pivot(index="run", columns="method", values=self.key)
+        return wide[[a, b]].dropna()
+
+    def compare(self, a: str, b: str) -> tuple[int, str]:
+        """-1 if a is better (smaller), +1 if b is, 0 for a tie; and the evidence in words."""
+        if self.study is not None:
+            d = self.pairs(a, b)
+            wins_a, wins_b = int((d[a] < d[b]).sum()), int((d[b] < d[a]).sum())
+            n = wins_a + wins_b
+            if n == 0:
+                return 0, f"{numeral(a)} and {numeral(b)}: no paired draw to compare"
+            lo, hi = wilson(wins_a, n)
+            sign = -1 if lo > 0.5 else (1 if hi < 0.5 else 0)
+            return sign, f"{numeral(a)} better than {numeral(b)} in {wins_a / n:.0%} [{lo:.0%}, {hi:.0%}] of {n} draws"
+        va, vb = self.nominal[a], self.nominal[b]
+        rel = (vb - va) / min(abs(va), abs(vb)) if min(abs(va), abs(vb)) > 0 else 0.0
+        sign = 0 if abs(rel) <= TOLERANCE else (-1 if va < vb else 1)
+        return sign, f"{numeral(a)} {va:.4f} vs {numeral(b)} {vb:.4f} ({rel:+.1%})"
+
+    @property
+    def judged_by(self) -> str:
+        if self.study is not None:
+            return f"paired Monte Carlo: {self.study.name}, {self.study.runs} draws (95 % Wilson interval)"
+        return f"nominal values, tie within {TOLERANCE:.0%}"

@@ -1,0 +1,113 @@
+"""The report opens with its findings, classifies every claim, and every link and image resolves."""
+
+import base64
+import html
+import json
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from auvbench.cli import app
+from auvbench.report import figures
+from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
+from auvbench.report.document import inline_html, slug
+
+ROOT = Path(__file__).resolve().parents[2]
+DURATION = 40.0
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    """Short paper runs, a small paired study of the same case 2, and the committed tuning records."""
+    tmp = tmp_path_factory.mktemp("report")
+    out = tmp / "results"
+    sets = ["--set", f"case1.duration={DURATION}", "--set", f"case2.duration={DURATION}"]
+    assert CliRunner().invoke(app, ["run", "all", "-m", "all", "--out", str(out), *sets]).exit_code == 0
+    case2 = yaml.safe_load((ROOT / "scenarios" / "case2.yaml").read_text())
+    case2["duration"] = DURATION
+    (tmp / "case2.yaml").write_text(yaml.safe_dump(case2))
+    study = yaml.safe_load((ROOT / "scenarios" / "studies" / "robustness-case2.yaml").read_text())
+    study.update(scenario=str(tmp / "case2.yaml"), runs=12, chunk_size=6)
+    (tmp / "small.yaml").write_text(yaml.safe_dump(study))
+    res = CliRunner().invoke(app, ["montecarlo", str(tmp / "small.yaml"), "--out", str(out), "--jobs", "2"])
+    assert res.exit_code == 0, res.output
+    shutil.copy(ROOT / "results" / "calibration.json", out / "calibration.json")
+    shutil.copy(ROOT / "results" / "calibration.md", out / "calibration.md")
+    (out / "tuned").mkdir()
+    shutil.copy(ROOT / "results" / "tuned" / "summary.json", out / "tuned" / "summary.json")
+    res = CliRunner().invoke(app, ["report", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    return out
+
+
+def test_the_report_opens_with_its_findings_then_the_claims(out):
+    md = (out / "report.md").read_text()
+    heads = re.findall(r"^## (.+)$", md, re.M)
+    assert heads[:3] == ["Findings", "The paper's claims, checked", "How the ranking depends on tuning"]
+    assert md.index("Contents: [Findings](#findings)") < md.index("## Findings")
+    findings = re.search(r"## Findings\n\n(.*?)\n\n## ", md, re.S).group(1).splitlines()
+    topics = [re.match(r"- \*\*(\w[\w-]*)\*\*: ", f).group(1) for f in findings]
+    assert topics == ["Depth", "Cross-track", "Torque", "Tuning", "Robustness"]
+    assert all(re.search(r"\d", f) and "](" in f for f in findings)  # each with its numbers and a link
+
+
+def test_every_claim_is_classified_and_case_2_is_judged_over_the_paired_draws(out):
+    rows = claims(out)
+    assert len(rows) == 22 and {r["verdict"] for r in rows} <= {HELD, NOT_HELD, TIE}
+    case2 = [r for r in rows if r["claim"].startswith("case2: the proposed method")]
+    assert case2 and all(r["judged"].startswith("paired Monte Carlo: small, 12 draws") for r in case2)
+    case1 = [r for r in rows if r["claim"].startswith("case1: the proposed method")]
+    assert all(r["judged"].startswith("nominal values, tie within 5%") for r in case1)
+    md = (out / "report.md").read_text()
+    table = md[md.index("| verdict") : md.index("## How the ranking")]
+    verdicts = re.findall(r"^\| (HELD|NOT HELD|TIE) +\|", table, re.M)
+    assert len(verdicts) == 22
+
+
+def test_every_link_of_the_report_resolves(out):
+    md = (out / "report.md").read_text()
+    anchors = {slug(h) for h in re.findall(r"^#+ (.+)$", md, re.M)}
+    links = re.findall(r"\]\(([^)\s]+)\)", md)
+    assert links
+    for link in links:
+        if link.startswith("#"):
+            assert link[1:] in anchors, link
+        else:
+            assert (out / link).is_file(), link
+    assert "![" not in md  # the figures are in the HTML only (their PNG files are not committed)
+
+
+def test_the_html_embeds_every_figure_and_keeps_no_markdown(out):
+    text = (out / "report.html").read_text()
+    images = re.findall(r'src="data:image/png;base64,([^"]+)"', text)
+    assert len(images) == 2 * len(figures.FIGURES)
+    assert all(base64.b64decode(i)[:8] == b"\x89PNG\r\n\x1a\n" for i in images)
+    visible = html.unescape(re.sub(r"<[^>]+>", " ", re.sub(r'src="[^"]+"', "", text)))
+    assert "`" not in visible and "**" not in visible and "](" not in visible
+    assert 'class="held"' in text or 'class="not-held"' in text or 'class="tie"' in text
+    for h in re.findall(r'href="#([^"]+)"', text):
+        assert f'id="{h}"' in text
+
+
+def test_inline_markdown_becomes_html():
+    got = inline_html("see **this** in `x < y` and [the table](calibration.md)")
+    assert got == 'see <strong>this</strong> in <code>x &lt; y</code> and <a href="calibration.md">the table</a>'
+
+
+def test_a_study_of_another_version_of_the_case_is_no_evidence(out, tmp_path):
+    other = tmp_path / "results"
+    shutil.copytree(out, other)
+    for path in other.glob("studies/*/*/study.json"):
+        record = json.loads(path.read_text())
+        record["config"]["scenario"]["duration"] = 300.0
+        path.write_text(json.dumps(record))
+    assert all(r["judged"].startswith(("nominal", "criterion")) for r in claims(other))
+
+
+def test_report_without_results(tmp_path):
+    res = CliRunner().invoke(app, ["report", "--out", str(tmp_path)])
+    assert res.exit_code == 2 and "no results found" in res.output
