@@ -82,6 +82,23 @@ def plot(result: RunResult, kind: str = "errors", ctx: dict[str, Any] | None = N
 # ------------------------------------------------------------------------------ what the commands do
 
 
+def warm_up(notify=None) -> bool:
+    """Compile the engine before the first timed run if its on-disk cache is empty; ``notify`` says so first.
+
+    Returns whether it compiled. Afterwards every run's wall time is its own, without the compile.
+    """
+    from auvbench import jit
+
+    if jit.engine_is_compiled():
+        return False
+    if notify is not None:
+        notify("compiling the engine, once per install or upgrade (about 15-40 s on two cores) ...")
+    from auvbench.runner import run as run_one
+
+    run_one(load_scenario("case2", {"duration": 0.01, "output_interval": 0.01}), load_method("ndo-absc"))
+    return True
+
+
 def split_names(values: list[str]) -> list[str]:
     """Names given repeated or comma-separated, in order, without blanks."""
     out = []

@@ -112,10 +112,14 @@ def _jobs(jobs: int | None) -> int:
     return _at_least(jobs, 1, "--jobs") or default_jobs()
 
 
-def _destination(out: Path) -> None:
+def _destination(out: Path, warm: bool = True) -> None:
+    """--out checked before any work; then the engine compiled (once per install) before any timed run."""
+    from auvbench import api
     from auvbench.io import check_destination
 
     check_destination(out)
+    if warm:
+        api.warm_up(lambda text: typer.echo(text, err=True))
 
 
 @app.command()
@@ -150,18 +154,23 @@ def run(
 
     failed = []
     pairs = [(s, m) for s in scenarios for m in methods]
+    done: dict[tuple[str, str], str] = {}
+    shown = 0
     with tqdm(total=len(pairs), desc="runs", unit="run", disable=None) as bar:
         for scenario, meth, m, manifest in run_pairs(pairs, out, n_jobs, provenance):
             bar.update()
             name = f"{scenario.name}/{meth.name}"
             if m["diverged"]:
                 failed.append(name)
-                tqdm.write(f"{name}: FAILED at t = {m['t_diverged']:.2f} s: {m['failure']}")
+                done[scenario.name, meth.name] = f"{name}: FAILED at t = {m['t_diverged']:.2f} s: {m['failure']}"
             else:
-                tqdm.write(
+                done[scenario.name, meth.name] = (
                     f"{name}: y_e MAE {m['y_e_mae']:.4f} RMSE {m['y_e_rmse']:.4f}, "
                     f"z_e MAE {m['z_e_mae']:.4f} RMSE {m['z_e_rmse']:.4f} m ({manifest['wall_time_s']:.2f} s)"
                 )
+            while shown < len(pairs) and (pairs[shown][0].name, pairs[shown][1].name) in done:  # in case, method order
+                tqdm.write(done[pairs[shown][0].name, pairs[shown][1].name])
+                shown += 1
     typer.echo(f"wrote {len(pairs)} run(s) under {out}/")
     if figures:
         from auvbench.report.cases import plot_cases
@@ -424,7 +433,7 @@ def schema(
     from auvbench.config.schema import json_schema
     from auvbench.io import atomic_write_text
 
-    _destination(out)
+    _destination(out, warm=False)
     for kind, sch in json_schema().items():
         path = out / f"auvbench-{kind}.schema.json"
         atomic_write_text(path, json.dumps(sch, indent=2) + "\n")

@@ -65,3 +65,8 @@ else:
     def compile_loop(fn, cache: bool):
         """Interpreted mode: return fn unchanged."""
         return fn
+
+
+def engine_is_compiled() -> bool:
+    """Whether the compiled closed loop is in the on-disk cache already (else the first run compiles it)."""
+    return not ENABLED or any(cache_dir().rglob("engine.simulate_closed_loop-*.nbi"))
