@@ -102,17 +102,22 @@ def _quiet_dask() -> None:
             handler.setLevel(logging.CRITICAL + 1)
 
 
+def probe_scheduler(address: str, timeout: float) -> None:
+    """One line unless something accepts TCP connections at the scheduler address (checked before any work)."""
+    host, port = check_scheduler_address(address)
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except OSError as exc:
+        raise UsageError(f"{address}: cannot connect to the scheduler ({exc.strerror or exc})") from None
+
+
 def connect(address: str, timeout: float):
     """A dask.distributed Client, or one line within ``timeout`` seconds: a refused port at once (a plain TCP
     probe first), a scheduler that accepts and never answers when the timeout ends."""
     from dask.distributed import Client
 
     _quiet_dask()
-    host, port = check_scheduler_address(address)
-    try:
-        socket.create_connection((host, port), timeout=timeout).close()
-    except OSError as exc:
-        raise UsageError(f"{address}: cannot connect to the scheduler ({exc.strerror or exc})") from None
+    probe_scheduler(address, timeout)
     box: dict[str, Any] = {}
 
     def make():

@@ -254,6 +254,10 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
     _at_least(seed, 0, "--seed")
     n_jobs, timeout = _jobs(jobs), _positive(timeout, "--connect-timeout")
     study, grid = api.load_study_for(study_ref, n, seed, kind, params, scheduler)
+    if scheduler is not None:
+        from auvbench.batch import probe_scheduler
+
+        probe_scheduler(scheduler, timeout)  # a wrong address is told before the engine compiles
     _destination(out)
     result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout)
     record = result.record
