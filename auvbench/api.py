@@ -95,7 +95,9 @@ def warm_up(notify=None) -> bool:
         notify("compiling the engine, once per install or upgrade (about 15-40 s on two cores) ...")
     from auvbench.runner import run as run_one
 
-    run_one(load_scenario("case2", {"duration": 0.01, "output_interval": 0.01}), load_method("ndo-absc"))
+    short = {"duration": 0.01, "output_interval": 0.01}
+    for scenario in ("case2", "realistic-case2"):  # continuous and sampled control: the two compiled loops
+        run_one(load_scenario(scenario, short), load_method("ndo-absc"))
     return True
 
 

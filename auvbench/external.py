@@ -20,7 +20,9 @@ from auvbench import engine
 from auvbench import environment as env
 from auvbench.errors import PluginError
 from auvbench.jit import kernel
-from auvbench.layout import N_STATES, SIGNALS
+from auvbench.layout import PLANT_STATES, SIGNALS
+
+N_PLANT = len(PLANT_STATES)
 
 
 class PythonLaw(NamedTuple):
@@ -28,20 +30,21 @@ class PythonLaw(NamedTuple):
 
     law: Any
     method: engine.MethodParams
+    n_engine: int  # the engine's states (the law's follow them)
     n_law: int
     E: np.ndarray  # the environment with the law's inputs in the thrust channels
 
 
 def python_law_stage(t, X, E, dX, sig, pr, ctx: PythonLaw) -> None:
     """One stage of a plain Python law: signals, the law's inputs and state rates, then the plant."""
-    Eu = ctx.E
+    Eu, n = ctx.E, ctx.n_engine
     Eu[:] = E
     Eu[env.THR_X] = Eu[env.THR_M] = Eu[env.THR_N] = 0.0
-    x = X[:N_STATES]
-    engine.closed_loop(x, Eu, dX[:N_STATES], sig, pr, ctx.method)
+    x = X[:n]
+    engine.closed_loop(x, Eu, dX[:n], sig, pr, ctx.method)
     signals = dict(zip(SIGNALS, sig.tolist(), strict=True))
     try:
-        out = ctx.law(t, x[:10].copy(), signals, X[N_STATES:].copy())
+        out = ctx.law(t, x[:N_PLANT].copy(), signals, X[n:].copy())
     except (Exception, SystemExit) as exc:  # noqa: BLE001 - the user's code: reported in one line with the time
         raise PluginError(f"the law raised {type(exc).__name__}: {exc} (at t = {t:.3f} s)") from None
     try:
@@ -49,14 +52,14 @@ def python_law_stage(t, X, E, dX, sig, pr, ctx: PythonLaw) -> None:
     except (TypeError, ValueError):
         raise PluginError("the law must return (X, M, N, dz)") from None
     Eu[env.THR_X], Eu[env.THR_M], Eu[env.THR_N] = _number(Xt, "X", t), _number(Mt, "M", t), _number(Nt, "N", t)
-    engine.closed_loop(x, Eu, dX[:N_STATES], sig, pr, ctx.method)
+    engine.closed_loop(x, Eu, dX[:n], sig, pr, ctx.method)
     try:
         dz = np.asarray(dz, dtype=float).reshape(-1)
     except (TypeError, ValueError):
         raise PluginError(f"the law returned a non-number among its state derivatives (at t = {t:.3f} s)") from None
     if dz.shape[0] != ctx.n_law:
         raise PluginError(f"the law returned {dz.shape[0]} state derivatives for {ctx.n_law} states")
-    dX[N_STATES:] = dz
+    dX[n:] = dz
 
 
 def _number(value, name: str, t: float) -> float:
@@ -76,7 +79,8 @@ def initial_law_state(law, X0, inp: engine.EngineInputs) -> np.ndarray:
     env.select_pieces(inp.schedules, 0.5 * inp.dt, piece)
     env.evaluate_pieces(inp.schedules, piece, 0.0, E)
     sig = np.zeros(len(SIGNALS))
-    engine.closed_loop(X0, E, np.zeros(N_STATES), sig, inp.problem, inp.method)
+    n = X0.shape[0]
+    engine.closed_loop(X0, E, np.zeros(n), sig, inp.problem, inp.method)
     names = tuple(getattr(law, "state_names", ()))
     try:
         z0 = getattr(law, "initial_state", lambda s: [])(dict(zip(SIGNALS, sig.tolist(), strict=True)))
@@ -84,8 +88,8 @@ def initial_law_state(law, X0, inp: engine.EngineInputs) -> np.ndarray:
     except (Exception, SystemExit) as exc:  # noqa: BLE001 - the user's code, in one line
         raise PluginError(f"law.initial_state failed: {type(exc).__name__}: {exc}") from None
     Xa = np.concatenate([X0, z0])
-    if Xa.shape[0] != N_STATES + len(names):
-        raise PluginError(f"law.initial_state gave {Xa.shape[0] - N_STATES} values for {len(names)} states")
+    if Xa.shape[0] != n + len(names):
+        raise PluginError(f"law.initial_state gave {Xa.shape[0] - n} values for {len(names)} states")
     return Xa
 
 
@@ -93,7 +97,7 @@ def simulate_python(law, inp: engine.EngineInputs) -> engine.EngineOutput:
     """Run a plain Python law (interpreted loop around the compiled closed loop)."""
     n_law = len(tuple(getattr(law, "state_names", ())))
     Xa = initial_law_state(law, inp.X0, inp)
-    ctx = PythonLaw(law, inp.method, n_law, np.zeros(env.N_CHANNELS))
+    ctx = PythonLaw(law, inp.method, inp.X0.shape[0], n_law, np.zeros(env.N_CHANNELS))
     return _python_loop(inp._replace(X0=Xa), ctx)
 
 
@@ -104,6 +108,7 @@ class CompiledContext(NamedTuple):
     """The context of a compiled law's stages: its numba function and parameters, and scratch arrays."""
 
     method: engine.MethodParams
+    n_engine: int  # the engine's states (the law's follow them)
     fn: Any
     p: np.ndarray
     E: np.ndarray
@@ -113,18 +118,18 @@ class CompiledContext(NamedTuple):
 @kernel
 def compiled_law_stage(t, X, E, dX, sig, pr, ctx: CompiledContext) -> None:
     """One stage of a law under the compiled contract: signals, ``fn(t, x, sig, z, p, out)``, then the plant."""
-    Eu, out = ctx.E, ctx.out
+    Eu, out, n = ctx.E, ctx.out, ctx.n_engine
     Eu[:] = E
     Eu[env.THR_X] = 0.0
     Eu[env.THR_M] = 0.0
     Eu[env.THR_N] = 0.0
-    engine.closed_loop(X[:N_STATES], Eu, dX[:N_STATES], sig, pr, ctx.method)
-    ctx.fn(t, X[:N_STATES], sig, X[N_STATES:], ctx.p, out)
+    engine.closed_loop(X[:n], Eu, dX[:n], sig, pr, ctx.method)
+    ctx.fn(t, X[:n], sig, X[n:], ctx.p, out)
     Eu[env.THR_X] = out[0]
     Eu[env.THR_M] = out[1]
     Eu[env.THR_N] = out[2]
-    engine.closed_loop(X[:N_STATES], Eu, dX[:N_STATES], sig, pr, ctx.method)
-    dX[N_STATES:] = out[3:]
+    engine.closed_loop(X[:n], Eu, dX[:n], sig, pr, ctx.method)
+    dX[n:] = out[3:]
 
 
 _compiled_loop = None
@@ -137,5 +142,5 @@ def simulate_compiled(law, inp: engine.EngineInputs) -> engine.EngineOutput:
         _compiled_loop = engine.specialise(compiled_law_stage, "simulate_compiled_law")
     z0 = np.asarray(law.initial_state, dtype=float).reshape(-1)
     p = np.asarray(law.params, dtype=float).reshape(-1)
-    ctx = CompiledContext(inp.method, law.fn, p, np.zeros(env.N_CHANNELS), np.zeros(3 + z0.shape[0]))
+    ctx = CompiledContext(inp.method, inp.X0.shape[0], law.fn, p, np.zeros(env.N_CHANNELS), np.zeros(3 + z0.shape[0]))
     return _compiled_loop(inp._replace(X0=np.concatenate([inp.X0, z0])), ctx)

@@ -67,6 +67,10 @@ else:
         return fn
 
 
+#: The compiled loops a first run may need (continuous and sampled control).
+LOOPS = ("simulate_closed_loop", "simulate_sampled_loop")
+
+
 def engine_is_compiled() -> bool:
-    """Whether the compiled closed loop is in the on-disk cache already (else the first run compiles it)."""
-    return not ENABLED or any(cache_dir().rglob("engine.simulate_closed_loop-*.nbi"))
+    """Whether the compiled loops are in the on-disk cache already (else the first runs compile them)."""
+    return not ENABLED or all(any(cache_dir().rglob(f"engine.{name}-*.nbi")) for name in LOOPS)

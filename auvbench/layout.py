@@ -37,9 +37,15 @@ STATE_TABLE = (
     ("X_act", "N", "input applied by a rate-limited actuator (only with thrust_rates; else unused)"),
     ("M_act", "N m", "likewise, pitch moment"),
     ("N_act", "N m", "likewise, yaw moment"),
+    # the vehicle's own actuators (scenario `actuators: vehicle`; only those runs carry these states)
+    ("n_prop", "rpm", "propeller revolutions"),
+    ("delta_s", "rad", "stern-plane deflection"),
+    ("delta_r", "rad", "rudder deflection"),
 )
 STATES = tuple(name for name, _, _ in STATE_TABLE)
-N_STATES = len(STATES)
+#: The states of a run with ideal actuators (the rest are stored only by the runs that use them).
+N_STATES = STATES.index("N_act") + 1
+N_ALL_STATES = len(STATES)
 #: The plant's own states (the rest belong to guidance, filters, observer and actuators).
 PLANT_STATES = STATES[: STATES.index("r") + 1]
 
@@ -71,6 +77,9 @@ ID3 = STATES.index("delta_hat_3")
 IXA = STATES.index("X_act")
 IMA = STATES.index("M_act")
 INA = STATES.index("N_act")
+IN_PROP = STATES.index("n_prop")
+IDS = STATES.index("delta_s")
+IDR = STATES.index("delta_r")
 
 SIGNAL_TABLE = (
     ("x_e", "m", "along-track error, eq. (8)"),
@@ -111,8 +120,31 @@ SIGNAL_TABLE = (
     ("X_cmd", "N", "the controller's surge command after saturation, before any rate limit"),
     ("M_cmd", "N m", "likewise, pitch moment"),
     ("N_cmd", "N m", "likewise, yaw moment"),
+    # runs with the vehicle's actuators, sampled control or sensors also store these
+    ("Y_tau", "N", "sway force applied to the plant (the rudder's side force)"),
+    ("Z_tau", "N", "heave force applied to the plant (the stern planes' side force)"),
+    ("n_cmd", "rpm", "propeller command of the allocation"),
+    ("delta_s_cmd", "rad", "stern-plane command of the allocation"),
+    ("delta_r_cmd", "rad", "rudder command of the allocation"),
+    ("delta_s_dot", "rad/s", "stern-plane rate"),
+    ("delta_r_dot", "rad/s", "rudder rate"),
+    ("sat_prop", "-", "1 where the allocation's rpm hit its limit"),
+    ("sat_stern", "-", "1 where the stern-plane command hit its limit"),
+    ("sat_rudder", "-", "1 where the rudder command hit its limit"),
+    ("meas_x", "m", "measured x (navigation solution)"),
+    ("meas_y", "m", "measured y"),
+    ("meas_z", "m", "measured z"),
+    ("meas_theta", "rad", "measured pitch"),
+    ("meas_psi", "rad", "measured yaw"),
+    ("meas_u_r", "m/s", "measured surge velocity relative to the water"),
+    ("meas_v_r", "m/s", "measured sway velocity"),
+    ("meas_w_r", "m/s", "measured heave velocity"),
+    ("meas_q", "rad/s", "measured pitch rate"),
+    ("meas_r", "rad/s", "measured yaw rate"),
 )
 SIGNALS = tuple(name for name, _, _ in SIGNAL_TABLE)
+#: The signals every run stores (the rest only where actuators, sampling or sensors make them mean something).
+N_BASE_SIGNALS = SIGNALS.index("N_cmd") + 1
 N_SIGNALS = len(SIGNALS)
 
 S_XE = SIGNALS.index("x_e")
@@ -153,3 +185,14 @@ S_BE = SIGNALS.index("beta")
 S_XC = SIGNALS.index("X_cmd")
 S_MC = SIGNALS.index("M_cmd")
 S_NC = SIGNALS.index("N_cmd")
+S_Y = SIGNALS.index("Y_tau")
+S_Z = SIGNALS.index("Z_tau")
+S_NCMD = SIGNALS.index("n_cmd")
+S_DSC = SIGNALS.index("delta_s_cmd")
+S_DRC = SIGNALS.index("delta_r_cmd")
+S_DSD = SIGNALS.index("delta_s_dot")
+S_DRD = SIGNALS.index("delta_r_dot")
+S_SATN = SIGNALS.index("sat_prop")
+S_SATS = SIGNALS.index("sat_stern")
+S_SATR = SIGNALS.index("sat_rudder")
+S_MEAS = SIGNALS.index("meas_x")  # meas_x ... meas_r: the 10 measured plant states, in PLANT_STATES order

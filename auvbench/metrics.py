@@ -17,7 +17,10 @@ METRIC_KEYS = tuple("x_e_mae x_e_rmse y_e_mae y_e_rmse z_e_mae z_e_rmse peak_X p
 
 #: Accumulator slots (engine.accumulate fills them at every step inside the window): the sample count,
 #: the sums of |e| and e^2 of x_e, y_e, z_e, and the running peaks of |X_tau|, |M_tau|, |N_tau|.
-ACC = tuple("n x_e_abs x_e_sq y_e_abs y_e_sq z_e_abs z_e_sq peak_X peak_M peak_N".split())
+ACC = tuple(
+    "n x_e_abs x_e_sq y_e_abs y_e_sq z_e_abs z_e_sq peak_X peak_M peak_N "
+    "sat_prop sat_stern sat_rudder travel_stern travel_rudder abs_stern abs_rudder".split()
+)
 N_ACC = len(ACC)
 A_N = ACC.index("n")
 A_XE_ABS = ACC.index("x_e_abs")
@@ -29,6 +32,19 @@ A_ZE_SQ = ACC.index("z_e_sq")
 A_PEAK_X = ACC.index("peak_X")
 A_PEAK_M = ACC.index("peak_M")
 A_PEAK_N = ACC.index("peak_N")
+A_SAT_PROP = ACC.index("sat_prop")  # the vehicle's actuators: steps at a limit, fin travel, sum of |delta|
+A_SAT_STERN = ACC.index("sat_stern")
+A_SAT_RUDDER = ACC.index("sat_rudder")
+A_TRAVEL_STERN = ACC.index("travel_stern")
+A_TRAVEL_RUDDER = ACC.index("travel_rudder")
+A_ABS_STERN = ACC.index("abs_stern")
+A_ABS_RUDDER = ACC.index("abs_rudder")
+
+#: Metrics of runs with the vehicle's actuators: the share of steps at which each actuator's command hit its
+#: limit, the fin travel (integral of |delta'| dt, rad) and the mean |delta| (rad).
+ACTUATOR_METRIC_KEYS = tuple(
+    "sat_prop sat_stern sat_rudder travel_stern travel_rudder mean_abs_stern mean_abs_rudder".split()
+)
 
 
 def mae(e) -> float:
@@ -55,6 +71,20 @@ def from_accumulators(acc) -> dict[str, float]:
         out[f"{name}_rmse"] = math.sqrt(float(acc[a_sq] / n))
     out["peak_X"], out["peak_M"], out["peak_N"] = float(acc[A_PEAK_X]), float(acc[A_PEAK_M]), float(acc[A_PEAK_N])
     return out
+
+
+def actuator_metrics(acc, dt: float) -> dict[str, float]:
+    """ACTUATOR_METRIC_KEYS from the accumulators (slots named by ACC); dt converts the travel sums."""
+    n = acc[A_N]
+    return {
+        "sat_prop": float(acc[A_SAT_PROP] / n),
+        "sat_stern": float(acc[A_SAT_STERN] / n),
+        "sat_rudder": float(acc[A_SAT_RUDDER] / n),
+        "travel_stern": float(acc[A_TRAVEL_STERN] * dt),
+        "travel_rudder": float(acc[A_TRAVEL_RUDDER] * dt),
+        "mean_abs_stern": float(acc[A_ABS_STERN] / n),
+        "mean_abs_rudder": float(acc[A_ABS_RUDDER] / n),
+    }
 
 
 def relative_deviation(ours: float, paper: float) -> float:

@@ -15,14 +15,36 @@ import numpy as np
 
 from auvbench import engine
 from auvbench import environment as env
+from auvbench import sensors as nav
 from auvbench._version import __version__
+from auvbench.actuators import ACTUATIONS, FINS, NO_FINS, fins_model
+from auvbench.actuators.forces import actuator_params
+from auvbench.closed_loop import OBSERVER_INPUTS
 from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
 from auvbench.control import control_params
-from auvbench.control.actuators import actuator_params
-from auvbench.errors import PluginError
+from auvbench.errors import ConfigError, PluginError
 from auvbench.guidance import guidance_params
-from auvbench.layout import N_STATES, PLANT_STATES, SIGNALS, STATES
-from auvbench.metrics import A_N, METRIC_KEYS, from_accumulators
+from auvbench.layout import (
+    ID3,
+    IS,
+    IXPS,
+    IXQ,
+    IXR,
+    IXTH,
+    IZ1,
+    IZ2,
+    IZ3,
+    N_ALL_STATES,
+    N_BASE_SIGNALS,
+    N_STATES,
+    PLANT_STATES,
+    S_MEAS,
+    S_SATR,
+    S_Y,
+    SIGNALS,
+    STATES,
+)
+from auvbench.metrics import A_N, ACTUATOR_METRIC_KEYS, METRIC_KEYS, actuator_metrics, from_accumulators
 from auvbench.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.results import RunResult
 from auvbench.vehicle import make_vehicle, physical_problems, table1_of
@@ -35,11 +57,13 @@ def method_params(method: Method, vehicle) -> engine.MethodParams:
         control=control_params(method.controller, method.controller_params, method.sgn),
         actuators=actuator_params(method.thrust_limits, method.thrust_rates, method.actuator_time_constant),
         frame=FRAMES[method.frame],
+        observer_input=OBSERVER_INPUTS[method.observer_input],
     )
 
 
-def build_problem(scenario: Scenario, plant=None) -> engine.Problem:
-    """The engine form of a scenario (with another simulated vehicle if ``plant`` is given)."""
+def build_problem(scenario: Scenario, plant=None, authority: float = 1.0) -> engine.Problem:
+    """The engine form of a scenario (with another simulated vehicle if ``plant`` is given, and its fin areas
+    times ``authority``)."""
     ptype = PATH_TYPES[scenario.path_type]
     prm = path_tuple(scenario.path_type, scenario.path_params)
     cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
@@ -53,6 +77,8 @@ def build_problem(scenario: Scenario, plant=None) -> engine.Problem:
         y_max=scenario.limits["cross_track"],
         z_max=scenario.limits["vertical"],
         theta_max=math.radians(scenario.limits["pitch_deg"]),
+        actuation=ACTUATIONS[scenario.actuation],
+        fins=NO_FINS if scenario.actuators is None else fins_model(scenario.actuators, authority),
     )
 
 
@@ -108,29 +134,89 @@ def prepare(
     sweep: dict[str, float] | None = None,
     plant_keys=PLANT_DRAW_KEYS,
     store: bool = True,
+    run: int = 0,
 ) -> engine.EngineInputs:
     """The engine's inputs of one run.
 
     ``conditions`` are a study run's draws ({"current.u.amplitude_scale": 1.2, "plant.m.scale": 0.9,
     "initial.psi.offset": 0.1, ...}) and ``sweep`` a sweep point ({"current.scale": 1.5, ...}; plant.scale
-    multiplies ``plant_keys``). With ``store`` False only the first and last rows are kept (studies).
+    multiplies ``plant_keys``, actuators.scale the fin areas, sensors.scale every navigation error). With
+    ``store`` False only the first and last rows are kept (studies). ``run`` (a study's run index) seeds the
+    sensor errors with the scenario's seed.
     """
+    if scenario.control_every and method.controller == "python":
+        raise ConfigError(
+            f"{method.name}: a python controller runs under continuous control only; "
+            f"{scenario.name} sets control.rate_hz"
+        )
     tab = env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
     plant = None
     if conditions is not None or sweep is not None:
         conditions, sweep = conditions or {}, sweep or {}
         tab = _perturbed_schedules(tab, conditions, sweep)
         plant = _perturbed_plant(scenario, conditions, sweep, plant_keys)
-    pr = build_problem(scenario, plant)
+    pr = build_problem(scenario, plant, (sweep or {}).get("actuators.scale", 1.0))
     mp = method_params(method, scenario.vehicle)
     offsets = {n.split(".")[1]: v for n, v in (conditions or {}).items() if n.startswith("initial.")}
-    X0 = np.zeros(N_STATES)
+    X0 = np.zeros(n_states(scenario))
     for i, name in enumerate(PLANT_STATES):
         X0[i] = scenario.initial[name] + offsets.get(name, 0.0)
     engine.initialise(X0, pr, tab, mp)
     every = round(scenario.output_interval / scenario.dt) if store else scenario.n_steps
     n_window = round(scenario.window_start / scenario.dt)
-    return engine.EngineInputs(X0, scenario.dt, scenario.n_steps, every, n_window, pr, tab, mp)
+    inp = engine.EngineInputs(X0, scenario.dt, scenario.n_steps, every, n_window, pr, tab, mp)
+    if not scenario.control_every:
+        return inp
+    return inp._replace(
+        control_every=scenario.control_every,
+        phi=discrete_factors(scenario, method, X0.shape[0]),
+        sensors=sensor_errors(scenario, run) * (sweep or {}).get("sensors.scale", 1.0),
+    )
+
+
+def n_states(scenario: Scenario) -> int:
+    """The width of a run's augmented state: the ideal-actuator layout, or with the vehicle's actuators."""
+    return N_ALL_STATES if scenario.actuation == "vehicle" else N_STATES
+
+
+def discrete_factors(scenario: Scenario, method: Method, n: int) -> np.ndarray:
+    """phi of each state under sampled control (X += phi x its rate at a sample): the exact zero-order-hold
+    step phi = (1 - e^(-a T))/a of the linear command filters (a = 1/T_f) and observer (a = h_i), forward
+    Euler (phi = T) for the virtual target, the ALOS and ILOS states and the adaptive bounds; 0 for the plant
+    and actuator states, which RK4 integrates."""
+    T = scenario.control_every * scenario.dt
+    c = method.controller_params
+    phi = np.zeros(n)
+    phi[IS : ID3 + 1] = T
+
+    def exact(a: float) -> float:
+        return T if a == 0.0 else -math.expm1(-a * T) / a
+
+    for i in (IXTH, IXPS, IXQ, IXR):
+        phi[i] = exact(1.0 / c["T_f"])
+    for i, h in ((IZ1, "h_1"), (IZ2, "h_2"), (IZ3, "h_3")):
+        phi[i] = exact(float(c.get(h, 0.0)))
+    return phi
+
+
+def sensor_errors(scenario: Scenario, run: int = 0) -> np.ndarray:
+    """The measurement errors of every control sample of one run (zeros without sensors)."""
+    n_samples = scenario.n_steps // scenario.control_every + 1
+    if not scenario.sensors:
+        return np.zeros((n_samples, len(PLANT_STATES)))
+    T = scenario.control_every * scenario.dt
+    groups = {k: v for k, v in scenario.sensors.items() if k != "seed"}
+    return nav.offsets(groups, n_samples, T, scenario.sensors.get("seed", 0), run)
+
+
+def signal_columns(scenario: Scenario) -> list[int]:
+    """The signals a run stores: every run's, then the actuators' (vehicle), then the measurements (sampled)."""
+    cols = list(range(N_BASE_SIGNALS))
+    if scenario.actuation == "vehicle":
+        cols += list(range(S_Y, S_SATR + 1))
+    if scenario.control_every:
+        cols += list(range(S_MEAS, S_MEAS + len(PLANT_STATES)))
+    return cols
 
 
 def simulate(method: Method, inp: engine.EngineInputs, vehicle) -> tuple[engine.EngineOutput, tuple[str, ...]]:
@@ -156,10 +242,13 @@ def simulate(method: Method, inp: engine.EngineInputs, vehicle) -> tuple[engine.
         raise PluginError(f"{method.name} ({c['entry']}): the law raised {type(exc).__name__}: {exc}") from None
 
 
-def outcome(out: engine.EngineOutput, missing=None) -> dict[str, Any]:
-    """The metrics of a run (``missing`` for each one if it failed) and its failure record."""
+def outcome(out: engine.EngineOutput, missing=None, inp: engine.EngineInputs | None = None) -> dict[str, Any]:
+    """The metrics of a run (``missing`` for each one if it failed) and its failure record; with the vehicle's
+    actuators (``inp`` says so) also their saturation, travel and mean deflection."""
     failed = out.status != engine.FAIL_NONE
     values = dict.fromkeys(METRIC_KEYS, missing) if failed else from_accumulators(out.acc)
+    if inp is not None and inp.problem.actuation == FINS:
+        values.update(dict.fromkeys(ACTUATOR_METRIC_KEYS, missing) if failed else actuator_metrics(out.acc, inp.dt))
     return {
         **values,
         "diverged": failed,
@@ -186,13 +275,13 @@ def run(scenario: Scenario, method: Method) -> RunResult:
     inp = prepare(scenario, method)
     out, law_names = simulate(method, inp, scenario.vehicle)
     wall = time.perf_counter() - start
-    result = outcome(out)
+    result = outcome(out, inp=inp)
     if result["failure"]:
         result["failure"] += early_failure_hint(out, inp)
     metrics = {
         "scenario": scenario.name,
         "method": method.name,
-        **{k: result[k] for k in METRIC_KEYS},
+        **{k: result[k] for k in (*METRIC_KEYS, *ACTUATOR_METRIC_KEYS) if k in result},
         "diverged": result["diverged"],
         "t_diverged": result["t_diverged"],
         "failure": result["failure"],
@@ -217,17 +306,17 @@ def run(scenario: Scenario, method: Method) -> RunResult:
         "scenario_config": scenario.resolved,
         "method_config": method.resolved,
     }
-    n = out.n_stored
+    n, width, cols = out.n_stored, n_states(scenario), signal_columns(scenario)
     return RunResult(
         scenario=scenario.name,
         method=method.name,
         t=out.t[:n],
-        states=out.states[:n, :N_STATES],
-        signals=out.signals[:n],
+        states=out.states[:n, :width],
+        signals=out.signals[:n][:, cols],
         metrics=metrics,
         manifest=manifest,
-        state_names=STATES,
-        signal_names=SIGNALS,
+        state_names=STATES[:width],
+        signal_names=tuple(SIGNALS[i] for i in cols),
         law_names=law_names,
-        law_states=out.states[:n, N_STATES:] if law_names else None,
+        law_states=out.states[:n, width:] if law_names else None,
     )

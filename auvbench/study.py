@@ -97,11 +97,13 @@ def plant_keys(study: Study) -> tuple[str, ...]:
     return tuple((study.draws.get("plant") or {}).get("keys") or PLANT_DRAW_KEYS)
 
 
-def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float]) -> dict[str, Any]:
-    """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record."""
+def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float], run: int = 0):
+    """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record.
+
+    ``run`` (the run index) seeds the sensor errors of a scenario with sensors, with the scenario's seed."""
     sc = study.scenario
     try:
-        inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False)
+        inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False, run=run)
     except NonPhysicalPlant as exc:  # recorded as a failed run at t = 0, with its conditions
         nan = float("nan")
         return {
@@ -111,7 +113,7 @@ def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict
             "failure": f"the drawn plant is not physical: {exc}",
         }
     out, _ = simulate(method, inp, sc.vehicle)
-    return outcome(out, missing=float("nan"))
+    return outcome(out, missing=float("nan"), inp=inp)
 
 
 def run_task(task: Task) -> list[dict[str, Any]]:
@@ -121,7 +123,7 @@ def run_task(task: Task) -> list[dict[str, Any]]:
     for run in range(task.first, task.last):
         conditions = draw_conditions(task.study, run)
         for method in task.study.methods:
-            result = simulate_run(task.study, method, conditions, sweep)
+            result = simulate_run(task.study, method, conditions, sweep, run)
             rows.append({"point": task.point, "run": run, "method": method.name, **sweep, **conditions, **result})
     return rows
 

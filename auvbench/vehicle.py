@@ -165,18 +165,19 @@ def kinematics(theta, psi, u_r, v_r, w_r, q, r, cu, cv, cw):
 
 
 @kernel
-def kinetics(veh: Vehicle, theta, u_r, v_r, w_r, q, r, X, M, N, tdu, tdv, tdw, tdq, tdr):
+def kinetics(veh: Vehicle, theta, u_r, v_r, w_r, q, r, X, Y, Z, M, N, tdu, tdv, tdw, tdq, tdr):
     """Relative-velocity accelerations, eq. (4) with SPEC §1's fixes.
 
-    X, M, N are the inputs X_tau [N], M_tau, N_tau [N m]; td* are the disturbances, as accelerations
+    X, M, N are the inputs X_tau [N], M_tau, N_tau [N m]; Y, Z the side forces [N] of the vehicle's fins (0
+    with ideal actuators: eq. 4 has no sway or heave input); td* are the disturbances, as accelerations
     [m/s^2, rad/s^2]. Returns (u_r', v_r', w_r', q', r').
     """
     _, d2, d3, _, _ = damping(veh, u_r, v_r, w_r, q, r)
     f1, f2, f3 = model_terms(veh, theta, u_r, v_r, w_r, q, r)
     mzg = veh.m * veh.z_g
     udot = (f1 + X) / veh.m1 + tdu
-    vdot = (-mzg * r * q - veh.m1 * u_r * r - d2 * v_r) / veh.m2 + tdv
-    wdot = (mzg * q * q + veh.m1 * u_r * q - d3 * w_r) / veh.m3 + tdw
+    vdot = (-mzg * r * q - veh.m1 * u_r * r - d2 * v_r + Y) / veh.m2 + tdv
+    wdot = (mzg * q * q + veh.m1 * u_r * q - d3 * w_r + Z) / veh.m3 + tdw
     qdot = (f2 + M) / veh.m4 + tdq
     rdot = (f3 + N) / veh.m5 + tdr
     return udot, vdot, wdot, qdot, rdot

@@ -17,9 +17,23 @@ PACKAGE = Path(__file__).resolve().parents[1] / "auvbench"
 #: The layers, lowest first: a module may import its own layer and the layers before it, never a later one.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("ground", ("_version", "errors", "limits", "io", "angles", "jit", "metrics", "layout", "scenarios")),
-    ("model", ("vehicle", "paths", "environment", "guidance", "control", "plugins", "paper")),
+    (
+        "model",
+        (
+            "vehicle",
+            "paths",
+            "environment",
+            "guidance",
+            "control",
+            "actuators",
+            "sensors",
+            "feasibility",
+            "plugins",
+            "paper",
+        ),
+    ),
     ("config", ("config",)),
-    ("engine", ("engine", "external")),
+    ("engine", ("closed_loop", "engine", "external")),
     ("run", ("results", "runner")),
     ("studies", ("batch", "stats", "study", "tuning")),
     ("report", ("report",)),

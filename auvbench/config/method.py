@@ -45,6 +45,7 @@ class Method:
     thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
     actuator_time_constant: float = 0.05
     law_folder: str | None = None  # a python law: the absolute folder its module is imported from first
+    observer_input: str = "achieved"  # variant: what the NDO is told the plant received
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
@@ -162,11 +163,13 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         "description": spec.description,
         "guidance": {"type": gtype, **gparams},
         "controller": controller,
-        "variants": spec.variants.model_dump(),
+        "variants": spec.variants.model_dump(exclude={"observer_input"}),
         "thrust_limits": limits,
     }
     if any(v is not None for v in rates.values()):
         resolved.update(thrust_rates=rates, actuator_time_constant=spec.actuator_time_constant)
+    if spec.variants.observer_input != "achieved":  # recorded where it differs from the default
+        resolved["variants"]["observer_input"] = spec.variants.observer_input
     if spec.provenance:
         resolved["provenance"] = spec.provenance
     return Method(
@@ -186,6 +189,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         thrust_rates=rates,
         actuator_time_constant=spec.actuator_time_constant,
         law_folder=law_folder,
+        observer_input=spec.variants.observer_input,
     )
 
 
@@ -200,7 +204,7 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
         "name": name,
         "guidance": g,
         "controller": c,
-        "variants": {"frame": method.frame, "sgn": method.sgn},
+        "variants": {"frame": method.frame, "sgn": method.sgn, "observer_input": method.observer_input},
         "thrust_limits": method.thrust_limits,
         "thrust_rates": method.thrust_rates,
         "actuator_time_constant": method.actuator_time_constant,

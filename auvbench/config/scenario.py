@@ -43,14 +43,24 @@ class Scenario:
     window_start: float
     limits: dict[str, float]
     resolved: dict[str, Any]  # the fully resolved configuration, as recorded in the manifest
+    actuation: str = "ideal"  # "ideal" or "vehicle" (its propeller and fins)
+    actuators: dict[str, Any] | None = None  # the vehicle file's resolved `actuators:` (with "vehicle")
+    control_rate: float | None = None  # Hz: sampled control; None: continuous
+    sensors: dict[str, Any] | None = None  # the resolved `sensors:` section (with sampled control)
 
     @property
     def n_steps(self) -> int:
         return round(self.duration / self.dt)
 
+    @property
+    def control_every(self) -> int:
+        """Steps per control period (0: continuous control)."""
+        return 0 if self.control_rate is None else round(1.0 / (self.control_rate * self.dt))
+
 
 def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
-    """A vehicle file (name or path) as a Vehicle and its resolved entries."""
+    """A vehicle file (name or path) as a Vehicle and its resolved entries (with its `actuators:` section, if
+    it declares one, under "actuators")."""
     from auvbench.vehicle import TABLE1_FIELDS, make_vehicle, physical_problems
 
     path = locate(ref, "vehicles", "vehicle")
@@ -60,7 +70,10 @@ def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     if problems:
         raise ConfigError(f"{path.name}: {problems[0]}")
     limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
-    return make_vehicle(**table), {"name": path.stem, **table, "actuator_limits": limits}
+    resolved = {"name": path.stem, **table, "actuator_limits": limits}
+    if spec.actuators is not None:
+        resolved["actuators"] = spec.actuators.model_dump()
+    return make_vehicle(**table), resolved
 
 
 # ---------------------------------------------------------------------------------------- schedules
@@ -214,6 +227,11 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
     data, source = overridden(data, overrides, source_name)
     spec: ScenarioFile = validate(ScenarioFile, data, source)
     vehicle, vehicle_resolved = load_vehicle(spec.vehicle)
+    actuators = vehicle_resolved.pop("actuators", None)  # recorded only where a run uses them
+    if spec.actuators == "vehicle":
+        if actuators is None:
+            raise ConfigError(f"{source}: actuators: 'vehicle' needs a vehicle file with an `actuators:` section")
+        vehicle_resolved["actuators"] = actuators
     plant = _perturbed(vehicle, spec.plant, source)
     params, (s0, s1) = _path(spec, source)
     schedules = {}
@@ -221,6 +239,7 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         for ch, pieces in getattr(spec, group):
             schedules[f"{group}.{ch}"] = parse_schedule(pieces, source, f"{group}.{ch}")
     out_dt = _check_times(spec, schedules, source)
+    _check_sampling(spec, source)
     points = params.get("points")
     numbers = {k: v for k, v in params.items() if k != "points"}
     resolved = {
@@ -237,6 +256,12 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         "metrics": {"window_start": spec.metrics.window_start},
         "limits": spec.limits.model_dump(),
     }
+    if spec.actuators != "ideal":
+        resolved["actuators"] = spec.actuators
+    if spec.control is not None:
+        resolved["control"] = spec.control.model_dump()
+    if spec.sensors is not None:
+        resolved["sensors"] = spec.sensors.model_dump(exclude_none=True)
     return Scenario(
         name=path.stem,
         source=str(path),
@@ -254,7 +279,24 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         window_start=spec.metrics.window_start,
         limits=spec.limits.model_dump(),
         resolved=resolved,
+        actuation=spec.actuators,
+        actuators=actuators if spec.actuators == "vehicle" else None,
+        control_rate=None if spec.control is None else spec.control.rate_hz,
+        sensors=resolved.get("sensors"),
     )
+
+
+def _check_sampling(spec: ScenarioFile, source: str) -> None:
+    """A control rate must make a whole number of steps per period; sensors are read at the control samples."""
+    if spec.control is not None:
+        steps = 1.0 / (spec.control.rate_hz * spec.dt)
+        if round(steps) < 1 or abs(steps - round(steps)) > 1e-9 * steps:
+            raise ConfigError(
+                f"{source}: control.rate_hz: expected a rate that divides 1/dt = {1.0 / spec.dt:g} Hz (a whole "
+                f"number of steps per control period), got {spec.control.rate_hz:g}"
+            )
+    if spec.sensors is not None and spec.control is None:
+        raise ConfigError(f"{source}: sensors: the measurements are taken at the control samples: set control.rate_hz")
 
 
 def default_output_interval(spec: ScenarioFile) -> float:

@@ -99,9 +99,37 @@ class LimitsSpec(_Strict):
     pitch_deg: Annotated[float, Field(gt=0.0, lt=90.0)] = 85.0
 
 
+class ControlRateSpec(_Strict):
+    rate_hz: Positive  # guidance, observer and control run at this rate; plant and actuators at every step
+
+
+class DriftSpec(_Strict):
+    sigma: Annotated[float, Field(ge=0.0)]  # stationary standard deviation of a first-order Gauss-Markov drift
+    tau: Positive  # its correlation time (s)
+
+
+class SensorGroupSpec(_Strict):
+    sigma: Annotated[float, Field(ge=0.0)] = 0.0  # white noise, in the group's unit
+    bias: float = 0.0
+    drift: DriftSpec | None = None
+
+
+class SensorsSpec(_Strict):
+    seed: Annotated[int, Field(ge=0)] = 0  # with the run index, seeds every measurement error
+    position: SensorGroupSpec | None = None  # x, y (m)
+    depth: SensorGroupSpec | None = None  # z (m)
+    pitch: SensorGroupSpec | None = None  # theta (rad)
+    yaw: SensorGroupSpec | None = None  # psi (rad)
+    rates: SensorGroupSpec | None = None  # q, r (rad/s)
+    velocity: SensorGroupSpec | None = None  # u_r, v_r, w_r (m/s)
+
+
 class ScenarioFile(_Strict):
     description: str
     vehicle: str = "table1"
+    actuators: Literal["ideal", "vehicle"] = "ideal"  # vehicle: the vehicle file's propeller and fins
+    control: ControlRateSpec | None = None  # sampled control; absent: continuous (the paper's)
+    sensors: SensorsSpec | None = None  # measurement errors at the control samples (needs control)
     plant: PlantSpec = PlantSpec()
     path: PathSpec
     current: CurrentSpec = CurrentSpec()
@@ -154,6 +182,7 @@ class ControllerSpec(_Strict):
 class VariantsSpec(_Strict):
     frame: Literal["standard", "paper-eq8"] = "standard"
     sgn: Literal["tanh", "sign"] = "tanh"
+    observer_input: Literal["achieved", "commanded"] = "achieved"  # what the NDO is told the plant received
 
 
 class ThrustLimitsSpec(_Strict):
@@ -189,9 +218,40 @@ class ActuatorLimitsSpec(_Strict):
     N: Positive
 
 
+class PropellerSpec(_Strict):
+    diameter: Positive  # m
+    kt_0: Positive  # open-water thrust coefficient at J = 0
+    kt_max: float  # ... at J = j_max
+    kq_0: Positive  # torque coefficients, likewise
+    kq_max: float
+    j_max: Positive
+    wake_fraction: Annotated[float, Field(ge=0.0, lt=1.0)]
+    thrust_deduction: Annotated[float, Field(ge=0.0, lt=1.0)]
+    max_rpm: Positive
+    time_constant: Positive  # s
+
+
+class FinSpec(_Strict):
+    area: Positive  # m^2, the pair
+    lift_slope: Positive  # C_Ldelta, 1/rad
+    x: Annotated[float, Field(lt=0.0)]  # m, behind the origin
+    max_deg: Annotated[float, Field(gt=0.0, le=45.0)]
+    rate_deg_s: Positive
+    time_constant: Positive  # s, servo
+    stall_deg: Positive | None = None
+
+
+class ActuatorsSpec(_Strict):
+    propeller: PropellerSpec
+    stern_planes: FinSpec
+    rudder: FinSpec
+    scale: Positive = 1.0  # multiplies the fin areas (authority)
+
+
 class VehicleFile(_Strict):
     description: str
     actuator_limits: ActuatorLimitsSpec | None = None  # what the vehicle can deliver (N, N m); not a saturation
+    actuators: ActuatorsSpec | None = None  # its propeller and fins, for scenarios with `actuators: vehicle`
     m: float
     L: float
     z_g: float

@@ -20,6 +20,8 @@ SWEEP_PARAMS = {
     "current.omega_scale": "multiplies every current frequency",
     "disturbance.scale": "multiplies every disturbance amplitude",
     "plant.scale": "multiplies every drawn plant entry (hydrodynamics, mass, inertia) of the plant",
+    "actuators.scale": "multiplies the fin areas of the vehicle's actuators (scenarios with `actuators: vehicle`)",
+    "sensors.scale": "multiplies every navigation error: white noise, bias and drift (scenarios with `sensors:`)",
 }
 
 #: Table 1 entries a plant draw perturbs by default: hydrodynamic coefficients, mass and inertia.
@@ -155,6 +157,19 @@ def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: s
     points = _math.prod(n for _, _, n in grid.values()) if grid else 1
     limits.check("SWEEP_POINTS", points, f"{where}: the sweep grid")
     limits.check("SIMULATIONS", points * study.runs * len(study.methods), f"{where}: the sweep")
+    if "actuators.scale" in grid:
+        if study.scenario.actuation != "vehicle":
+            raise ConfigError(
+                f"{where}: actuators.scale: the study's scenario has ideal actuators (set `actuators: "
+                "vehicle` to sweep the fins' authority)"
+            )
+        if not grid["actuators.scale"][0] > 0.0:
+            raise ConfigError(f"{where}: actuators.scale: expected factors > 0, got {grid['actuators.scale'][0]:g}")
+    if "sensors.scale" in grid:
+        if not study.scenario.sensors:
+            raise ConfigError(f"{where}: sensors.scale: the study's scenario has no `sensors:` to scale")
+        if not grid["sensors.scale"][0] >= 0.0:
+            raise ConfigError(f"{where}: sensors.scale: expected factors >= 0, got {grid['sensors.scale'][0]:g}")
     if "plant.scale" in grid:
         lo, hi, _ = grid["plant.scale"]
         rng = plant_scale_range(study.draws, (lo, hi))

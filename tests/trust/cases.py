@@ -456,6 +456,91 @@ def _sweep_neg(sb):
     return ["sweep", path, "--out", str(sb / "out")], 2, r"plant.scale"
 
 
+# ------------------------------------------------------------------------------ realism
+
+
+def realistic(**changes) -> dict:
+    data = yaml.safe_load((ROOT / "realistic-case2.yaml").read_text())
+    data.update(duration=2.0, vehicle=str(ROOT / "vehicles" / "table1.yaml"))
+    data.update(changes)
+    return data
+
+
+def _run_realistic(sb: Path, data: dict) -> list[str]:
+    return ["run", _yaml(sb / "r.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")]
+
+
+@case("realism", "sweep-authority-of-ideal-actuators")
+def _sweep_ideal_fins(sb):
+    path = _yaml(sb / "s.yaml", study(sb, sweep={"actuators.scale": [0.5, 2.0, 2]}))
+    return ["sweep", path, "--out", str(sb / "out")], 2, r"actuators.scale: the study's scenario has ideal actuators"
+
+
+@case("realism", "sweep-authority-to-zero")
+def _sweep_fins_zero(sb):
+    data = study(sb, sweep={"actuators.scale": [0.0, 2.0, 2]})
+    data["scenario"] = _yaml(sb / "r.yaml", realistic())
+    path = _yaml(sb / "s.yaml", data)
+    return ["sweep", path, "--out", str(sb / "out")], 2, r"actuators.scale: expected factors > 0, got 0"
+
+
+@case("realism", "sweep-noise-without-sensors")
+def _sweep_no_sensors(sb):
+    path = _yaml(sb / "s.yaml", study(sb, sweep={"sensors.scale": [0.0, 2.0, 2]}))
+    return ["sweep", path, "--out", str(sb / "out")], 2, r"sensors.scale: the study's scenario has no `sensors:`"
+
+
+@case("realism", "sweep-noise-negative")
+def _sweep_noise_negative(sb):
+    data = study(sb, sweep={"sensors.scale": [-1.0, 2.0, 2]})
+    data["scenario"] = _yaml(sb / "r.yaml", realistic())
+    path = _yaml(sb / "s.yaml", data)
+    return ["sweep", path, "--out", str(sb / "out")], 2, r"sensors.scale: expected factors >= 0, got -1"
+
+
+@case("realism", "control-rate-not-dividing")
+def _rate(sb):
+    return _run_realistic(sb, realistic(control={"rate_hz": 30.0})), 2, r"control.rate_hz: expected a rate that divides"
+
+
+@case("realism", "sensor-sigma-negative")
+def _sigma(sb):
+    data = realistic()
+    data["sensors"]["depth"] = {"sigma": -0.1}
+    return _run_realistic(sb, data), 2, r"sensors.depth.sigma"
+
+
+@case("realism", "sensor-unknown-group")
+def _group(sb):
+    data = realistic()
+    data["sensors"]["gps"] = {"sigma": 1.0}
+    return _run_realistic(sb, data), 2, r"sensors.gps"
+
+
+@case("realism", "vehicle-without-actuators")
+def _no_fins(sb):
+    v = vehicle()
+    del v["actuators"]
+    data = realistic(vehicle=_yaml(sb / "v.yaml", v))
+    return _run_realistic(sb, data), 2, r"actuators: 'vehicle' needs a vehicle file with an `actuators:` section"
+
+
+@case("realism", "fin-limit-negative")
+def _fin_limit(sb):
+    v = vehicle()
+    v["actuators"]["rudder"]["max_deg"] = -15.0
+    data = realistic(vehicle=_yaml(sb / "v.yaml", v))
+    return _run_realistic(sb, data), 2, r"rudder.max_deg"
+
+
+@case("realism", "propeller-unknown-key")
+def _prop_key(sb):
+    v = vehicle()
+    v["actuators"]["propeller"]["max_rmp"] = 1525.0
+    data = realistic(vehicle=_yaml(sb / "v.yaml", v))
+    return _run_realistic(sb, data), 2, r"propeller.max_rmp"
+
+
 # ------------------------------------------------------------------------------ damaged results
 
 

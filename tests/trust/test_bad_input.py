@@ -31,7 +31,16 @@ def finished_results(tmp_path_factory):
 def test_the_set_is_large_and_covers_every_category():
     categories = {c.category for c in CASES}
     assert len(CASES) >= 150 and len({c.id for c in CASES}) == len(CASES)
-    assert categories >= {"names", "destination", "bounds", "physics", "damaged-results", "options", "plugins"}
+    assert categories >= {
+        "names",
+        "destination",
+        "bounds",
+        "physics",
+        "damaged-results",
+        "options",
+        "plugins",
+        "realism",
+    }
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.id for c in CASES])

@@ -14,7 +14,7 @@ from auvbench.tuning import POPULATION, decode, log_ratio_loss, objective_value,
 
 ROOT = Path(__file__).resolve().parents[2]
 OBJ = {"metrics": ["y_e_rmse", "z_e_rmse"], "divergence_penalty": 10.0, "torque_penalty": 1.0}
-LIMITS = {"X": 80.0, "M": 30.0, "N": 30.0}
+LIMITS = {"X": 80.0, "M": 30.0, "N": 30.0}  # hand-made limits of the objective's arithmetic
 
 
 def test_objective_on_hand_made_metrics():
@@ -153,4 +153,4 @@ def test_bad_search_spaces(tmp_path):
 
 
 def test_vehicle_declares_actuator_limits():
-    assert load_scenario("case2").resolved["vehicle"]["actuator_limits"] == {"X": 80.0, "M": 30.0, "N": 30.0}
+    assert load_scenario("case2").resolved["vehicle"]["actuator_limits"] == {"X": 59.0, "M": 15.0, "N": 15.0}

@@ -153,8 +153,9 @@ def test_runs_are_deterministic_bit_for_bit():
 
 
 def test_state_and_signal_tables_are_consistent():
-    assert len(layout.STATES) == layout.N_STATES == 28
-    assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_STATES + layout.N_SIGNALS
+    assert layout.N_STATES == 28 and len(layout.STATES) == layout.N_ALL_STATES == 31  # + the vehicle's actuators
+    assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_ALL_STATES + layout.N_SIGNALS
+    assert layout.N_BASE_SIGNALS == 38
     assert layout.STATES[layout.ID3] == "delta_hat_3" and layout.SIGNALS[layout.S_BE] == "beta"
     for table in (layout.STATE_TABLE, layout.SIGNAL_TABLE):  # every entry has a unit and a meaning
         assert all(len(row) == 3 and row[1] and row[2] for row in table)
@@ -188,7 +189,7 @@ def test_saturation_and_rate_limits_are_honoured():
 
 
 def test_rate_limit_actuator_law():
-    from auvbench.control.actuators import rate_limited_rate, saturate
+    from auvbench.actuators.forces import rate_limited_rate, saturate
 
     assert saturate(5.0, 3.0) == 3.0 and saturate(-5.0, 3.0) == -3.0 and saturate(1.0, math.inf) == 1.0
     assert rate_limited_rate(10.0, 0.0, 0.05, 50.0) == 50.0  # (10 - 0) / 0.05 = 200 > 50: slewing

@@ -57,36 +57,42 @@ def test_kinematics_heading_and_pitch():
 
 def test_kinetics_surge_equilibrium_thrust(table1):
     # At u_r = 1 m/s straight and level, X = d1 = 8.105 + 3.9 = 12.005 N holds the speed.
-    acc = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 12.005, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    acc = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 12.005, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     assert acc == pytest.approx((0.0, 0.0, 0.0, 0.0, 0.0), abs=1e-12)
 
 
 def test_kinetics_coupling_terms(table1):
     # u_r = 1, r = 0.1: vdot = -m1 u r / m2; u_r = 1, q = 0.1: wdot = (m z_g q^2 + m1 u q - d3 w)/m3, with w = 0
-    _, vdot, _, _, rdot = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.1, 0, 0, 0, 0, 0, 0, 0, 0)
+    _, vdot, _, _, rdot = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
     assert vdot == pytest.approx(-34.61 * 0.1 / 69.18)
     assert rdot == pytest.approx(-(48.776 + 94.0 * 0.1) * 0.1 / 8.42)
-    _, _, wdot, qdot, _ = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.1, 0.0, 0, 0, 0, 0, 0, 0, 0, 0)
+    _, _, wdot, qdot, _ = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.1, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
     assert wdot == pytest.approx((33.68 * 0.02 * 0.01 + 34.61 * 0.1) / 69.18)
     assert qdot == pytest.approx(-(42.637 + 188.0 * 0.1) * 0.1 / 8.42)
 
 
 def test_kinetics_restoring_moment_in_newton_metres(table1):
     # SPEC §1: M_g = z_g G sin(theta) is a moment divided by m4 like the others.
-    qdot = kinetics(table1, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0)[3]
+    qdot = kinetics(table1, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)[3]
     assert qdot == pytest.approx(-0.02 * 347.9 * math.sin(0.1) / 8.42)
 
 
 def test_kinetics_adds_inputs_and_disturbances(table1):
-    base = kinetics(table1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0)
-    acc = kinetics(table1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.461, 0.842, -0.842, 0.1, 0.2, 0.3, 0.4, 0.5)
+    base = kinetics(table1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+    acc = kinetics(table1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.461, 0.0, 0.0, 0.842, -0.842, 0.1, 0.2, 0.3, 0.4, 0.5)
     assert [a - b for a, b in zip(acc, base, strict=True)] == pytest.approx([0.2, 0.2, 0.3, 0.5, 0.4])
+
+
+def test_kinetics_side_forces_of_the_fins_enter_sway_and_heave(table1):
+    base = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+    acc = kinetics(table1, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0, 6.918, -3.459, 0, 0, 0, 0, 0, 0, 0)
+    assert [a - b for a, b in zip(acc, base, strict=True)] == pytest.approx([0.0, 0.1, -0.05, 0.0, 0.0])  # Y/m2, Z/m3
 
 
 def test_model_terms_match_kinetics(table1):
     state = (0.05, 1.2, 0.1, -0.05, 0.02, -0.03)
     f1, f2, f3 = model_terms(table1, *state)
-    acc = kinetics(table1, *state, 0, 0, 0, 0, 0, 0, 0, 0)
+    acc = kinetics(table1, *state, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
     assert acc[0] == pytest.approx(f1 / table1.m1)
     assert acc[3] == pytest.approx(f2 / table1.m4)
     assert acc[4] == pytest.approx(f3 / table1.m5)

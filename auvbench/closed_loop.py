@@ -1,0 +1,386 @@
+"""The closed loop: guidance and control on the measured state, actuation, and the plant, eqs (3)-(35).
+
+Two ways of running it share every piece:
+
+- continuous control (the paper's): :func:`closed_loop` evaluates everything at each RK4 stage on the exact
+  state; the controller's states are integrated with the plant's;
+- sampled control (scenario ``control: {rate_hz: ...}``): :func:`control_sample` runs guidance, observer and
+  control once per period on the measured state (true state plus sensor errors), holds the commands, and
+  advances the controller's states by their exact zero-order-hold step (the linear command filters and
+  observer) or forward Euler (the others); between samples :func:`plant_stage` integrates plant and
+  actuators with the held commands.
+
+Where each value lives is documented in :mod:`auvbench.layout`.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from auvbench import environment as env
+from auvbench.actuators import FINS
+from auvbench.actuators.fins import FinsModel, achieved_forces, allocate, rpm_rate, servo_rate
+from auvbench.actuators.forces import ActuatorParams, rate_limited_rate, saturate
+from auvbench.angles import wrap
+from auvbench.control import BACKSTEPPING, ControlParams, dynamic_inputs
+from auvbench.control.dynamic import adaptive_bound_rate, ndo_estimate, ndo_rate
+from auvbench.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
+from auvbench.guidance import GuidanceParams, guide
+from auvbench.jit import kernel
+from auvbench.layout import (
+    IAH,
+    IBH,
+    ID1,
+    ID2,
+    ID3,
+    IDR,
+    IDS,
+    IMA,
+    IN_PROP,
+    INA,
+    IPS,
+    IQ,
+    IR,
+    IS,
+    ITH,
+    IU,
+    IV,
+    IW,
+    IX,
+    IXA,
+    IXPS,
+    IXQ,
+    IXR,
+    IXTH,
+    IY,
+    IYI,
+    IZ,
+    IZ1,
+    IZ2,
+    IZ3,
+    IZI,
+    S_AL,
+    S_BE,
+    S_CU,
+    S_CV,
+    S_CW,
+    S_DPS,
+    S_DRC,
+    S_DRD,
+    S_DSC,
+    S_DSD,
+    S_DTH,
+    S_M,
+    S_MC,
+    S_MEAS,
+    S_N,
+    S_NC,
+    S_NCMD,
+    S_PSD,
+    S_PSDD,
+    S_PSE,
+    S_PSF,
+    S_QD,
+    S_QDD,
+    S_RD,
+    S_RDD,
+    S_SATN,
+    S_SATR,
+    S_SATS,
+    S_THD,
+    S_THDD,
+    S_THE,
+    S_THF,
+    S_THQ,
+    S_THR,
+    S_THU,
+    S_TQ,
+    S_TR,
+    S_TU,
+    S_TV,
+    S_TW,
+    S_UF,
+    S_UR,
+    S_X,
+    S_XC,
+    S_XE,
+    S_Y,
+    S_YE,
+    S_Z,
+    S_ZE,
+)
+from auvbench.paths import frame_angles, frame_axes, frame_rates, path_point, position_error
+from auvbench.vehicle import Vehicle, current_in_body, flow_angles, kinematics, kinetics, model_terms
+
+OBSERVER_ACHIEVED = 0
+OBSERVER_COMMANDED = 1
+#: Variant `observer_input` of a method: what the NDO is told the plant received (issue: realism).
+OBSERVER_INPUTS = {"achieved": OBSERVER_ACHIEVED, "commanded": OBSERVER_COMMANDED}
+
+
+class Problem(NamedTuple):
+    """A scenario in the engine's form: scalars and small records (the schedules and sensor errors travel
+    separately, as arrays), so that passing it to the closed loop costs no reference counting."""
+
+    plant: Vehicle  # the simulated vehicle
+    model: Vehicle  # the controller's nominal model
+    path_kind: int
+    path_prm: tuple  # the path's parameters (paths.pack_params)
+    cf_max: float
+    cu_max: float
+    y_max: float  # failure limits (SPEC §8)
+    z_max: float
+    theta_max: float
+    actuation: int  # actuators.IDEAL or actuators.FINS
+    fins: FinsModel  # the vehicle's propeller and fins (a placeholder with IDEAL)
+
+
+class MethodParams(NamedTuple):
+    """Everything the engine needs of a method: guidance, controller and actuator records, R1's frame, and what
+    its observer is told the plant received."""
+
+    guidance: GuidanceParams
+    control: ControlParams
+    actuators: ActuatorParams
+    frame: int
+    observer_input: int
+
+
+# ---------------------------------------------------------------------------------------- the pieces
+
+
+@kernel
+def path_frame(pr: Problem, frame: int, x: float, y: float, z: float, s: float):
+    """The virtual target's frame and the errors to it, eqs (5)-(8): (x_e, y_e, z_e, theta_f, psi_f, c_f, c_u,
+    |p'(s)|)."""
+    px, py, pz, x1, y1, z1, x2, y2, z2 = path_point(pr.path_kind, pr.path_prm, s)
+    theta_f, psi_f = frame_angles(x1, y1, z1)
+    c_f, c_u, speed = frame_rates(x1, y1, z1, x2, y2, z2)
+    ct_f, st_f, cp_f, sp_f = frame_axes(x1, y1, z1)
+    xe, ye, ze = position_error(frame, ct_f, st_f, cp_f, sp_f, x - px, y - py, z - pz)
+    return xe, ye, ze, theta_f, psi_f, c_f, c_u, speed
+
+
+@kernel
+def controller(y, X, E, dX, sig, pr: Problem, mp: MethodParams):
+    """Guidance, kinematic and dynamic control on the measured plant state y (its first 10 entries, layout
+    order) and the controller's states in X: writes the controller states' rates (but the observer's) into
+    dX and the controller's signals into sig; returns the saturated commands (X, M, N) and the nominal model
+    terms f1, f2, f3 the observer needs."""
+    th, ps = y[ITH], y[IPS]
+    u, v, w, q, r = y[IU], y[IV], y[IW], y[IQ], y[IR]
+    gp, cp, md = mp.guidance, mp.control, pr.model
+
+    xe, ye, ze, theta_f, psi_f, c_f, c_u, speed = path_frame(pr, mp.frame, y[IX], y[IY], y[IZ], X[IS])
+    theta_d, psi_d, theta_e, psi_e, d_theta, d_psi, a_dot, b_dot, yi_dot, zi_dot = guide(
+        gp, th, ps, theta_f, psi_f, c_f, c_u, pr.cf_max, pr.cu_max, ye, ze, X[IAH], X[IBH], X[IYI], X[IZI]
+    )
+
+    # Kinematic control, eq. (15), with the command filters of SPEC §4.
+    U_r = relative_speed(u, v, w)
+    u_F = virtual_target_speed(cp.k_b, cp.k_1, U_r, psi_e, theta_e, xe)
+    theta_d_dot = filter_rate(theta_d - X[IXTH], cp.T_f)
+    psi_d_dot = filter_rate(wrap(psi_d - X[IXPS]), cp.T_f)
+    q_d, r_d = virtual_rates(cp.k_theta, cp.k_psi, th, th - theta_d, wrap(ps - psi_d), theta_d_dot, psi_d_dot)
+    q_d_dot = filter_rate(q_d - X[IXQ], cp.T_f)
+    r_d_dot = filter_rate(r_d - X[IXR], cp.T_f)
+
+    # Dynamic control and observer estimates, eqs (20)-(35), on the controller's nominal model.
+    f1, f2, f3 = model_terms(md, th, u, v, w, q, r)
+    tau_hat_u = tau_hat_q = tau_hat_r = 0.0
+    if cp.observer:
+        tau_hat_u = ndo_estimate(X[IZ1], cp.h_1, u)
+        tau_hat_q = ndo_estimate(X[IZ2], cp.h_2, q)
+        tau_hat_r = ndo_estimate(X[IZ3], cp.h_3, r)
+    u_e, q_e, r_e = u - cp.u_d, q - q_d, r - r_d
+    Xt, Mt, Nt = dynamic_inputs(
+        cp, md, f1, f2, f3, X[ID1], X[ID2], X[ID3], u_e, q_e, r_e, tau_hat_u, tau_hat_q, tau_hat_r,
+        q_d_dot, r_d_dot, E[env.THR_X], E[env.THR_M], E[env.THR_N],
+    )  # fmt: skip
+    ap = mp.actuators
+    Xc, Mc, Nc = saturate(Xt, ap.X_max), saturate(Mt, ap.M_max), saturate(Nt, ap.N_max)
+
+    dX[IS] = u_F / speed
+    dX[IAH], dX[IBH], dX[IYI], dX[IZI] = a_dot, b_dot, yi_dot, zi_dot
+    dX[IXTH], dX[IXPS], dX[IXQ], dX[IXR] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
+    if cp.code == BACKSTEPPING:  # the adaptive bounds of eqs (24), (29), (34)
+        dX[ID1] = adaptive_bound_rate(cp.k_delta_1, u_e)
+        dX[ID2] = adaptive_bound_rate(cp.k_delta_2, q_e)
+        dX[ID3] = adaptive_bound_rate(cp.k_delta_3, r_e)
+    else:
+        dX[ID1] = dX[ID2] = dX[ID3] = 0.0
+
+    sig[S_XE], sig[S_YE], sig[S_ZE] = xe, ye, ze
+    sig[S_THF], sig[S_PSF], sig[S_THD], sig[S_PSD] = theta_f, psi_f, theta_d, psi_d
+    sig[S_THE], sig[S_PSE], sig[S_DTH], sig[S_DPS] = theta_e, psi_e, d_theta, d_psi
+    sig[S_UR], sig[S_UF], sig[S_QD], sig[S_RD] = U_r, u_F, q_d, r_d
+    sig[S_THDD], sig[S_PSDD], sig[S_QDD], sig[S_RDD] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
+    sig[S_THU], sig[S_THQ], sig[S_THR] = tau_hat_u, tau_hat_q, tau_hat_r
+    sig[S_XC], sig[S_MC], sig[S_NC] = Xc, Mc, Nc
+    return Xc, Mc, Nc, f1, f2, f3
+
+
+@kernel
+def observer_rates(y, X, dX, f1, f2, f3, tX, tM, tN, cp: ControlParams, md: Vehicle) -> None:
+    """The NDO's internal-state rates, eqs (22)/(27)/(32), fed the inputs (tX, tM, tN) the plant received."""
+    if cp.observer:
+        dX[IZ1] = ndo_rate(X[IZ1], cp.h_1, y[IU], f1, tX, md.m1)
+        dX[IZ2] = ndo_rate(X[IZ2], cp.h_2, y[IQ], f2, tM, md.m4)
+        dX[IZ3] = ndo_rate(X[IZ3], cp.h_3, y[IR], f3, tN, md.m5)
+    else:
+        dX[IZ1] = dX[IZ2] = dX[IZ3] = 0.0
+
+
+@kernel
+def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem):
+    """The commands of the actuators for the force commands: themselves (ideal) or, for the vehicle's propeller
+    and fins, the allocation at the measured relative velocity (its commands and limit flags into sig)."""
+    if pr.actuation != FINS:
+        return Xc, Mc, Nc
+    n, ds, dr, sat_n, sat_s, sat_r = allocate(pr.fins, Xc, Mc, Nc, y[IU], y[IV], y[IW])
+    sig[S_NCMD], sig[S_DSC], sig[S_DRC] = n, ds, dr
+    sig[S_SATN], sig[S_SATS], sig[S_SATR] = sat_n, sat_s, sat_r
+    return n, ds, dr
+
+
+@kernel
+def actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
+    """The actuators' state rates towards their commands (c1, c2, c3), and the forces (X, Y, Z, M, N) they
+    apply to the plant in its true flow. Ideal: the commands, or the rate-limited actuator states."""
+    if pr.actuation == FINS:
+        a = pr.fins
+        dX[IN_PROP] = rpm_rate(c1, X[IN_PROP], a.t_prop)
+        dX[IDS] = servo_rate(c2, X[IDS], a.t_s, a.rate_s)
+        dX[IDR] = servo_rate(c3, X[IDR], a.t_r, a.rate_r)
+        dX[IXA] = dX[IMA] = dX[INA] = 0.0
+        sig[S_DSD], sig[S_DRD] = dX[IDS], dX[IDR]
+        return achieved_forces(a, X[IN_PROP], X[IDS], X[IDR], X[IU], X[IV], X[IW])
+    if ap.rate_limited:
+        dX[IXA] = rate_limited_rate(c1, X[IXA], ap.act_T, ap.X_rate)
+        dX[IMA] = rate_limited_rate(c2, X[IMA], ap.act_T, ap.M_rate)
+        dX[INA] = rate_limited_rate(c3, X[INA], ap.act_T, ap.N_rate)
+        return X[IXA], 0.0, 0.0, X[IMA], X[INA]
+    dX[IXA] = dX[IMA] = dX[INA] = 0.0
+    return c1, 0.0, 0.0, c2, c3
+
+
+@kernel
+def observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr: Problem, mp: MethodParams):
+    """What the observer is told the plant received: the command, or what was achieved — the forces of the
+    measured actuator states in the measured flow (for ideal actuators, the applied forces)."""
+    if mp.observer_input == OBSERVER_COMMANDED:
+        return Xc, Mc, Nc
+    if pr.actuation == FINS:
+        aX, _, _, aM, aN = achieved_forces(pr.fins, X[IN_PROP], X[IDS], X[IDR], y[IU], y[IV], y[IW])
+        return aX, aM, aN
+    return fX, fM, fN
+
+
+@kernel
+def plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
+    """The plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and the environment E."""
+    th, ps = X[ITH], X[IPS]
+    u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
+    cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
+    tdu, tdv, tdw, tdq, tdr = E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R]
+    dX[IX], dX[IY], dX[IZ], dX[ITH], dX[IPS] = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
+    dX[IU], dX[IV], dX[IW], dX[IQ], dX[IR] = kinetics(
+        pr.plant, th, u, v, w, q, r, fX, fY, fZ, fM, fN, tdu, tdv, tdw, tdq, tdr
+    )
+    sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = tdu, tdv, tdw, tdq, tdr
+    sig[S_X], sig[S_M], sig[S_N], sig[S_Y], sig[S_Z] = fX, fM, fN, fY, fZ
+    sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
+
+
+# ------------------------------------------------------------------------------ continuous control
+
+
+@kernel
+def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
+    """Derivative of the augmented state, and the signals, at state X with environment values E (continuous
+    control on the exact state). E holds every schedule channel (environment.CHANNELS) at the stage's time;
+    the closed loop itself is time-invariant. The flow angles alpha, beta are left to :func:`flow_signals`."""
+    Xc, Mc, Nc, f1, f2, f3 = controller(X, X, E, dX, sig, pr, mp)
+    c1, c2, c3 = actuator_commands(Xc, Mc, Nc, X, sig, pr)
+    fX, fY, fZ, fM, fN = actuate(X, dX, sig, c1, c2, c3, pr, mp.actuators)
+    tX, tM, tN = observed_input(X, X, fX, fM, fN, Xc, Mc, Nc, pr, mp)
+    observer_rates(X, X, dX, f1, f2, f3, tX, tM, tN, mp.control, pr.model)
+    plant_rates(X, E, dX, sig, pr, fX, fY, fZ, fM, fN)
+
+
+@kernel
+def closed_loop_stage(t, X, E, dX, sig, pr: Problem, mp: MethodParams) -> None:
+    """The stage of the built-in controllers under continuous control (t is not needed)."""
+    closed_loop(X, E, dX, sig, pr, mp)
+
+
+@kernel
+def flow_signals(X, E, sig):
+    """The true angle of attack and crab angle of eq. (7) into sig (for stored rows only)."""
+    uc, vc, wc = current_in_body(X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+    sig[S_AL], sig[S_BE] = flow_angles(X[IU] + uc, X[IV] + vc, X[IW] + wc)
+
+
+# -------------------------------------------------------------------------------- sampled control
+
+
+class Sampled(NamedTuple):
+    """The context of sampled control: the method, the period in steps, each state's discrete-update factor
+    (phi: X += phi * rate at a sample; 0 for states the plant integrates), the sensor errors of every sample,
+    and scratch arrays: the held actuator commands and the controller's rates of the last sample."""
+
+    method: MethodParams
+    every: int  # steps per control period
+    phi: np.ndarray  # (n_states,) s
+    sensors: np.ndarray  # (n_samples, 10): added to the true plant state at each sample
+    hold: np.ndarray  # (3,): the actuator commands held until the next sample
+    rates: np.ndarray  # (n_states,): the controller states' rates at the last sample
+    y: np.ndarray  # (10,): the measured plant state at the last sample
+
+
+@kernel
+def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
+    """At a control sample (every ctx.every steps): measure, run guidance, observer and control on the
+    measurement, hold the actuator commands, and keep the controller states' rates for the discrete update
+    (:func:`control_update`) that follows the step."""
+    if n % ctx.every != 0:
+        return
+    mp, y, rates = ctx.method, ctx.y, ctx.rates
+    k = n // ctx.every
+    for j in range(y.shape[0]):
+        y[j] = X[j] + ctx.sensors[k, j]
+        sig[S_MEAS + j] = y[j]
+    Xc, Mc, Nc, f1, f2, f3 = controller(y, X, E, rates, sig, pr, mp)
+    ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr)
+    if mp.actuators.rate_limited:  # what ideal actuators apply now: their states, or the command itself
+        fX, fM, fN = X[IXA], X[IMA], X[INA]
+    else:
+        fX, fM, fN = Xc, Mc, Nc
+    tX, tM, tN = observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr, mp)
+    observer_rates(y, X, rates, f1, f2, f3, tX, tM, tN, mp.control, pr.model)
+
+
+@kernel
+def control_update(n: int, X, ctx: Sampled) -> None:
+    """After the step that started at a sample: advance the controller states by their discrete update."""
+    if n % ctx.every != 0:
+        return
+    for j in range(X.shape[0]):
+        if ctx.phi[j] != 0.0:
+            X[j] += ctx.phi[j] * ctx.rates[j]
+
+
+@kernel
+def plant_stage(t, X, E, dX, sig, pr: Problem, ctx: Sampled) -> None:
+    """A stage between samples: the plant and the actuators under the held commands; the controller states
+    are held (their update is discrete); the errors for the metrics come from the true position."""
+    mp = ctx.method
+    for j in range(dX.shape[0]):
+        if ctx.phi[j] != 0.0:
+            dX[j] = 0.0
+    fX, fY, fZ, fM, fN = actuate(X, dX, sig, ctx.hold[0], ctx.hold[1], ctx.hold[2], pr, mp.actuators)
+    plant_rates(X, E, dX, sig, pr, fX, fY, fZ, fM, fN)
+    xe, ye, ze, _, _, _, _, _ = path_frame(pr, mp.frame, X[IX], X[IY], X[IZ], X[IS])
+    sig[S_XE], sig[S_YE], sig[S_ZE] = xe, ye, ze  # the true errors: the metrics' (the controller saw others)
