@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run test regen lint bench
+.PHONY: install run realism test regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
@@ -14,6 +14,17 @@ run: install
 	auvbench montecarlo robustness-case1
 	auvbench montecarlo robustness-case2
 	auvbench table --paper
+	auvbench report
+
+# Does the ranking survive a real vehicle? The paper's cases through the vehicle's propeller and fins with
+# 10 Hz control and navigation errors (plus IV with a projected ALOS), their paired Monte Carlo study, the
+# fin-authority and navigation-noise sweeps, equal-budget tuning under realism, and the report's section (after `make run`).
+realism: install
+	auvbench run realistic-case1 realistic-case2 realistic-case2-wide --method all,ndo-absc-projected --figures
+	auvbench montecarlo realism-case2
+	auvbench sweep authority-case2
+	auvbench sweep noise-case2
+	auvbench tune all --study tuning-realistic-case2 --budget 1024 --heldout 200 --out results/realism
 	auvbench report
 
 test: install

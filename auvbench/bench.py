@@ -65,6 +65,24 @@ def per_step(repeats: int) -> dict[str, dict[str, float]]:
     return out
 
 
+def realistic_per_step(repeats: int) -> dict[str, dict[str, float]]:
+    """us per RK4 step of a warm realistic-case2 run (fins, 10 Hz control, sensors) beside case 2's, per
+    method; a run that fails is timed over the steps it took."""
+    out = {}
+    for method in PAPER_METHODS:
+        ideal, real = _inputs("case2", method), _inputs("realistic-case2", method)
+        res = engine.simulate(real)  # warm, and how many steps it takes
+        steps = real.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / real.dt))
+        t_ideal = [_time_simulate(ideal) / ideal.n_steps * 1e6 for _ in range(repeats)]
+        t_real = [_time_simulate(real) / steps * 1e6 for _ in range(repeats)]
+        s = stats(t_real)
+        s["ideal_median"] = stats(t_ideal)["median"]
+        s["ratio"] = s["median"] / s["ideal_median"]
+        s["steps"] = steps
+        out[method] = s
+    return out
+
+
 def scaling(repeats: int) -> dict[str, dict[str, float]]:
     """Wall time of one run at 1x, 2x, 4x its steps (300, 600, 1200 s of case 2)."""
     out = {}
@@ -204,6 +222,12 @@ def main(argv=None) -> None:
     doc["us_per_rk4_step"] = per_step(reps)
     for m, s in doc["us_per_rk4_step"].items():
         print(f"  {m:<11} {s['median']:.3f} us/RK4 step (min {s['min']:.3f}, max {s['max']:.3f})")
+    doc["realistic_us_per_step"] = realistic_per_step(reps)
+    for m, s in doc["realistic_us_per_step"].items():
+        print(
+            f"  {m:<11} realistic {s['median']:.3f} us/step beside ideal {s['ideal_median']:.3f} "
+            f"({s['ratio']:.2f}x; {s['steps']} steps)"
+        )
     doc["scaling"] = scaling(reps)
     for k, s in doc["scaling"].items():
         print(f"  run at {k}: {s['median']:.4f} s, {s['us_per_step_median']:.3f} us/step")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +30,7 @@ def switch_times(scenario_config: dict[str, Any]) -> list[float]:
 
 def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
     """What the figures need beyond the trajectories: the desired path, each ILOS method's gains, the vehicle's
-    actuator limits and the schedule switch times."""
+    actuator limits (its fins', with a fin vehicle) and the schedule switch times."""
     manifests = {m: read_manifest(out, case, m) for m in trajs}
     first = next(iter(manifests.values()))
     s_max = max(float(df["s"].max()) for df in trajs.values())
@@ -39,11 +40,21 @@ def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
         if g["type"] == "ilos":
             length = man["scenario_config"]["vehicle"]["L"]
             ilos[m] = (g["sigma_y"], g["sigma_z"], g["lookahead"] * length)
+    scenario = first["scenario_config"]
+    fins = None
+    if scenario.get("actuators") == "vehicle":
+        act = scenario["vehicle"]["actuators"]
+        fins = {
+            "n_prop": act["propeller"]["max_rpm"],
+            "delta_s": math.radians(act["stern_planes"]["max_deg"]),
+            "delta_r": math.radians(act["rudder"]["max_deg"]),
+        }
     return {
         "desired": desired_path(first, s_max),
+        "fins": fins,
         "ilos": ilos,
-        "limits": first["scenario_config"]["vehicle"].get("actuator_limits"),
-        "switches": switch_times(first["scenario_config"]),
+        "limits": scenario["vehicle"].get("actuator_limits"),
+        "switches": switch_times(scenario),
     }
 
 

@@ -20,6 +20,8 @@ from auvbench.paper import method_label
 from auvbench.report.cases import plot_cases
 from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
 from auvbench.report.findings import findings
+from auvbench.report.realism import TITLE as REALISM
+from auvbench.report.realism import realism_blocks, realistic_cases
 from auvbench.report.tables import merged, metrics_table, stored_metrics, window_note
 from auvbench.report.tuning import tuning_blocks
 
@@ -70,12 +72,14 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     """The report as a list of blocks (see the module's docstring): findings first, then the evidence."""
     from auvbench.report.figures import FIGURES
 
-    cases, _, _ = stored_metrics(out)
+    realistic = {c for c, _ in realistic_cases(out)}
+    cases = [c for c in stored_metrics(out)[0] if c not in realistic]  # realistic ones: in their own section
     checked = claims(out)
     counts = {v: sum(r["verdict"] == v for r in checked) for v in (HELD, NOT_HELD, TIE)}
     tuning = tuning_blocks(out)
+    realism = realism_blocks(out)
     sections = ["Findings", "The paper's claims, checked"] + (["How the ranking depends on tuning"] if tuning else [])
-    sections += cases
+    sections += ([REALISM] if realism else []) + cases
     blocks: list[tuple[str, Any]] = [
         ("h1", "auvbench report: the NDO-ABSC comparison study, reproduced"),
         (
@@ -99,6 +103,7 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
         ("table", _claims_table(checked)),
     ]
     blocks += tuning
+    blocks += realism
     table = metrics_table(out, paper=True)
     for case in cases:
         blocks.append(("h2", case))
@@ -129,7 +134,8 @@ def to_markdown(blocks) -> str:
         elif kind == "toc":
             out.append("Contents: " + " · ".join(f"[{title}](#{anchor})" for title, anchor in value))
         elif kind == "table":
-            out.append(value.to_markdown(index=False))
+            cells = value.map(lambda v: v.replace("|", "\\|") if isinstance(v, str) else v)
+            out.append(cells.to_markdown(index=False))  # a | inside a cell would end it
         # images are in the HTML only (the PNG files they come from are not committed)
     return "\n\n".join(out) + "\n"
 

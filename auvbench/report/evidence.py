@@ -29,12 +29,17 @@ TOLERANCE = 0.05
 
 @dataclass(frozen=True)
 class Study:
-    """A finished Monte Carlo study of a paper case: its record and its runs table."""
+    """A finished study stored under a results folder: its record, runs table and summary table."""
 
     name: str
-    folder: Path
+    folder: Path  # relative to the results folder
     runs: int
     table: Any  # DataFrame: point, run, method, metrics, diverged, ...
+    scenario: str = ""
+    methods: tuple[str, ...] = ()
+    points: tuple[dict, ...] = ()
+    summary: Any = None  # DataFrame of summary.csv: point, method, metric, statistics
+    record: Any = None  # study.json
 
     @property
     def summary_link(self) -> str:
@@ -48,24 +53,44 @@ def _read_runs(folder: Path, record: dict):
     return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
 
 
+def read_study(out: Path, path: Path) -> Study | None:
+    """The finished study whose study.json is at path (under out), or None if it is not one of ours."""
+    import pandas as pd
+
+    try:
+        record = json.loads(Path(path).read_text(encoding="utf-8"))
+        folder = Path(path).parent
+        summary = pd.read_csv(folder / "summary.csv") if (folder / "summary.csv").is_file() else None
+        return Study(
+            record["study"],
+            folder.relative_to(out),
+            int(record["runs"]),
+            _read_runs(folder, record),
+            record["config"]["scenario"]["scenario"],
+            tuple(record["methods"]),
+            tuple(record["points"]),
+            summary,
+            record,
+        )
+    except (OSError, KeyError, ValueError, TypeError, AuvbenchError):
+        return None  # not a finished study of ours: it is no evidence
+
+
 def paper_studies(out: Path) -> dict[str, Study]:
     """Per paper case, the Monte Carlo study (the most runs) of exactly its stored scenario with the four methods."""
     found: dict[str, Study] = {}
     for path in sorted(Path(out).glob("studies/*/montecarlo-*/study.json")):
+        study = read_study(out, path)
+        if study is None or study.scenario not in PAPER_CASES or not set(PAPER_METHODS) <= set(study.methods):
+            continue
         try:
-            record = json.loads(path.read_text(encoding="utf-8"))
-            case = record["config"]["scenario"]["scenario"]
-            if case not in PAPER_CASES or not set(PAPER_METHODS) <= set(record["methods"]):
-                continue
-            if record["config"]["scenario"] != read_manifest(out, case, PAPER_METHODS[0])["scenario_config"]:
-                continue  # a study of another version of the case says nothing about these runs
-            if case in found and found[case].runs >= record["runs"]:
-                continue
-            found[case] = Study(
-                record["study"], path.parent.relative_to(out), record["runs"], _read_runs(path.parent, record)
-            )
-        except (OSError, KeyError, ValueError, TypeError, AuvbenchError):
-            continue  # not a finished study of ours: it is no evidence
+            stored = read_manifest(out, study.scenario, PAPER_METHODS[0])["scenario_config"]
+        except AuvbenchError:
+            continue
+        if study.record["config"]["scenario"] != stored:
+            continue  # a study of another version of the case says nothing about these runs
+        if study.scenario not in found or found[study.scenario].runs < study.runs:
+            found[study.scenario] = study
     return found
 
 
@@ -77,14 +102,23 @@ class Cell:
     key: str
     nominal: dict[str, float]
     study: Study | None = None
+    failed_loses: bool = False  # a failed draw loses to a survivor (else draws with a failure are left out)
 
     def pairs(self, a: str, b: str):
-        """The values of a and b over the study's draws in which both ran without failing."""
+        """The values of a and b over the study's draws in which both ran without failing; with
+        ``failed_loses``, a failed run counts as +inf (draws in which both failed are left out)."""
+        import numpy as np
+
         df = self.study.table
         df = df[df["point"] == 0] if "point" in df else df
-        ok = df[~df["diverged"].astype(bool)]
-        wide = ok.pivot(index="run", columns="method", values=self.key)
-        return wide[[a, b]].dropna()
+        failed = df["diverged"].astype(bool)
+        if self.failed_loses:
+            df = df.assign(**{self.key: df[self.key].where(~failed, np.inf)})
+        else:
+            df = df[~failed]
+        wide = df.pivot(index="run", columns="method", values=self.key)
+        d = wide[[a, b]].dropna()
+        return d[~(np.isinf(d[a]) & np.isinf(d[b]))]
 
     def compare(self, a: str, b: str) -> tuple[int, str]:
         """-1 if a is better (smaller), +1 if b is, 0 for a tie; and the evidence in words."""

@@ -11,6 +11,7 @@ from typing import Any
 from auvbench.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.evidence import Cell, paper_studies
+from auvbench.report.realism import realism_finding
 from auvbench.report.tables import stored_metrics
 from auvbench.results import read_manifest
 
@@ -122,5 +123,6 @@ def findings(out: Path) -> list[str]:
         ("Torque", _torque(out, by_key)),
         ("Tuning", _tuning(out)),
         ("Robustness", _robustness(studies)),
+        ("Real vehicle", realism_finding(out)),
     ]
     return [f"**{topic}**: {text[0].upper()}{text[1:]}" for topic, text in found if text]

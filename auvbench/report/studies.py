@@ -37,6 +37,28 @@ def study_figures(folder: Path, df, study, kind: str, grid) -> list[Path]:
     return written
 
 
+def _summary_row(r) -> dict[str, str]:
+    """One method's statistics of one metric, as summary.md shows them ('all failed' when none survived)."""
+    failed = f"{r['failure_rate']:.1%} [{r['failure_rate_ci_low']:.1%}, {r['failure_rate_ci_high']:.1%}]"
+    if r["n_ok"] == 0:
+        return {"method": method_label(r["method"]), "mean [CI]": "all failed", "failed [CI]": failed}
+    return {
+        "method": method_label(r["method"]),
+        "mean [CI]": f"{r['mean']:.4f} [{r['mean_ci_low']:.4f}, {r['mean_ci_high']:.4f}]",
+        "std": f"{r['std']:.4f}",
+        "median": f"{r['median']:.4f}",
+        "p95": f"{r['p95']:.4f}",
+        "CVaR95 [CI]": f"{r['cvar95']:.4f} [{r['cvar95_ci_low']:.4f}, {r['cvar95_ci_high']:.4f}]",
+        "failed [CI]": failed,
+    }
+
+
+def _paired_text(r) -> str:
+    if int(r["n_pairs"]) == 0:
+        return f"vs {method_label(r['other'])}: no draw in which both ran"
+    return f"vs {method_label(r['other'])}: wins {r['win_rate']:.0%} of {int(r['n_pairs'])}, p = {r['wilcoxon_p']:.2g}"
+
+
 def study_markdown(record: dict, summary, pairs, study) -> str:
     """summary.md of a study: what ran, then per metric the statistics and the paired comparisons."""
     import pandas as pd
@@ -61,31 +83,15 @@ def study_markdown(record: dict, summary, pairs, study) -> str:
         s = summary[summary["point"] == p]
         for metric in ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "peak_N"):
             rows = s[s["metric"] == metric]
-            table = [
-                {
-                    "method": method_label(r["method"]),
-                    "mean [CI]": f"{r['mean']:.4f} [{r['mean_ci_low']:.4f}, {r['mean_ci_high']:.4f}]",
-                    "std": f"{r['std']:.4f}",
-                    "median": f"{r['median']:.4f}",
-                    "p95": f"{r['p95']:.4f}",
-                    "CVaR95 [CI]": f"{r['cvar95']:.4f} [{r['cvar95_ci_low']:.4f}, {r['cvar95_ci_high']:.4f}]",
-                    "failed [CI]": f"{r['failure_rate']:.1%} [{r['failure_rate_ci_low']:.1%}, "
-                    f"{r['failure_rate_ci_high']:.1%}]",
-                }
-                for _, r in rows.iterrows()
-            ]
-            lines += [f"### {metric}", "", pd.DataFrame(table).to_markdown(index=False), ""]
+            table = [_summary_row(r) for _, r in rows.iterrows()]
+            lines += [f"### {metric}", "", pd.DataFrame(table).fillna("-").to_markdown(index=False), ""]
             pr = pairs[(pairs["point"] == p) & (pairs["metric"] == metric)]
             if len(pr):
                 lines.append(
                     "Paired with "
                     + method_label(study.reference)
                     + ": "
-                    + "; ".join(
-                        f"vs {method_label(r['other'])}: wins {r['win_rate']:.0%} of {int(r['n_pairs'])}, "
-                        f"p = {r['wilcoxon_p']:.2g}"
-                        for _, r in pr.iterrows()
-                    )
+                    + "; ".join(_paired_text(r) for _, r in pr.iterrows())
                 )
                 lines.append("")
     return "\n".join(lines) + "\n"

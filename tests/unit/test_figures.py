@@ -87,7 +87,7 @@ def test_time_figures_plot_the_stored_columns_in_two_panels(case2, draw, columns
 
 def test_inputs_draw_the_vehicles_actuator_limits(case2):
     trajs, ctx = case2
-    assert ctx["limits"] == {"X": 80.0, "M": 30.0, "N": 30.0}  # from the vehicle file, through the manifest
+    assert ctx["limits"] == {"X": 59.0, "M": 15.0, "N": 15.0}  # from the vehicle file, through the manifest
     fig = figures.fig_inputs(trajs, "case2", ctx)
     for (start, main), key in zip(_rows(fig), "XMN", strict=True):
         for ax in (start, main):

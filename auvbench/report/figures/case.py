@@ -26,6 +26,9 @@ LABELS = {
     "X_tau": r"$X_\tau$ (N)",
     "M_tau": r"$M_\tau$ (N m)",
     "N_tau": r"$N_\tau$ (N m)",
+    "n_prop": r"$n$ (rpm)",
+    "delta_s": r"$\delta_s$ (rad)",
+    "delta_r": r"$\delta_r$ (rad)",
     "tau_hat_u": r"$\hat\tau_{du}$ (m/s$^2$)",
     "tau_hat_q": r"$\hat\tau_{dq}$ (rad/s$^2$)",
     "tau_hat_r": r"$\hat\tau_{dr}$ (rad/s$^2$)",
@@ -295,9 +298,13 @@ def fig_disturbances(trajs: dict, case: str, ctx: dict | None = None):
 
 
 def fig_inputs(trajs: dict, case: str, ctx: dict | None = None):
-    """Control inputs per method, with the vehicle's actuator limits (not in the paper)."""
-    limits = (ctx or {}).get("limits") or {}
-    lim = {f"{k}_tau": v for k, v in limits.items()}
+    """Control inputs per method, with the vehicle's actuator limits (not in the paper): the forces and
+    moments with ideal actuators; the propeller rpm and fin deflections the plant got, with a fin vehicle."""
+    ctx = ctx or {}
+    if ctx.get("fins"):
+        cols = ["n_prop", "delta_s", "delta_r"]
+        return _time_figure(trajs, cols, f"{case}: propeller and fins (applied)", ctx, limits=ctx["fins"])
+    lim = {f"{k}_tau": v for k, v in (ctx.get("limits") or {}).items()}
     return _time_figure(trajs, ["X_tau", "M_tau", "N_tau"], f"{case}: control inputs", ctx, limits=lim)
 
 
@@ -312,7 +319,7 @@ FIGURES = {
     "velocities": ("velocities u_r, v_r, w_r", "10", "15"),
     "rates": ("angular rates q, r", "11", "16"),
     "disturbances": ("NDO estimates τ̂ against the true disturbances, and τ̂ − τ", "12", "18"),
-    "inputs": ("inputs X_τ, M_τ, N_τ with the actuator limits (not in the paper)", "-", "-"),
+    "inputs": ("inputs X_τ, M_τ, N_τ (with fins: rpm, δ_s, δ_r) and their limits (not in the paper)", "-", "-"),
 }
 
 DRAW = {

@@ -1,0 +1,413 @@
+"""'Does the ranking survive a real vehicle?': the realistic cases beside the ideal ones.
+
+A stored case is *realistic* when its scenario routes the commands through the vehicle's propeller and fins
+(``actuators: vehicle``), samples the controller (``control:``) or adds navigation errors (``sensors:``); a
+realistic case named ``realistic-<case>`` is compared with ``<case>`` when that is stored too. The section
+reads what `make realism` leaves (see the Makefile): the realistic runs, the Monte Carlo and authority studies
+of the realistic scenarios under studies/, and the tuning under realism in realism/tuned/. Every number is read
+from those files or computed from the stored configurations (the feasibility numbers,
+:mod:`auvbench.feasibility`).
+
+Unlike the ideal claims, a failure counts here: a method that fails a draw its rival survives loses that
+draw (:class:`auvbench.report.evidence.Cell` with ``failed_loses``), and a method whose nominal run fails
+cannot have the smallest error.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from auvbench.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
+from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
+from auvbench.report.evidence import Cell, Study, read_study
+from auvbench.report.tables import stored_metrics
+from auvbench.results import read_manifest
+
+PREFIX = "realistic-"
+TITLE = "Does the ranking survive a real vehicle?"
+KEYS = ("y_e_rmse", "z_e_rmse")
+#: Where `make realism` puts the tuning under realism (`auvbench tune --out <results>/realism`).
+TUNED = Path("realism") / "tuned" / "summary.json"
+#: Heading and meaning of the realism sweeps' parameters (runner.SWEEP_PARAMS).
+SWEEP_TEXT = {
+    "actuators.scale": ("Fin authority", "scale 1 is the vehicle file's fins, the scale multiplies both fin areas"),
+    "sensors.scale": (
+        "Navigation noise",
+        "scale 1 is the scenario's navigation errors, 0 is perfect navigation, the scale multiplies every sigma",
+    ),
+}
+
+
+def is_realistic(scenario_config: dict[str, Any]) -> bool:
+    return (
+        scenario_config.get("actuators") == "vehicle"
+        or bool(scenario_config.get("control"))
+        or bool(scenario_config.get("sensors"))
+    )
+
+
+def realistic_cases(out: Path) -> list[tuple[str, str | None]]:
+    """(realistic case, its ideal counterpart or None) for every stored realistic case."""
+    cases, methods, by_key = stored_metrics(out)
+    found = []
+    for case in cases:
+        method = next(m for m in methods if (case, m) in by_key)
+        if is_realistic(read_manifest(out, case, method)["scenario_config"]):
+            ideal = case[len(PREFIX) :] if case.startswith(PREFIX) else None
+            found.append((case, ideal if ideal in cases else None))
+    return found
+
+
+def _studies(out: Path, kind: str) -> dict[str, Study]:
+    """Per scenario, the largest finished study of this kind (montecarlo or sweep) stored under out."""
+    found: dict[str, Study] = {}
+    for path in sorted(Path(out).glob(f"studies/*/{kind}-*/study.json")):
+        study = read_study(out, path)
+        if study is not None and (study.scenario not in found or found[study.scenario].runs < study.runs):
+            found[study.scenario] = study
+    return found
+
+
+def _status(rec: dict[str, Any] | None) -> str:
+    if rec is None:
+        return "-"
+    return f"failed at {rec['t_diverged']:.1f} s ({rec['failure']})" if rec.get("diverged") else "ok"
+
+
+def _value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:
+    if rec is None:
+        return "-"
+    if rec.get("diverged"):
+        return "failed"
+    return format(rec[key], fmt)
+
+
+def _mean_ci(mean, low, high) -> str:
+    """'0.123 [0.110, 0.140]', or 'all failed' when no run survived (no mean)."""
+    if mean is None or mean != mean:
+        return "all failed"
+    return f"{mean:.3f} [{low:.3f}, {high:.3f}]"
+
+
+def _feasibility(out: Path, case: str, method: str) -> list[str]:
+    """The tightest turn of the case's path against the fins' authority, in sentences."""
+    from auvbench.actuators import fins_model
+    from auvbench.actuators.fins import propeller_rpm_for
+    from auvbench.feasibility import fin_authority, steady_turn, tightest_turn
+    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle
+
+    sc = read_manifest(out, case, method)["scenario_config"]
+    veh_cfg = sc["vehicle"]
+    if "actuators" not in veh_cfg:
+        return []
+    veh = make_vehicle(**{k: veh_cfg[k] for k in TABLE1_FIELDS})
+    fins = fins_model(veh_cfg["actuators"])
+    path, speed, u0 = sc["path"], 1.8, sc["initial"]["u_r"]
+    kappa, r = tightest_turn(path["type"], path, path["s_range"], speed)
+    damping_only = -(veh_cfg["N_r"] + veh_cfg["N_rr"] * abs(r)) * r
+    v, n_free, _ = steady_turn(veh, speed, r)
+    v_f, n_fin, delta = steady_turn(veh, speed, r, fins)
+    n_max = {u: fin_authority(fins, u)[0] for u in (speed, 1.0, u0)}
+    drag = -(veh_cfg["X_u"] * speed + veh_cfg["X_uu"] * speed * speed)
+    rpm = propeller_rpm_for(fins, drag, speed)
+    limit = math.degrees(min(fins.max_r, fins.stall_r))
+    verdict = "within" if abs(math.degrees(delta)) <= limit else "beyond"
+    return [
+        f"the path's tightest bend has curvature {kappa:.3f} 1/m (radius {1 / kappa:.1f} m); at "
+        f"{speed:g} m/s it asks for a yaw rate of {r:.3f} rad/s.",
+        f"Holding that turn takes {damping_only:.1f} N m of yaw moment against the yaw damping alone, but "
+        f"the hull sideslips in a turn (v = {v:.2f} m/s) and the Munk moment of that sideslip helps: "
+        f"{n_free:.1f} N m as a pure moment, or {n_fin:.1f} N m from the rudder, whose own sway force adds "
+        f"to the sideslip, at a deflection of {math.degrees(delta):.1f} deg ({verdict} its {limit:g} deg).",
+        f"The rudder gives at most {n_max[speed]:.1f} N m at {speed:g} m/s, {n_max[1.0]:.1f} N m at 1 m/s and "
+        f"{n_max[u0]:.2f} N m at the initial u_r = {u0:g} m/s: the start-up turn onto the path is out of reach "
+        "of every method, and only the speed the propeller builds in the first seconds gives the fins a grip.",
+        f"The hull's drag at {speed:g} m/s is {drag:.1f} N, which takes {rpm:.0f} rpm of the "
+        f"{fins.max_rpm:.0f}-rpm propeller.",
+    ]
+
+
+def _nominal_table(out: Path, case: str, ideal: str | None, by_key):
+    import pandas as pd
+
+    rows = []
+    methods = ordered({m for c, m in by_key if c == case})
+    for m in methods:
+        real, base = by_key.get((case, m)), by_key.get((ideal, m)) if ideal else None
+        row = {"method": method_label(m)}
+        for key in KEYS:
+            row[f"{key} ideal"] = _value(base, key)
+            row[f"{key} realistic"] = _value(real, key)
+        row["realistic run"] = _status(real)
+        if real and not real.get("diverged") and real.get("sat_stern") is not None:
+            row["saturated: prop / stern / rudder"] = (
+                f"{real['sat_prop']:.0%} / {real['sat_stern']:.0%} / {real['sat_rudder']:.0%}"
+            )
+            row["fin travel stern / rudder (rad)"] = f"{real['travel_stern']:.1f} / {real['travel_rudder']:.1f}"
+        rows.append(row)
+    return pd.DataFrame(rows).fillna("-")
+
+
+def _windup(out: Path, case: str, by_key) -> str | None:
+    """Why the ALOS methods fail, from their stored trajectories: how far their estimates wound up."""
+    from auvbench.results import read_trajectory
+
+    parts = []
+    for m in ordered({m for c, m in by_key if c == case}):
+        rec = by_key[case, m]
+        if not rec.get("diverged"):
+            continue
+        df = read_trajectory(out, case, m)
+        if "alpha_hat" not in df or df["alpha_hat"].abs().max() == 0.0:
+            continue
+        parts.append(
+            f"{numeral(m)} fails at {rec['t_diverged']:.1f} s with |alpha_hat| up to {df['alpha_hat'].abs().max():.1f} "
+            f"rad and |beta_hat| up to {df['beta_hat'].abs().max():.1f} rad (the true |alpha| at most "
+            f"{df['alpha'].abs().max():.2f}, |beta| {df['beta'].abs().max():.2f} rad), its stern planes at their "
+            f"limit {df['sat_stern'].mean():.0%} of the time"
+        )
+    if not parts:
+        return None
+    return (
+        "; ".join(parts)
+        + ". The ALOS estimates of eq. (16) integrate without bound while the fins cannot correct the errors "
+        "(nothing bounds them in the paper's law), and the desired pitch they feed runs away."
+    )
+
+
+def _ranking(by_key, case: str, key: str) -> str:
+    """Best first; failed runs last, marked."""
+    recs = {m: by_key[case, m] for m in ordered({m for c, m in by_key if c == case})}
+    ok = sorted((m for m, r in recs.items() if not r.get("diverged")), key=lambda m: recs[m][key])
+    failed = [f"{numeral(m)} (failed)" for m, r in recs.items() if r.get("diverged")]
+    return " < ".join([numeral(m) for m in ok] + failed)
+
+
+def _study_table(study: Study, ideal: Study | None):
+    """Per method: failure rate and mean [CI] of each key, realistic beside ideal when that study exists."""
+    import pandas as pd
+
+    rows = []
+    for m in study.methods:
+        row = {"method": method_label(m)}
+        for label, st in (("ideal", ideal), ("realistic", study)):
+            if st is None or m not in st.methods:
+                continue
+            s = st.summary
+            s = s[(s["method"] == m) & (s["point"] == 0)]
+            for key in KEYS:
+                r = s[s["metric"] == key].iloc[0]
+                row[f"{key} {label}"] = (
+                    "all failed"
+                    if r["n_ok"] == 0
+                    else f"{r['mean']:.3f} [{r['mean_ci_low']:.3f}, {r['mean_ci_high']:.3f}]"
+                )
+            r = s[s["metric"] == KEYS[0]].iloc[0]
+            row[f"failed {label}"] = (
+                f"{r['failure_rate']:.0%} [{r['failure_rate_ci_low']:.0%}, {r['failure_rate_ci_high']:.0%}]"
+            )
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _sweep_table(study: Study):
+    """Per sweep point: every method's failure rate and median y_e / z_e RMSE."""
+    import pandas as pd
+
+    s = study.summary
+    rows = []
+    for p, values in enumerate(study.points):
+        row = {k: f"{v:.3g}" for k, v in values.items()}
+        for m in study.methods:
+            y, z = (s[(s["point"] == p) & (s["method"] == m) & (s["metric"] == k)].iloc[0] for k in KEYS)
+            med = "-" if y["n_ok"] == 0 else f"{y['median']:.2f} / {z['median']:.2f} m"
+            row[numeral(m)] = f"{y['failure_rate']:.0%} failed, {med}"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]]:
+    """'IV has the smallest ...' on the realistic case, failures counting."""
+    rows = []
+    recs = {m: by_key.get((case, m)) for m in PAPER_METHODS}
+    if any(r is None for r in recs.values()):
+        return rows
+    for key, lab in INDICATORS:
+        claim = f"{case}: the proposed method (IV) has the smallest {lab}"
+        if study is not None and set(PAPER_METHODS) <= set(study.methods):
+            cell = Cell(case, key, {}, study, failed_loses=True)
+            verdict, evidence = judge(cell, [(PROPOSED, m) for m in PAPER_METHODS if m != PROPOSED])
+            judged = cell.judged_by + "; a failed draw loses to a survivor"
+        elif recs[PROPOSED].get("diverged"):
+            verdict, evidence, judged = NOT_HELD, f"IV's run {_status(recs[PROPOSED])}", "nominal run"
+        else:
+            alive = {m: r[key] for m, r in recs.items() if not r.get("diverged")}
+            cell = Cell(case, key, alive)
+            verdict, evidence = judge(cell, [(PROPOSED, m) for m in alive if m != PROPOSED])
+            judged = cell.judged_by + "; failed methods lose"
+        rows.append({"verdict": verdict, "claim": claim, "evidence": evidence, "judged by": judged})
+    return rows
+
+
+def _tuned_blocks(out: Path) -> list[tuple[str, Any]]:
+    import pandas as pd
+
+    path = Path(out) / TUNED
+    if not path.is_file():
+        return []
+    t = json.loads(path.read_text(encoding="utf-8"))
+    h = t.get("heldout")
+    if not h:
+        return []
+    rows = []
+    for name, st in h["stats"].items():
+        row = {"method": name}
+        for key in KEYS:
+            s = st[key]
+            row[key] = (
+                "all failed"
+                if s.get("mean") is None
+                else f"{s['mean']:.3f} [{s['mean_ci_low']:.3f}, {s['mean_ci_high']:.3f}]"
+            )
+        row["failed"] = f"{st[KEYS[0]]['failure_rate']:.0%}"
+        rows.append(row)
+    return [
+        ("h3", "Gains tuned under realism"),
+        (
+            "p",
+            f"The equal-budget tuner of the ideal study, on {t['study']}: the same {t['budget']} simulations per "
+            f"method, the same objective; judged on {h['runs']} held-out draws (seed {h['seed']}), mean [95 % CI] "
+            f"over the draws that did not fail (`{TUNED.parent.as_posix()}/summary.md`).",
+        ),
+        ("table", pd.DataFrame(rows)),
+        (
+            "list",
+            [
+                f"{m}: default {' < '.join(r['default'])}; tuned {' < '.join(r['tuned'])}"
+                for m, r in h["rankings"].items()
+            ],
+        ),
+    ]
+
+
+def realism_blocks(out: Path) -> list[tuple[str, Any]]:
+    """The section, or nothing when no realistic case is stored."""
+    pairs = realistic_cases(out)
+    if not pairs:
+        return []
+    _, _, by_key = stored_metrics(out)
+    mc = _studies(out, "montecarlo")
+    sweeps = [read_study(out, p) for p in sorted(Path(out).glob("studies/*/sweep-*/study.json"))]
+    sweeps = [s for s in sweeps if s is not None]
+    blocks: list[tuple[str, Any]] = [
+        ("h2", TITLE),
+        (
+            "p",
+            "The realistic cases run the paper's cases through the vehicle file's propeller and fins (the "
+            "controllers' X, M, N commands allocated to rpm and deflections, with servo and rpm lags and limits; "
+            "the observers fed what was achieved), with the controller sampled and a navigation solution with "
+            "errors; see each scenario file. Failures are failures: a run that fails is not averaged away.",
+        ),
+    ]
+    feas: dict[tuple, list[str]] = {}  # one account per (vehicle, path, start), naming its cases
+    for case, _ in pairs:
+        method = next(m for c, m in by_key if c == case)
+        sc = read_manifest(out, case, method)["scenario_config"]
+        key = json.dumps([sc["vehicle"], sc["path"], sc["initial"]], sort_keys=True)
+        feas.setdefault(key, []).append(case)
+    if feas:
+        items = []
+        for cases in feas.values():
+            method = next(m for c, m in by_key if c == cases[0])
+            items += [
+                f"{', '.join(cases)}: {line}" if i == 0 else line
+                for i, line in enumerate(_feasibility(out, cases[0], method))
+            ]
+        blocks += [("h3", "Can the vehicle follow the path?"), ("list", items)]
+    claims: list[dict[str, Any]] = []
+    for case, ideal in pairs:
+        blocks.append(("h3", f"{case} beside {ideal or 'no ideal case'}: nominal runs"))
+        blocks.append(("table", _nominal_table(out, case, ideal, by_key)))
+        ranks = [f"{key}: realistic {_ranking(by_key, case, key)}" for key in KEYS]
+        if ideal:
+            ranks = [f"{r}; ideal {_ranking(by_key, ideal, k)}" for r, k in zip(ranks, KEYS, strict=True)]
+        blocks.append(("list", ranks))
+        why = _windup(out, case, by_key)
+        if why:
+            blocks.append(("p", why))
+        study = mc.get(case)
+        if study is not None:
+            base = mc.get(ideal) if ideal else None
+            blocks.append(
+                (
+                    "p",
+                    f"Over the paired Monte Carlo draws of {study.name} ({study.runs} per method)"
+                    + (f", beside {base.name} on the ideal vehicle" if base else "")
+                    + f" (`{study.summary_link}`): mean [95 % CI] over the draws that did not fail, failure "
+                    "rate [Wilson 95 %].",
+                )
+            )
+            blocks.append(("table", _study_table(study, base)))
+            blocks.append(("image", ((study.folder / "figures" / "boxes.png").as_posix(), f"{study.name}: box plots")))
+        claims += _claims(by_key, case, study)
+        for name in ("errors", "inputs", "pitch"):
+            blocks.append(("image", (f"{case}/figures/{name}.png", f"{case}: {name}")))
+    realistic = {c for c, _ in pairs}
+    for sweep in sweeps:
+        if sweep.scenario not in realistic and not sweep.scenario.startswith(PREFIX):
+            continue
+        params = list(sweep.points[0]) if sweep.points and sweep.points[0] else []
+        title, scale = SWEEP_TEXT.get(params[0] if len(params) == 1 else "", ("Sweep", "see the study file"))
+        blocks.append(("h3", f"{title}: {sweep.name} (sweep of {', '.join(params) or '-'})"))
+        blocks.append(
+            (
+                "p",
+                f"Failure rate and median y_e / z_e RMSE over {sweep.runs} draw(s) per point "
+                f"(`{sweep.summary_link}`); {scale}.",
+            )
+        )
+        blocks.append(("table", _sweep_table(sweep)))
+        for param in params:
+            figure = (sweep.folder / "figures" / f"sweep-{param}.png").as_posix()
+            blocks.append(("image", (figure, f"{sweep.name}: metrics against {param}")))
+    blocks += _tuned_blocks(out)
+    if claims:
+        import pandas as pd
+
+        counts = {v: sum(c["verdict"] == v for c in claims) for v in (HELD, NOT_HELD, TIE)}
+        blocks += [
+            ("h3", "Which of the paper's claims survive"),
+            (
+                "p",
+                f"On the realistic cases: {counts[HELD]} held, {counts[NOT_HELD]} did not hold, {counts[TIE]} are "
+                f"ties, of {len(claims)}.",
+            ),
+            ("table", pd.DataFrame(claims)),
+        ]
+    return blocks
+
+
+def realism_finding(out: Path) -> str | None:
+    """One sentence for the report's findings: what became of the ranking on the realistic cases."""
+    pairs = realistic_cases(out)
+    if not pairs:
+        return None
+    _, _, by_key = stored_metrics(out)
+    mc = _studies(out, "montecarlo")
+    parts = []
+    for case, ideal in pairs:
+        text = f"on {case} the y_e RMSE ranking is {_ranking(by_key, case, 'y_e_rmse')}"
+        if ideal:
+            text += f" (ideal {_ranking(by_key, ideal, 'y_e_rmse')})"
+        study = mc.get(case)
+        if study is not None and study.summary is not None:
+            s = study.summary
+            s = s[(s["point"] == 0) & (s["metric"] == "y_e_rmse")]
+            rates = ", ".join(f"{numeral(r['method'])} {r['failure_rate']:.0%}" for _, r in s.iterrows())
+            text += f"; over {study.runs} draws of {study.name} the failure rates are {rates}"
+        parts.append(text)
+    slug_ = TITLE.lower().replace(" ", "-").replace("?", "")
+    return "; ".join(parts) + f" ([real vehicle](#{slug_}))."
