@@ -352,6 +352,11 @@ def tune_all(
     return {**summary, "heldout_result": result}
 
 
+def _finite_or_none(stats: dict[str, Any]) -> dict[str, Any]:
+    """A summary with its undefined values (NaN: every draw failed) as None, for JSON."""
+    return {k: None if isinstance(v, float) and not math.isfinite(v) else v for k, v in stats.items()}
+
+
 def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> dict[str, Any]:
     """Default vs tuned on the held-out draws: mean [CI] per metric, failure rate, peak |N|, rankings."""
     from auvbench.stats import summarize
@@ -360,12 +365,19 @@ def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> di
     for name in (*defaults, *tuned):
         g = df[df["method"] == name]
         failed = g["diverged"].astype(bool).to_numpy()
-        rows[name] = {m: summarize(g[m].to_numpy(), failed, seed=study.seed) for m in (*RANK_METRICS, "peak_N")}
+        rows[name] = {
+            m: _finite_or_none(summarize(g[m].to_numpy(), failed, seed=study.seed)) for m in (*RANK_METRICS, "peak_N")
+        }
+
+    def mean(name: str, metric: str) -> float:  # a method that failed every draw ranks last
+        value = rows[name][metric]["mean"]
+        return math.inf if value is None else value
+
     rank = {}
     for metric in RANK_METRICS:
         rank[metric] = {
-            "default": sorted(defaults, key=lambda n: rows[n][metric]["mean"]),
-            "tuned": sorted(tuned, key=lambda n: rows[n][metric]["mean"]),
+            "default": sorted(defaults, key=lambda n: mean(n, metric)),
+            "tuned": sorted(tuned, key=lambda n: mean(n, metric)),
         }
     return {"runs": study.runs, "seed": study.seed, "stats": rows, "rankings": rank}
 

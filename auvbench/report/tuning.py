@@ -12,6 +12,17 @@ from auvbench.report.tables import stored_metrics
 from auvbench.tuning import POPULATION, RANK_METRICS
 
 
+def mean_ci(stats: dict) -> str:
+    """'mean [low, high]' of a held-out summary, or 'all failed' (no mean)."""
+    if stats.get("mean") is None:
+        return "all failed"
+    return f"{stats['mean']:.4f} [{stats['mean_ci_low']:.4f}, {stats['mean_ci_high']:.4f}]"
+
+
+def _number(value, fmt: str) -> str:
+    return "-" if value is None else format(value, fmt)
+
+
 def tuning_markdown(summary: dict[str, Any]) -> str:
     """results/tuned/summary.md: budgets, objectives and gains, then the held-out evaluation."""
 
@@ -40,13 +51,11 @@ def tuning_markdown(summary: dict[str, Any]) -> str:
             "|---|" + "---|" * (len(RANK_METRICS) + 2),
         ]
         for name, st in h["stats"].items():
-            cells = [
-                f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]" for m in RANK_METRICS
-            ]
+            cells = [mean_ci(st[m]) for m in RANK_METRICS]
             lines.append(
                 f"| {name} | "
                 + " | ".join(cells)
-                + f" | {st['y_e_rmse']['failure_rate']:.1%} | {st['peak_N']['median']:.0f} |"
+                + f" | {st['y_e_rmse']['failure_rate']:.1%} | {_number(st['peak_N']['median'], '.0f')} |"
             )
         lines += ["", "Rankings by mean (best first):", ""]
         for metric, rk in h["rankings"].items():
@@ -200,17 +209,14 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
             )
             trows = []
             for name, st in heldout["stats"].items():
-                ci = {
-                    m: f"{st[m]['mean']:.4f} [{st[m]['mean_ci_low']:.4f}, {st[m]['mean_ci_high']:.4f}]"
-                    for m in ("y_e_rmse", "z_e_rmse")
-                }
+                ci = {m: mean_ci(st[m]) for m in ("y_e_rmse", "z_e_rmse")}
                 lim = f" (limit {limits['N']:g})" if limits else ""
                 trows.append(
                     {
                         "method": name,
                         **ci,
                         "failed": f"{st['y_e_rmse']['failure_rate']:.1%}",
-                        f"peak N median, N m{lim}": f"{st['peak_N']['median']:.0f}",
+                        f"peak N median, N m{lim}": _number(st["peak_N"]["median"], ".0f"),
                     }
                 )
             blocks.append(("table", pd.DataFrame(trows)))
