@@ -193,8 +193,8 @@ def table(
 
     if format not in FORMATS:
         raise UsageError(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
-    df = metrics_table(out, paper=paper)
-    typer.echo(render(df, format, window_note(out)), nl=False)
+    df = metrics_table(out, paper=paper, paper_cases=paper)
+    typer.echo(render(df, format, window_note(out, set(df["case"]))), nl=False)
     written = write_tables(out, paper=paper)
     if paper and format == "markdown":
         from auvbench.paper import numeral

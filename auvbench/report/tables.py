@@ -29,14 +29,19 @@ def stored_metrics(out: Path) -> tuple[list[str], list[str], dict[tuple[str, str
     return cases, methods, by_key
 
 
-def metrics_table(out: Path, paper: bool = False):
-    """The Tables 2-3 layout as a DataFrame: one row per (case, indicator), one column per method.
+def metrics_table(out: Path, paper: bool = False, paper_cases: bool = False):
+    """The Tables 2-3 layout as a DataFrame: one row per (case, indicator), one column per method that ran
+    on one of its cases.
 
-    With ``paper``, each method gets two more columns: the published value and our relative deviation.
+    With ``paper``, each method gets two more columns: the published value and our relative deviation. With
+    ``paper_cases``, only the paper's cases are shown (when any is stored).
     """
     import pandas as pd
 
     cases, methods, by_key = stored_metrics(out)
+    if paper_cases and any(c in PAPER_CASES for c in cases):
+        cases = [c for c in cases if c in PAPER_CASES]
+    methods = [m for m in methods if any((c, m) in by_key for c in cases)]
     rows = []
     for case in cases:
         for key, label in INDICATORS:
@@ -58,21 +63,22 @@ def metrics_table(out: Path, paper: bool = False):
     return pd.DataFrame(rows)
 
 
-def window_note(out: Path) -> str:
-    """One line saying which window, step and variants the stored metrics used."""
+def window_note(out: Path, cases=None) -> str:
+    """One line saying which window, step and variants the stored metrics (of ``cases``, default all) used."""
     _, _, by_key = stored_metrics(out)
     parts = sorted(
         {
             f"t in [{r['window_start']:g}, {r['window_end']:g}] s at every step of dt = {r['dt']:g} s, "
             f"frame = {r['frame']}, sgn = {r['sgn']}"
-            for r in by_key.values()
+            for (case, _), r in by_key.items()
+            if cases is None or case in cases
         }
     )
     return "Metrics over " + "; ".join(parts) + "."
 
 
 def _cell(value: Any, kind: str) -> str:
-    if value is None:
+    if value is None or (isinstance(value, float) and value != value):  # not run, or NaN in a float column
         return "-"
     if isinstance(value, float):
         return f"{value:+.1%}" if kind == "dev" else f"{value:.4f}"
@@ -111,8 +117,8 @@ def render(df, fmt: str, note: str = "") -> str:
 
 def write_tables(out: Path, paper: bool = False) -> dict[str, Path]:
     """Write results/table.{md,csv,tex}; returns the paths by format."""
-    df = metrics_table(out, paper=paper)
-    note = window_note(out)
+    df = metrics_table(out, paper=paper, paper_cases=paper)
+    note = window_note(out, set(df["case"]))
     remove_stale_temporaries(Path(out))
     written = {}
     for fmt in FORMATS:

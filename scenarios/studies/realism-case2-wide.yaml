@@ -1,7 +1,7 @@
 description: "The realism study on the S-curve the fins can follow (realistic-case2-wide)"
 scenario: realistic-case2-wide
-methods: [alos-bs, los-ndobs, ilos-ndobs, ndo-absc]
-reference: ndo-absc          # paired comparisons are made against this method
+methods: [alos-bs, los-ndobs, ilos-ndobs, ndo-absc, ndo-absc-projected]
+reference: ndo-absc-projected   # paired comparisons against IV as it can survive (IV as printed fails every draw)
 runs: 200
 seed: 2026
 chunk_size: 10               # runs per chunk: the unit that is written, skipped on resume, and sent to workers
