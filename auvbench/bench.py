@@ -65,12 +65,13 @@ def per_step(repeats: int) -> dict[str, dict[str, float]]:
     return out
 
 
-def realistic_per_step(repeats: int) -> dict[str, dict[str, float]]:
-    """us per RK4 step of a warm realistic-case2 run (fins, 10 Hz control, sensors) beside case 2's, per
-    method; a run that fails is timed over the steps it took."""
+def realistic_per_step(repeats: int, scenario: str = "realistic-case2") -> dict[str, dict[str, float]]:
+    """us per RK4 step of a warm run of ``scenario`` (realistic-case2: fins, 10 Hz control, sensors;
+    remus-case2: the same on the 6-DOF REMUS 100) beside case 2's, per method; a run that fails is timed over
+    the steps it took."""
     out = {}
     for method in PAPER_METHODS:
-        ideal, real = _inputs("case2", method), _inputs("realistic-case2", method)
+        ideal, real = _inputs("case2", method), _inputs(scenario, method)
         res = engine.simulate(real)  # warm, and how many steps it takes
         steps = real.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / real.dt))
         t_ideal = [_time_simulate(ideal) / ideal.n_steps * 1e6 for _ in range(repeats)]
@@ -226,6 +227,12 @@ def main(argv=None) -> None:
     for m, s in doc["realistic_us_per_step"].items():
         print(
             f"  {m:<11} realistic {s['median']:.3f} us/step beside ideal {s['ideal_median']:.3f} "
+            f"({s['ratio']:.2f}x; {s['steps']} steps)"
+        )
+    doc["remus_us_per_step"] = realistic_per_step(reps, "remus-case2")
+    for m, s in doc["remus_us_per_step"].items():
+        print(
+            f"  {m:<11} REMUS 100 {s['median']:.3f} us/step beside ideal {s['ideal_median']:.3f} "
             f"({s['ratio']:.2f}x; {s['steps']} steps)"
         )
     doc["scaling"] = scaling(reps)

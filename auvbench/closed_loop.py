@@ -40,6 +40,8 @@ from auvbench.layout import (
     IMA,
     IN_PROP,
     INA,
+    IP,
+    IPHI,
     IPS,
     IQ,
     IR,
@@ -72,6 +74,7 @@ from auvbench.layout import (
     S_DSC,
     S_DSD,
     S_DTH,
+    S_K,
     S_M,
     S_MC,
     S_MEAS,
@@ -102,7 +105,10 @@ from auvbench.layout import (
     S_TV,
     S_TW,
     S_UF,
+    S_UG,
     S_UR,
+    S_VG,
+    S_WG,
     S_X,
     S_XC,
     S_XE,
@@ -112,6 +118,8 @@ from auvbench.layout import (
     S_ZE,
 )
 from auvbench.paths import frame_angles, frame_axes, frame_rates, path_point, position_error
+from auvbench.plants import REMUS100
+from auvbench.plants.remus100 import Remus, current_body, remus_rates
 from auvbench.vehicle import Vehicle, current_in_body, flow_angles, kinematics, kinetics, model_terms
 
 OBSERVER_ACHIEVED = 0
@@ -135,6 +143,8 @@ class Problem(NamedTuple):
     theta_max: float
     actuation: int  # actuators.IDEAL or actuators.FINS
     fins: FinsModel  # the vehicle's propeller and fins (a placeholder with IDEAL)
+    plant_kind: int  # plants.TABLE1 (the paper's 5-DOF, `plant`) or plants.REMUS100 (`remus`)
+    remus: Remus  # the 6-DOF model (a placeholder for TABLE1)
 
 
 class MethodParams(NamedTuple):
@@ -146,6 +156,7 @@ class MethodParams(NamedTuple):
     actuators: ActuatorParams
     frame: int
     observer_input: int
+    direct: int  # 1: open loop on a fin vehicle, the "forces" are the rpm and fin commands themselves
 
 
 # ---------------------------------------------------------------------------------------- the pieces
@@ -234,12 +245,20 @@ def observer_rates(y, X, dX, f1, f2, f3, tX, tM, tN, cp: ControlParams, md: Vehi
 
 
 @kernel
-def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem):
+def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
     """The commands of the actuators for the force commands: themselves (ideal) or, for the vehicle's propeller
-    and fins, the allocation at the measured relative velocity (its commands and limit flags into sig)."""
+    and fins, the allocation at the measured relative velocity (its commands and limit flags into sig); an
+    open loop's rpm and fin commands go to the actuators as they are, within their limits."""
     if pr.actuation != FINS:
         return Xc, Mc, Nc
-    n, ds, dr, sat_n, sat_s, sat_r = allocate(pr.fins, Xc, Mc, Nc, y[IU], y[IV], y[IW])
+    if mp.direct:
+        a = pr.fins
+        n, ds, dr = saturate(Xc, a.max_rpm), saturate(Mc, a.max_s), saturate(Nc, a.max_r)
+        sat_n = 1.0 if n != Xc else 0.0
+        sat_s = 1.0 if ds != Mc else 0.0
+        sat_r = 1.0 if dr != Nc else 0.0
+    else:
+        n, ds, dr, sat_n, sat_s, sat_r = allocate(pr.fins, Xc, Mc, Nc, y[IU], y[IV], y[IW])
     sig[S_NCMD], sig[S_DSC], sig[S_DRC] = n, ds, dr
     sig[S_SATN], sig[S_SATS], sig[S_SATR] = sat_n, sat_s, sat_r
     return n, ds, dr
@@ -279,8 +298,28 @@ def observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr: Problem, mp: MethodParams):
 
 
 @kernel
+def remus_plant_rates(X, E, dX, sig, pr: Problem) -> None:
+    """REMUS 100's state rates (plants.remus100): its own propeller and fins act from their states in X."""
+    cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
+    dist = (E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R])
+    deta, dnu, tau = remus_rates(
+        pr.remus, pr.fins, (X[IX], X[IY], X[IZ], X[IPHI], X[ITH], X[IPS]),
+        (X[IU], X[IV], X[IW], X[IP], X[IQ], X[IR]), (X[IN_PROP], X[IDS], X[IDR]), (cu, cv, cw), dist,
+    )  # fmt: skip
+    dX[IX], dX[IY], dX[IZ], dX[IPHI], dX[ITH], dX[IPS] = deta
+    dX[IU], dX[IV], dX[IW], dX[IP], dX[IQ], dX[IR] = dnu
+    sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = dist
+    sig[S_X], sig[S_Y], sig[S_Z], sig[S_K], sig[S_M], sig[S_N] = tau
+    sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
+
+
+@kernel
 def plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
-    """The plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and the environment E."""
+    """The plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and the environment E (a
+    6-DOF plant computes its own forces: :func:`remus_plant_rates`)."""
+    if pr.plant_kind == REMUS100:
+        remus_plant_rates(X, E, dX, sig, pr)
+        return
     th, ps = X[ITH], X[IPS]
     u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
     cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
@@ -303,7 +342,7 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     control on the exact state). E holds every schedule channel (environment.CHANNELS) at the stage's time;
     the closed loop itself is time-invariant. The flow angles alpha, beta are left to :func:`flow_signals`."""
     Xc, Mc, Nc, f1, f2, f3 = controller(X, X, E, dX, sig, pr, mp)
-    c1, c2, c3 = actuator_commands(Xc, Mc, Nc, X, sig, pr)
+    c1, c2, c3 = actuator_commands(Xc, Mc, Nc, X, sig, pr, mp)
     fX, fY, fZ, fM, fN = actuate(X, dX, sig, c1, c2, c3, pr, mp.actuators)
     tX, tM, tN = observed_input(X, X, fX, fM, fN, Xc, Mc, Nc, pr, mp)
     observer_rates(X, X, dX, f1, f2, f3, tX, tM, tN, mp.control, pr.model)
@@ -317,9 +356,14 @@ def closed_loop_stage(t, X, E, dX, sig, pr: Problem, mp: MethodParams) -> None:
 
 
 @kernel
-def flow_signals(X, E, sig):
-    """The true angle of attack and crab angle of eq. (7) into sig (for stored rows only)."""
-    uc, vc, wc = current_in_body(X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+def flow_signals(X, E, sig, pr: Problem):
+    """The true angle of attack and crab angle of eq. (7) into sig (for stored rows only); for a 6-DOF plant
+    also its velocity over ground in the body frame."""
+    if pr.plant_kind == REMUS100:
+        uc, vc, wc = current_body(X[IPHI], X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+        sig[S_UG], sig[S_VG], sig[S_WG] = X[IU] + uc, X[IV] + vc, X[IW] + wc
+    else:
+        uc, vc, wc = current_in_body(X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
     sig[S_AL], sig[S_BE] = flow_angles(X[IU] + uc, X[IV] + vc, X[IW] + wc)
 
 
@@ -353,7 +397,7 @@ def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
         y[j] = X[j] + ctx.sensors[k, j]
         sig[S_MEAS + j] = y[j]
     Xc, Mc, Nc, f1, f2, f3 = controller(y, X, E, rates, sig, pr, mp)
-    ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr)
+    ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr, mp)
     if mp.actuators.rate_limited:  # what ideal actuators apply now: their states, or the command itself
         fX, fM, fN = X[IXA], X[IMA], X[INA]
     else:

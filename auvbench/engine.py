@@ -216,7 +216,7 @@ def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG,
     failure), and add its signals to the metrics when inside the window and not failed. Returns the new
     number of stored rows."""
     if n % every == 0 or n == n_steps or status != FAIL_NONE:
-        flow_signals(X, E0, sig0)
+        flow_signals(X, E0, sig0, pr)
         T[stored] = t
         XS[stored, :] = X
         SIG[stored, :] = sig0

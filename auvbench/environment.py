@@ -12,7 +12,7 @@ straddles a switch (SPEC §7; the scenario loader rejects a dt that does not div
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
@@ -76,6 +76,14 @@ ZERO: Schedule = (Piece(0.0, ()),)
 def constant(value: float) -> Schedule:
     """A schedule holding one constant value for all time."""
     return (Piece(0.0, (Term("const", float(value)),)),)
+
+
+def scaled(schedule: Schedule, factor: float) -> Schedule:
+    """The schedule times ``factor`` (every term's amplitude and bound; a unit conversion)."""
+    return tuple(
+        Piece(p.start, tuple(replace(t, a=t.a * factor, bound=t.bound * abs(factor)) for t in p.terms))
+        for p in schedule
+    )
 
 
 class ScheduleTable(NamedTuple):

@@ -41,10 +41,15 @@ STATE_TABLE = (
     ("n_prop", "rpm", "propeller revolutions"),
     ("delta_s", "rad", "stern-plane deflection"),
     ("delta_r", "rad", "rudder deflection"),
+    # 6-DOF plants (REMUS 100) also roll
+    ("phi", "rad", "roll"),
+    ("p", "rad/s", "roll rate"),
 )
 STATES = tuple(name for name, _, _ in STATE_TABLE)
 #: The states of a run with ideal actuators (the rest are stored only by the runs that use them).
 N_STATES = STATES.index("N_act") + 1
+#: ... with the vehicle's actuators; and a 6-DOF plant's, with roll.
+N_FIN_STATES = STATES.index("delta_r") + 1
 N_ALL_STATES = len(STATES)
 #: The plant's own states (the rest belong to guidance, filters, observer and actuators).
 PLANT_STATES = STATES[: STATES.index("r") + 1]
@@ -80,6 +85,8 @@ INA = STATES.index("N_act")
 IN_PROP = STATES.index("n_prop")
 IDS = STATES.index("delta_s")
 IDR = STATES.index("delta_r")
+IPHI = STATES.index("phi")
+IP = STATES.index("p")
 
 SIGNAL_TABLE = (
     ("x_e", "m", "along-track error, eq. (8)"),
@@ -141,6 +148,11 @@ SIGNAL_TABLE = (
     ("meas_w_r", "m/s", "measured heave velocity"),
     ("meas_q", "rad/s", "measured pitch rate"),
     ("meas_r", "rad/s", "measured yaw rate"),
+    # 6-DOF plants (REMUS 100) also store these
+    ("u", "m/s", "surge velocity over ground (body frame)"),
+    ("v", "m/s", "sway velocity over ground"),
+    ("w", "m/s", "heave velocity over ground"),
+    ("K_tau", "N m", "roll moment of the propeller torque"),
 )
 SIGNALS = tuple(name for name, _, _ in SIGNAL_TABLE)
 #: The signals every run stores (the rest only where actuators, sampling or sensors make them mean something).
@@ -195,4 +207,8 @@ S_DRD = SIGNALS.index("delta_r_dot")
 S_SATN = SIGNALS.index("sat_prop")
 S_SATS = SIGNALS.index("sat_stern")
 S_SATR = SIGNALS.index("sat_rudder")
+S_UG = SIGNALS.index("u")
+S_VG = SIGNALS.index("v")
+S_WG = SIGNALS.index("w")
+S_K = SIGNALS.index("K_tau")
 S_MEAS = SIGNALS.index("meas_x")  # meas_x ... meas_r: the 10 measured plant states, in PLANT_STATES order

@@ -17,7 +17,7 @@ from auvbench import engine
 from auvbench import environment as env
 from auvbench import sensors as nav
 from auvbench._version import __version__
-from auvbench.actuators import ACTUATIONS, FINS, NO_FINS, fins_model
+from auvbench.actuators import ACTUATIONS, FINS, NO_FINS, RHO, fins_model
 from auvbench.actuators.forces import actuator_params
 from auvbench.closed_loop import OBSERVER_INPUTS
 from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
@@ -36,16 +36,23 @@ from auvbench.layout import (
     IZ3,
     N_ALL_STATES,
     N_BASE_SIGNALS,
+    N_FIN_STATES,
     N_STATES,
     PLANT_STATES,
+    S_K,
     S_MEAS,
     S_SATR,
+    S_UG,
+    S_VG,
+    S_WG,
     S_Y,
     SIGNALS,
     STATES,
 )
 from auvbench.metrics import A_N, ACTUATOR_METRIC_KEYS, METRIC_KEYS, actuator_metrics, from_accumulators
 from auvbench.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
+from auvbench.plants import GRAVITY, NO_REMUS, PLANTS
+from auvbench.plants.remus100 import remus_model
 from auvbench.results import RunResult
 from auvbench.vehicle import make_vehicle, physical_problems, table1_of
 
@@ -58,6 +65,7 @@ def method_params(method: Method, vehicle) -> engine.MethodParams:
         actuators=actuator_params(method.thrust_limits, method.thrust_rates, method.actuator_time_constant),
         frame=FRAMES[method.frame],
         observer_input=OBSERVER_INPUTS[method.observer_input],
+        direct=int(method.direct),
     )
 
 
@@ -79,6 +87,8 @@ def build_problem(scenario: Scenario, plant=None, authority: float = 1.0) -> eng
         theta_max=math.radians(scenario.limits["pitch_deg"]),
         actuation=ACTUATIONS[scenario.actuation],
         fins=NO_FINS if scenario.actuators is None else fins_model(scenario.actuators, authority),
+        plant_kind=PLANTS[scenario.plant_model],
+        remus=NO_REMUS if scenario.hull is None else remus_model(scenario.hull, RHO, GRAVITY),
     )
 
 
@@ -149,6 +159,11 @@ def prepare(
             f"{method.name}: a python controller runs under continuous control only; "
             f"{scenario.name} sets control.rate_hz"
         )
+    if method.direct and scenario.actuation != "vehicle":
+        raise ConfigError(
+            f"{method.name}: controller.commands: rpm and fin commands need a scenario with `actuators: vehicle`; "
+            f"{scenario.name} has ideal actuators (give `thrust:` forces instead)"
+        )
     tab = env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
     plant = None
     if conditions is not None or sweep is not None:
@@ -175,8 +190,11 @@ def prepare(
 
 
 def n_states(scenario: Scenario) -> int:
-    """The width of a run's augmented state: the ideal-actuator layout, or with the vehicle's actuators."""
-    return N_ALL_STATES if scenario.actuation == "vehicle" else N_STATES
+    """The width of a run's augmented state: the ideal-actuator layout, with the vehicle's actuators, or with
+    those and roll (a 6-DOF plant)."""
+    if scenario.plant_model != "table1":
+        return N_ALL_STATES
+    return N_FIN_STATES if scenario.actuation == "vehicle" else N_STATES
 
 
 def discrete_factors(scenario: Scenario, method: Method, n: int) -> np.ndarray:
@@ -216,6 +234,8 @@ def signal_columns(scenario: Scenario) -> list[int]:
         cols += list(range(S_Y, S_SATR + 1))
     if scenario.control_every:
         cols += list(range(S_MEAS, S_MEAS + len(PLANT_STATES)))
+    if scenario.plant_model != "table1":
+        cols += [S_UG, S_VG, S_WG, S_K]
     return cols
 
 

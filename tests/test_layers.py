@@ -26,6 +26,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "guidance",
             "control",
             "actuators",
+            "plants",
             "sensors",
             "feasibility",
             "plugins",

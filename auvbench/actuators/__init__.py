@@ -65,6 +65,9 @@ def fins_model(spec: dict[str, Any], scale: float = 1.0) -> FinsModel:
     def stall(fin):
         return math.inf if fin.get("stall_deg") is None else math.radians(fin["stall_deg"])
 
+    def rate(fin):
+        return math.inf if fin.get("rate_deg_s") is None else math.radians(fin["rate_deg_s"])
+
     area = scale * spec.get("scale", 1.0)
     return FinsModel(
         rho=RHO,
@@ -82,14 +85,14 @@ def fins_model(spec: dict[str, Any], scale: float = 1.0) -> FinsModel:
         lift_s=s["lift_slope"],
         x_s=s["x"],
         max_s=math.radians(s["max_deg"]),
-        rate_s=math.radians(s["rate_deg_s"]),
+        rate_s=rate(s),
         t_s=s["time_constant"],
         stall_s=stall(s),
         area_r=area * r["area"],
         lift_r=r["lift_slope"],
         x_r=r["x"],
         max_r=math.radians(r["max_deg"]),
-        rate_r=math.radians(r["rate_deg_s"]),
+        rate_r=rate(r),
         t_r=r["time_constant"],
         stall_r=stall(r),
         u_min=U_MIN,

@@ -6,6 +6,7 @@ The parameters a law takes and their defaults come from the registries (:data:`a
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from dataclasses import dataclass, field, replace
@@ -46,6 +47,7 @@ class Method:
     actuator_time_constant: float = 0.05
     law_folder: str | None = None  # a python law: the absolute folder its module is imported from first
     observer_input: str = "achieved"  # variant: what the NDO is told the plant received
+    direct: bool = False  # open loop on a fin vehicle: the thrust channels carry rpm and fin angles
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
@@ -81,15 +83,37 @@ def _resolve_params(spec: BaseModel, allowed: dict[str, Any], source: str, secti
     return out
 
 
-def _thrust(cparams: dict[str, Any], gtype: str, source: str) -> dict[str, env.Schedule]:
-    """The open-loop controller's thrust schedules (it takes guidance 'none')."""
-    tspec = cparams.pop("thrust")
-    if tspec is None:
-        raise ConfigError(f"{source}: controller.thrust: missing required key for an 'open-loop' controller")
-    thrust = {f"thrust.{ch}": parse_schedule(pieces, source, f"controller.thrust.{ch}") for ch, pieces in tspec}
+#: An open-loop `commands:` key -> its schedule channel and the factor to SI (rpm; degrees to radians).
+COMMAND_CHANNELS = {
+    "rpm": ("thrust.X", 1.0),
+    "delta_s_deg": ("thrust.M", math.pi / 180.0),
+    "delta_r_deg": ("thrust.N", math.pi / 180.0),
+}
+
+
+def _thrust(cparams: dict[str, Any], gtype: str, source: str):
+    """The open-loop controller's schedules (it takes guidance 'none'): forces (`thrust`), or actuator
+    commands (`commands`: rpm and fin angles in SI, carried in the same channels), and the schedules as given
+    (their record in the resolved configuration) under "thrust" or "commands"."""
+    from auvbench import environment as env
+
+    tspec, cspec = cparams.pop("thrust"), cparams.pop("commands")
+    if (tspec is None) == (cspec is None):
+        raise ConfigError(
+            f"{source}: controller: an 'open-loop' controller takes one of `thrust` (forces) or `commands` "
+            "(rpm and fin angles)"
+        )
     if gtype != "none":
         raise ConfigError(f"{source}: guidance.type: an 'open-loop' controller takes guidance 'none'")
-    return thrust
+    if tspec is not None:
+        thrust = {f"thrust.{ch}": parse_schedule(p, source, f"controller.thrust.{ch}") for ch, p in tspec}
+        return thrust, {"thrust": {k: dump_schedule(v) for k, v in thrust.items()}}
+    out, given = {}, {}
+    for key, pieces in cspec:
+        channel, factor = COMMAND_CHANNELS[key]
+        sched = parse_schedule(pieces, source, f"controller.commands.{key}")
+        out[channel], given[key] = env.scaled(sched, factor), dump_schedule(sched)
+    return out, {"commands": given}
 
 
 def _check_entry(entry: Any, folder: str, source: str) -> None:
@@ -146,7 +170,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     if ctype not in CONTROLLERS:
         raise ConfigError(f"{source}: controller.type: expected one of {', '.join(CONTROLLERS)}, got {ctype!r}")
     cparams = _resolve_params(spec.controller, CONTROLLERS[ctype].defaults, source, "controller", ctype)
-    thrust = _thrust(cparams, gtype, source) if ctype == "open-loop" else {}
+    thrust, record = _thrust(cparams, gtype, source) if ctype == "open-loop" else ({}, {})
     law_folder = None
     if ctype == "python":
         law_folder = str((path.parent / cparams["path"]).resolve())
@@ -156,8 +180,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     rates = spec.thrust_rates.model_dump()
     name = check_name(spec.name, source) if spec.name is not None else check_name(path.stem, source, path)
     controller = {"type": ctype, **cparams}
-    if thrust:
-        controller["thrust"] = {k: dump_schedule(v) for k, v in thrust.items()}
+    controller.update(record)
     resolved = {
         "method": name,
         "description": spec.description,
@@ -190,6 +213,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         actuator_time_constant=spec.actuator_time_constant,
         law_folder=law_folder,
         observer_input=spec.variants.observer_input,
+        direct="commands" in record,
     )
 
 

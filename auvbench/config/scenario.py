@@ -8,11 +8,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from auvbench.config.files import check_name, locate, overridden, read_source
 from auvbench.config.messages import did_you_mean, show, validate
-from auvbench.config.schema import PieceSpec, PlantSpec, ScenarioFile, VehicleFile
+from auvbench.config.schema import PieceSpec, PlantSpec, RemusVehicleFile, ScenarioFile, VehicleFile
 from auvbench.errors import ConfigError
 from auvbench.io import read_yaml
 
@@ -47,6 +48,8 @@ class Scenario:
     actuators: dict[str, Any] | None = None  # the vehicle file's resolved `actuators:` (with "vehicle")
     control_rate: float | None = None  # Hz: sampled control; None: continuous
     sensors: dict[str, Any] | None = None  # the resolved `sensors:` section (with sampled control)
+    plant_model: str = "table1"  # plants.PLANTS: the simulated vehicle's model
+    hull: dict[str, Any] | None = None  # a 6-DOF plant's resolved `hull:` (remus100)
 
     @property
     def n_steps(self) -> int:
@@ -59,12 +62,16 @@ class Scenario:
 
 
 def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
-    """A vehicle file (name or path) as a Vehicle and its resolved entries (with its `actuators:` section, if
-    it declares one, under "actuators")."""
+    """A vehicle file (name or path) as the controllers' Vehicle and its resolved entries (with its
+    `actuators:` section, if it declares one, under "actuators"). A ``model: remus100`` file's Vehicle is
+    derived from its hull (auvbench.plants.nominal); its resolved entries hold the hull and that model."""
     from auvbench.vehicle import TABLE1_FIELDS, make_vehicle, physical_problems
 
     path = locate(ref, "vehicles", "vehicle")
-    spec = validate(VehicleFile, read_yaml(path), path.name)
+    data = read_yaml(path)
+    if isinstance(data, dict) and data.get("model") == "remus100":
+        return _load_remus(data, path)
+    spec = validate(VehicleFile, data, path.name)
     table = {k: getattr(spec, k) for k in TABLE1_FIELDS}
     problems = physical_problems(table)
     if problems:
@@ -73,6 +80,28 @@ def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     resolved = {"name": path.stem, **table, "actuator_limits": limits}
     if spec.actuators is not None:
         resolved["actuators"] = spec.actuators.model_dump()
+    return make_vehicle(**table), resolved
+
+
+def _load_remus(data: dict[str, Any], path: Path) -> tuple[Vehicle, dict[str, Any]]:
+    from auvbench.actuators import RHO
+    from auvbench.plants import GRAVITY
+    from auvbench.plants.nominal import nominal_table1
+    from auvbench.plants.remus100 import remus_model
+    from auvbench.vehicle import make_vehicle
+
+    spec = validate(RemusVehicleFile, data, path.name)
+    hull = spec.hull.model_dump()
+    table = nominal_table1(remus_model(hull, RHO, GRAVITY), spec.nominal.speed)
+    limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
+    resolved = {
+        "name": path.stem,
+        "model": "remus100",
+        "hull": hull,
+        "nominal": {"speed": spec.nominal.speed, **table},
+        "actuator_limits": limits,
+        "actuators": spec.actuators.model_dump(),
+    }
     return make_vehicle(**table), resolved
 
 
@@ -232,6 +261,15 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         if actuators is None:
             raise ConfigError(f"{source}: actuators: 'vehicle' needs a vehicle file with an `actuators:` section")
         vehicle_resolved["actuators"] = actuators
+    plant_model = vehicle_resolved.get("model", "table1")
+    if plant_model != "table1":
+        if spec.actuators != "vehicle":
+            raise ConfigError(
+                f"{source}: actuators: a {plant_model} vehicle has only its own propeller and fins: set "
+                "`actuators: vehicle`"
+            )
+        if spec.plant.scale or spec.plant.set:
+            raise ConfigError(f"{source}: plant: perturbations of the Table 1 entries apply to table1 vehicles only")
     plant = _perturbed(vehicle, spec.plant, source)
     params, (s0, s1) = _path(spec, source)
     schedules = {}
@@ -283,6 +321,8 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         actuators=actuators if spec.actuators == "vehicle" else None,
         control_rate=None if spec.control is None else spec.control.rate_hz,
         sensors=resolved.get("sensors"),
+        plant_model=plant_model,
+        hull=vehicle_resolved.get("hull"),
     )
 
 

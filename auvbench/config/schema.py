@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, TypeAdapter
 
 
 class _Strict(BaseModel):
@@ -62,6 +62,14 @@ class ThrustSpec(_Strict):
     X: ScheduleSpec = 0.0
     M: ScheduleSpec = 0.0
     N: ScheduleSpec = 0.0
+
+
+class CommandsSpec(_Strict):
+    """Open-loop actuator commands of a fin vehicle (scenarios with `actuators: vehicle`)."""
+
+    rpm: ScheduleSpec = 0.0
+    delta_s_deg: ScheduleSpec = 0.0
+    delta_r_deg: ScheduleSpec = 0.0
 
 
 class InitialSpec(_Strict):
@@ -174,6 +182,7 @@ class ControllerSpec(_Strict):
     T_f: Positive | None = None
     u_d: float | None = None
     thrust: ThrustSpec | None = None
+    commands: CommandsSpec | None = None  # open-loop: rpm and fin angles instead of forces
     entry: str | None = None  # python controllers: "package.module:factory"
     path: str | None = None  # python controllers: folder of the entry's module, relative to the method file
     params: dict[str, float | int | bool | str | list[float]] | None = None  # passed to the factory
@@ -236,7 +245,7 @@ class FinSpec(_Strict):
     lift_slope: Positive  # C_Ldelta, 1/rad
     x: Annotated[float, Field(lt=0.0)]  # m, behind the origin
     max_deg: Annotated[float, Field(gt=0.0, le=45.0)]
-    rate_deg_s: Positive
+    rate_deg_s: Positive | None = None  # none: no rate limit
     time_constant: Positive  # s, servo
     stall_deg: Positive | None = None
 
@@ -250,6 +259,7 @@ class ActuatorsSpec(_Strict):
 
 class VehicleFile(_Strict):
     description: str
+    model: Literal["table1"] = "table1"
     actuator_limits: ActuatorLimitsSpec | None = None  # what the vehicle can deliver (N, N m); not a saturation
     actuators: ActuatorsSpec | None = None  # its propeller and fins, for scenarios with `actuators: vehicle`
     m: float
@@ -273,6 +283,42 @@ class VehicleFile(_Strict):
     N_rr: float
     I_yy: float
     I_zz: float
+
+
+class HullSpec(_Strict):
+    """A 6-DOF REMUS-class hull (auvbench.plants.remus100): geometry, drag and damping."""
+
+    L: Positive  # m
+    diam: Positive  # m
+    z_g: Annotated[float, Field(gt=0.0)]  # m, CG below the CO (the model needs a positive metacentric height)
+    area_fraction: Positive
+    Cd: Annotated[float, Field(ge=0.0)]
+    oswald: Positive
+    r44: Annotated[float, Field(ge=0.0)]
+    T_surge: Positive  # s
+    T_sway: Positive
+    T_heave: Positive
+    zeta_roll: Annotated[float, Field(ge=0.0)]
+    zeta_pitch: Annotated[float, Field(ge=0.0)]
+    T_yaw: Positive
+    damping_fade: Annotated[float, Field(ge=0.0)]
+    strips: Annotated[int, Field(ge=1, le=1000)]
+    roll_torque: float
+
+
+class NominalSpec(_Strict):
+    speed: Positive  # m/s: the design speed the controllers' model is linearised at
+
+
+class RemusVehicleFile(_Strict):
+    """A vehicle file with ``model: remus100``: the 6-DOF hull, its actuators, the controllers' model rule."""
+
+    description: str
+    model: Literal["remus100"]
+    hull: HullSpec
+    nominal: NominalSpec
+    actuator_limits: ActuatorLimitsSpec | None = None
+    actuators: ActuatorsSpec
 
 
 class UniformSpec(_Strict):
@@ -333,5 +379,5 @@ def json_schema() -> dict[str, Any]:
     return {
         "scenario": ScenarioFile.model_json_schema(),
         "method": MethodFile.model_json_schema(),
-        "vehicle": VehicleFile.model_json_schema(),
+        "vehicle": TypeAdapter(VehicleFile | RemusVehicleFile).json_schema(),  # Table 1, or a 6-DOF hull
     }

@@ -142,6 +142,10 @@ def _check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None
         mean_std = dist.get("normal")
         if mean_std is not None and mean_std[1] < 0:
             raise ConfigError(f"{source}: draws.{dist_key}.normal: expected [mean, std] with std >= 0")
+    if "plant" in draws and scenario.plant_model != "table1":
+        raise ConfigError(
+            f"{source}: draws.plant: perturbs the Table 1 entries, which a {scenario.plant_model} plant does not have"
+        )
     if "plant" in draws:
         lo, hi, how = _factor_range(draws["plant"]["scale"])
         keys = draws["plant"].get("keys") or PLANT_DRAW_KEYS
@@ -170,6 +174,10 @@ def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: s
             raise ConfigError(f"{where}: sensors.scale: the study's scenario has no `sensors:` to scale")
         if not grid["sensors.scale"][0] >= 0.0:
             raise ConfigError(f"{where}: sensors.scale: expected factors >= 0, got {grid['sensors.scale'][0]:g}")
+    if "plant.scale" in grid and study.scenario.plant_model != "table1":
+        raise ConfigError(
+            f"{where}: plant.scale: the study's {study.scenario.plant_model} plant has no Table 1 entries"
+        )
     if "plant.scale" in grid:
         lo, hi, _ = grid["plant.scale"]
         rng = plant_scale_range(study.draws, (lo, hi))

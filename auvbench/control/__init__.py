@@ -54,9 +54,12 @@ BACKSTEPPING_DEFAULTS: dict[str, float | bool] = {
 
 CONTROLLERS: dict[str, Controller] = {
     "backstepping": Controller(BACKSTEPPING, BACKSTEPPING_DEFAULTS, "backstepping sliding mode, eqs (15), (20)-(35)"),
-    # open-loop applies a thrust schedule and needs T_f for its command filters
+    # open-loop applies a thrust schedule (or, on a fin vehicle, rpm and fin schedules) and needs T_f for its
+    # command filters
     "open-loop": Controller(
-        SCHEDULE, {"thrust": None, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0}, "a fixed thrust schedule (plant check)"
+        SCHEDULE,
+        {"thrust": None, "commands": None, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
+        "a fixed schedule of forces (`thrust`) or of rpm and fin angles (`commands`): the plant on its own",
     ),
     # a user's law (auvbench.plugins): the benchmark still moves the virtual target (k_b, k_1 of eq 15) and
     # runs the chosen guidance and command filters (T_f); the law turns them into X, M, N

@@ -541,6 +541,59 @@ def _prop_key(sb):
     return _run_realistic(sb, data), 2, r"propeller.max_rmp"
 
 
+@case("realism", "remus-with-ideal-actuators")
+def _remus_ideal(sb):
+    data = realistic(vehicle="remus100", actuators="ideal")
+    return _run_realistic(sb, data), 2, r"actuators: a remus100 vehicle has only its own propeller and fins"
+
+
+@case("realism", "remus-plant-perturbation")
+def _remus_plant(sb):
+    data = realistic(vehicle="remus100", plant={"scale": {"m": 1.1}})
+    return _run_realistic(sb, data), 2, r"plant: perturbations of the Table 1 entries apply to table1 vehicles only"
+
+
+@case("realism", "remus-study-plant-draws")
+def _remus_draws(sb):
+    data = study(sb)
+    data["scenario"] = _yaml(sb / "r.yaml", realistic(vehicle="remus100"))
+    return ["montecarlo", _yaml(sb / "s.yaml", data), "--out", str(sb / "out")], 2, r"draws.plant: perturbs"
+
+
+@case("realism", "remus-hull-unknown-key")
+def _remus_hull(sb):
+    v = yaml.safe_load((ROOT / "vehicles" / "remus100.yaml").read_text())
+    v["hull"]["diameter"] = 0.19
+    data = realistic(vehicle=_yaml(sb / "v.yaml", v))
+    return _run_realistic(sb, data), 2, r"hull.diameter"
+
+
+@case("realism", "remus-hull-negative-length")
+def _remus_length(sb):
+    v = yaml.safe_load((ROOT / "vehicles" / "remus100.yaml").read_text())
+    v["hull"]["L"] = -1.6
+    data = realistic(vehicle=_yaml(sb / "v.yaml", v))
+    return _run_realistic(sb, data), 2, r"hull.L"
+
+
+@case("realism", "open-loop-commands-on-ideal-actuators")
+def _commands_ideal(sb):
+    m = {
+        "description": "x",
+        "guidance": {"type": "none"},
+        "controller": {"type": "open-loop", "commands": {"rpm": 900}},
+    }
+    argv = ["run", "case2", "-m", _yaml(sb / "m.yaml", m), "--set", "case2.duration=1.0", "--out", str(sb / "out")]
+    return argv, 2, r"controller.commands: rpm and fin commands need a scenario with `actuators: vehicle`"
+
+
+@case("realism", "open-loop-thrust-and-commands")
+def _thrust_and_commands(sb):
+    m = {"description": "x", "guidance": {"type": "none"},
+         "controller": {"type": "open-loop", "thrust": {"X": 10.0}, "commands": {"rpm": 900}}}  # fmt: skip
+    return ["run", "remus-open-loop", "-m", _yaml(sb / "m.yaml", m), "--out", str(sb / "out")], 2, r"one of `thrust`"
+
+
 # ------------------------------------------------------------------------------ damaged results
 
 

@@ -153,7 +153,8 @@ def test_runs_are_deterministic_bit_for_bit():
 
 
 def test_state_and_signal_tables_are_consistent():
-    assert layout.N_STATES == 28 and len(layout.STATES) == layout.N_ALL_STATES == 31  # + the vehicle's actuators
+    assert layout.N_STATES == 28 and layout.N_FIN_STATES == 31  # + the vehicle's actuators
+    assert len(layout.STATES) == layout.N_ALL_STATES == 33  # + roll, for 6-DOF plants
     assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_ALL_STATES + layout.N_SIGNALS
     assert layout.N_BASE_SIGNALS == 38
     assert layout.STATES[layout.ID3] == "delta_hat_3" and layout.SIGNALS[layout.S_BE] == "beta"
