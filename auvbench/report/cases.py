@@ -38,7 +38,8 @@ def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
     for m, man in manifests.items():
         g = man["method_config"]["guidance"]
         if g["type"] == "ilos":
-            length = man["scenario_config"]["vehicle"]["L"]
+            vehicle = man["scenario_config"]["vehicle"]
+            length = vehicle["L"] if "L" in vehicle else vehicle["hull"]["L"]  # Table 1, or a 6-DOF hull
             ilos[m] = (g["sigma_y"], g["sigma_z"], g["lookahead"] * length)
     scenario = first["scenario_config"]
     fins = None

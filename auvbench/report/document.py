@@ -22,6 +22,8 @@ from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
 from auvbench.report.findings import findings
 from auvbench.report.realism import TITLE as REALISM
 from auvbench.report.realism import realism_blocks, realistic_cases
+from auvbench.report.remus import TITLE as REMUS
+from auvbench.report.remus import remus_blocks, remus_cases
 from auvbench.report.tables import merged, metrics_table, stored_metrics, window_note
 from auvbench.report.tuning import tuning_blocks
 
@@ -72,14 +74,15 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     """The report as a list of blocks (see the module's docstring): findings first, then the evidence."""
     from auvbench.report.figures import FIGURES
 
-    realistic = {c for c, _ in realistic_cases(out)}
-    cases = [c for c in stored_metrics(out)[0] if c not in realistic]  # realistic ones: in their own section
+    realistic = {c for c, _ in realistic_cases(out)} | {c for cs in remus_cases(out).values() for c in cs}
+    cases = [c for c in stored_metrics(out)[0] if c not in realistic]  # realistic ones: in their own sections
     checked = claims(out)
     counts = {v: sum(r["verdict"] == v for r in checked) for v in (HELD, NOT_HELD, TIE)}
     tuning = tuning_blocks(out)
     realism = realism_blocks(out)
+    remus = remus_blocks(out)
     sections = ["Findings", "The paper's claims, checked"] + (["How the ranking depends on tuning"] if tuning else [])
-    sections += ([REALISM] if realism else []) + cases
+    sections += ([REALISM] if realism else []) + ([REMUS] if remus else []) + cases
     blocks: list[tuple[str, Any]] = [
         ("h1", "auvbench report: the NDO-ABSC comparison study, reproduced"),
         (
@@ -104,12 +107,13 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     ]
     blocks += tuning
     blocks += realism
+    blocks += remus
     table = metrics_table(out, paper=True)
     for case in cases:
         blocks.append(("h2", case))
         blocks.append(("h3", "Metrics beside the paper (ours (paper, deviation))"))
         blocks.append(("table", merged(table[table["case"] == case])))
-        blocks.append(("p", window_note(out)))
+        blocks.append(("p", window_note(out, {case})))
         blocks.append(("h3", "Configuration and variants"))
         blocks.append(("table", _provenance(out, case)))
         blocks.append(("h3", "Figures"))

@@ -12,6 +12,7 @@ from auvbench.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, n
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.evidence import Cell, paper_studies
 from auvbench.report.realism import realism_finding
+from auvbench.report.remus import remus_finding
 from auvbench.report.tables import stored_metrics
 from auvbench.results import read_manifest
 
@@ -124,5 +125,6 @@ def findings(out: Path) -> list[str]:
         ("Tuning", _tuning(out)),
         ("Robustness", _robustness(studies)),
         ("Real vehicle", realism_finding(out)),
+        ("Second vehicle", remus_finding(out)),
     ]
     return [f"**{topic}**: {text[0].upper()}{text[1:]}" for topic, text in found if text]

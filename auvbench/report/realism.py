@@ -3,8 +3,8 @@
 A stored case is *realistic* when its scenario routes the commands through the vehicle's propeller and fins
 (``actuators: vehicle``), samples the controller (``control:``) or adds navigation errors (``sensors:``); a
 realistic case named ``realistic-<case>`` is compared with ``<case>`` when that is stored too. The section
-reads what `make realism` leaves (see the Makefile): the realistic runs, the Monte Carlo and authority studies
-of the realistic scenarios under studies/, and the tuning under realism in realism/tuned/. Every number is read
+reads what `make run` leaves (see the Makefile): the realistic runs, the Monte Carlo studies and sweeps of the
+realistic scenarios under studies/, and the tuning under realism in realism/tuned/ (`make tune`). Every number is read
 from those files or computed from the stored configurations (the feasibility numbers,
 :mod:`auvbench.feasibility`).
 
@@ -29,7 +29,7 @@ from auvbench.results import read_manifest
 PREFIX = "realistic-"
 TITLE = "Does the ranking survive a real vehicle?"
 KEYS = ("y_e_rmse", "z_e_rmse")
-#: Where `make realism` puts the tuning under realism (`auvbench tune --out <results>/realism`).
+#: Where `make tune` puts the tuning under realism (`auvbench tune --out <results>/realism`).
 TUNED = Path("realism") / "tuned" / "summary.json"
 #: Heading and meaning of the realism sweeps' parameters (runner.SWEEP_PARAMS).
 SWEEP_TEXT = {
@@ -49,19 +49,26 @@ def is_realistic(scenario_config: dict[str, Any]) -> bool:
     )
 
 
+def plant_model(scenario_config: dict[str, Any]) -> str:
+    """The simulated vehicle's model of a stored run (plants.PLANTS): table1 unless its vehicle file says."""
+    return scenario_config["vehicle"].get("model", "table1")
+
+
 def realistic_cases(out: Path) -> list[tuple[str, str | None]]:
-    """(realistic case, its ideal counterpart or None) for every stored realistic case."""
+    """(realistic case, its ideal counterpart or None) for every stored realistic case of the Table 1 vehicle
+    (other plants have their own section)."""
     cases, methods, by_key = stored_metrics(out)
     found = []
     for case in cases:
         method = next(m for m in methods if (case, m) in by_key)
-        if is_realistic(read_manifest(out, case, method)["scenario_config"]):
+        config = read_manifest(out, case, method)["scenario_config"]
+        if is_realistic(config) and plant_model(config) == "table1":
             ideal = case[len(PREFIX) :] if case.startswith(PREFIX) else None
             found.append((case, ideal if ideal in cases else None))
     return found
 
 
-def _studies(out: Path, kind: str) -> dict[str, Study]:
+def finished_studies(out: Path, kind: str) -> dict[str, Study]:
     """Per scenario, the largest finished study of this kind (montecarlo or sweep) stored under out."""
     found: dict[str, Study] = {}
     for path in sorted(Path(out).glob(f"studies/*/{kind}-*/study.json")):
@@ -71,13 +78,13 @@ def _studies(out: Path, kind: str) -> dict[str, Study]:
     return found
 
 
-def _status(rec: dict[str, Any] | None) -> str:
+def run_status(rec: dict[str, Any] | None) -> str:
     if rec is None:
         return "-"
     return f"failed at {rec['t_diverged']:.1f} s ({rec['failure']})" if rec.get("diverged") else "ok"
 
 
-def _value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:
+def metric_value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:
     if rec is None:
         return "-"
     if rec.get("diverged"):
@@ -139,9 +146,9 @@ def _nominal_table(out: Path, case: str, ideal: str | None, by_key):
         real, base = by_key.get((case, m)), by_key.get((ideal, m)) if ideal else None
         row = {"method": method_label(m)}
         for key in KEYS:
-            row[f"{key} ideal"] = _value(base, key)
-            row[f"{key} realistic"] = _value(real, key)
-        row["realistic run"] = _status(real)
+            row[f"{key} ideal"] = metric_value(base, key)
+            row[f"{key} realistic"] = metric_value(real, key)
+        row["realistic run"] = run_status(real)
         if real and not real.get("diverged") and real.get("sat_stern") is not None:
             row["saturated: prop / stern / rudder"] = (
                 f"{real['sat_prop']:.0%} / {real['sat_stern']:.0%} / {real['sat_rudder']:.0%}"
@@ -178,7 +185,7 @@ def _windup(out: Path, case: str, by_key) -> str | None:
     )
 
 
-def _ranking(by_key, case: str, key: str) -> str:
+def ranking(by_key, case: str, key: str) -> str:
     """Best first; failed runs last, marked."""
     recs = {m: by_key[case, m] for m in ordered({m for c, m in by_key if c == case})}
     ok = sorted((m for m, r in recs.items() if not r.get("diverged")), key=lambda m: recs[m][key])
@@ -186,27 +193,28 @@ def _ranking(by_key, case: str, key: str) -> str:
     return " < ".join([numeral(m) for m in ok] + failed)
 
 
-def _study_table(study: Study, ideal: Study | None):
-    """Per method: failure rate and mean [CI] of each key, realistic beside ideal when that study exists."""
+def study_table(study: Study, ideal: Study | None, label: str = "realistic"):
+    """Per method: failure rate and mean [CI] of each key, the study's (headed ``label``) beside the ideal one's
+    when that exists."""
     import pandas as pd
 
     rows = []
     for m in study.methods:
         row = {"method": method_label(m)}
-        for label, st in (("ideal", ideal), ("realistic", study)):
+        for column, st in (("ideal", ideal), (label, study)):
             if st is None or m not in st.methods:
                 continue
             s = st.summary
             s = s[(s["method"] == m) & (s["point"] == 0)]
             for key in KEYS:
                 r = s[s["metric"] == key].iloc[0]
-                row[f"{key} {label}"] = (
+                row[f"{key} {column}"] = (
                     "all failed"
                     if r["n_ok"] == 0
                     else f"{r['mean']:.3f} [{r['mean_ci_low']:.3f}, {r['mean_ci_high']:.3f}]"
                 )
             r = s[s["metric"] == KEYS[0]].iloc[0]
-            row[f"failed {label}"] = (
+            row[f"failed {column}"] = (
                 f"{r['failure_rate']:.0%} [{r['failure_rate_ci_low']:.0%}, {r['failure_rate_ci_high']:.0%}]"
             )
         rows.append(row)
@@ -229,7 +237,7 @@ def _sweep_table(study: Study):
     return pd.DataFrame(rows)
 
 
-def _claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]]:
+def judged_claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]]:
     """'IV has the smallest ...' on the realistic case, failures counting."""
     rows = []
     recs = {m: by_key.get((case, m)) for m in PAPER_METHODS}
@@ -242,7 +250,7 @@ def _claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]]:
             verdict, evidence = judge(cell, [(PROPOSED, m) for m in PAPER_METHODS if m != PROPOSED])
             judged = cell.judged_by + "; a failed draw loses to a survivor"
         elif recs[PROPOSED].get("diverged"):
-            verdict, evidence, judged = NOT_HELD, f"IV's run {_status(recs[PROPOSED])}", "nominal run"
+            verdict, evidence, judged = NOT_HELD, f"IV's run {run_status(recs[PROPOSED])}", "nominal run"
         else:
             alive = {m: r[key] for m, r in recs.items() if not r.get("diverged")}
             cell = Cell(case, key, alive)
@@ -252,10 +260,11 @@ def _claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]]:
     return rows
 
 
-def _tuned_blocks(out: Path) -> list[tuple[str, Any]]:
+def tuned_blocks(out: Path, where: Path = TUNED, title: str = "Gains tuned under realism") -> list[tuple[str, Any]]:
+    """The held-out table and rankings of an equal-budget tuning stored at <out>/<where> (summary.json)."""
     import pandas as pd
 
-    path = Path(out) / TUNED
+    path = Path(out) / where
     if not path.is_file():
         return []
     t = json.loads(path.read_text(encoding="utf-8"))
@@ -275,12 +284,12 @@ def _tuned_blocks(out: Path) -> list[tuple[str, Any]]:
         row["failed"] = f"{st[KEYS[0]]['failure_rate']:.0%}"
         rows.append(row)
     return [
-        ("h3", "Gains tuned under realism"),
+        ("h3", title),
         (
             "p",
             f"The equal-budget tuner of the ideal study, on {t['study']}: the same {t['budget']} simulations per "
             f"method, the same objective; judged on {h['runs']} held-out draws (seed {h['seed']}), mean [95 % CI] "
-            f"over the draws that did not fail (`{TUNED.parent.as_posix()}/summary.md`).",
+            f"over the draws that did not fail (`{where.parent.as_posix()}/summary.md`).",
         ),
         ("table", pd.DataFrame(rows)),
         (
@@ -293,13 +302,25 @@ def _tuned_blocks(out: Path) -> list[tuple[str, Any]]:
     ]
 
 
+def claims_blocks(claims: list[dict[str, Any]], title: str, where: str) -> list[tuple[str, Any]]:
+    """A heading, the counts of each verdict and the table of the judged claims (nothing without claims)."""
+    import pandas as pd
+
+    if not claims:
+        return []
+    counts = {v: sum(c["verdict"] == v for c in claims) for v in (HELD, NOT_HELD, TIE)}
+    text = f"{counts[HELD]} held, {counts[NOT_HELD]} did not hold, {counts[TIE]} are ties, of {len(claims)}"
+    return [("h3", title), ("p", f"{where[0].upper()}{where[1:]}: {text} (a failed run or draw loses)."),
+            ("table", pd.DataFrame(claims))]  # fmt: skip
+
+
 def realism_blocks(out: Path) -> list[tuple[str, Any]]:
     """The section, or nothing when no realistic case is stored."""
     pairs = realistic_cases(out)
     if not pairs:
         return []
     _, _, by_key = stored_metrics(out)
-    mc = _studies(out, "montecarlo")
+    mc = finished_studies(out, "montecarlo")
     sweeps = [read_study(out, p) for p in sorted(Path(out).glob("studies/*/sweep-*/study.json"))]
     sweeps = [s for s in sweeps if s is not None]
     blocks: list[tuple[str, Any]] = [
@@ -331,9 +352,9 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
     for case, ideal in pairs:
         blocks.append(("h3", f"{case} beside {ideal or 'no ideal case'}: nominal runs"))
         blocks.append(("table", _nominal_table(out, case, ideal, by_key)))
-        ranks = [f"{key}: realistic {_ranking(by_key, case, key)}" for key in KEYS]
+        ranks = [f"{key}: realistic {ranking(by_key, case, key)}" for key in KEYS]
         if ideal:
-            ranks = [f"{r}; ideal {_ranking(by_key, ideal, k)}" for r, k in zip(ranks, KEYS, strict=True)]
+            ranks = [f"{r}; ideal {ranking(by_key, ideal, k)}" for r, k in zip(ranks, KEYS, strict=True)]
         blocks.append(("list", ranks))
         why = _windup(out, case, by_key)
         if why:
@@ -350,9 +371,9 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
                     "rate [Wilson 95 %].",
                 )
             )
-            blocks.append(("table", _study_table(study, base)))
+            blocks.append(("table", study_table(study, base)))
             blocks.append(("image", ((study.folder / "figures" / "boxes.png").as_posix(), f"{study.name}: box plots")))
-        claims += _claims(by_key, case, study)
+        claims += judged_claims(by_key, case, study)
         for name in ("errors", "inputs", "pitch"):
             blocks.append(("image", (f"{case}/figures/{name}.png", f"{case}: {name}")))
     realistic = {c for c, _ in pairs}
@@ -373,20 +394,8 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
         for param in params:
             figure = (sweep.folder / "figures" / f"sweep-{param}.png").as_posix()
             blocks.append(("image", (figure, f"{sweep.name}: metrics against {param}")))
-    blocks += _tuned_blocks(out)
-    if claims:
-        import pandas as pd
-
-        counts = {v: sum(c["verdict"] == v for c in claims) for v in (HELD, NOT_HELD, TIE)}
-        blocks += [
-            ("h3", "Which of the paper's claims survive"),
-            (
-                "p",
-                f"On the realistic cases: {counts[HELD]} held, {counts[NOT_HELD]} did not hold, {counts[TIE]} are "
-                f"ties, of {len(claims)}.",
-            ),
-            ("table", pd.DataFrame(claims)),
-        ]
+    blocks += tuned_blocks(out)
+    blocks += claims_blocks(claims, "Which of the paper's claims survive", "on the realistic cases")
     return blocks
 
 
@@ -396,12 +405,12 @@ def realism_finding(out: Path) -> str | None:
     if not pairs:
         return None
     _, _, by_key = stored_metrics(out)
-    mc = _studies(out, "montecarlo")
+    mc = finished_studies(out, "montecarlo")
     parts = []
     for case, ideal in pairs:
-        text = f"on {case} the y_e RMSE ranking is {_ranking(by_key, case, 'y_e_rmse')}"
+        text = f"on {case} the y_e RMSE ranking is {ranking(by_key, case, 'y_e_rmse')}"
         if ideal:
-            text += f" (ideal {_ranking(by_key, ideal, 'y_e_rmse')})"
+            text += f" (ideal {ranking(by_key, ideal, 'y_e_rmse')})"
         study = mc.get(case)
         if study is not None and study.summary is not None:
             s = study.summary

@@ -13,10 +13,10 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.paper import PAPER_METHODS, method_label, numeral, ordered
-from auvbench.report.claims import HELD, NOT_HELD, TIE
 from auvbench.report.realism import (
     KEYS,
     PREFIX,
+    claims_blocks,
     finished_studies,
     judged_claims,
     metric_value,
@@ -93,7 +93,6 @@ def _open_loop_lines(out: Path, cases: list[str], by_key) -> list[str]:
 
 def remus_blocks(out: Path) -> list[tuple[str, Any]]:
     """The section, or nothing when no 6-DOF run is stored."""
-    import pandas as pd
 
     found = remus_cases(out)
     if not found["closed"] and not found["open"]:
@@ -140,17 +139,7 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
         for name in ("errors", "inputs", "pitch"):
             blocks.append(("image", (f"{case}/figures/{name}.png", f"{case}: {name}")))
     blocks += tuned_blocks(out, TUNED, "Gains tuned on REMUS 100")
-    if claims:
-        counts = {v: sum(c["verdict"] == v for c in claims) for v in (HELD, NOT_HELD, TIE)}
-        blocks += [
-            ("h3", "Which of the paper's claims survive on REMUS 100"),
-            (
-                "p",
-                f"{counts[HELD]} held, {counts[NOT_HELD]} did not hold, {counts[TIE]} are ties, of {len(claims)} "
-                "(a failed run or draw loses).",
-            ),
-            ("table", pd.DataFrame(claims)),
-        ]
+    blocks += claims_blocks(claims, "Which of the paper's claims survive on REMUS 100", "on the REMUS cases")
     return blocks
 
 
