@@ -1,30 +1,41 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run realism test regen lint bench
+.PHONY: install run tune test regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
 	$(PYTHON) -m pip install -q -e '.[dev]'
 
 # The paper's study: the 8 runs with their figures, the paired Monte Carlo studies of both cases (the
-# report judges near-ties with them), the table beside the paper, and the report.
+# report judges near-ties with them); then "does the ranking survive a real vehicle?": the paper's cases
+# through the vehicle's propeller and fins with 10 Hz control and navigation errors (plus IV with a projected
+# ALOS), their paired Monte Carlo studies and the fin-authority and navigation-noise sweeps; the table beside
+# the paper, and the report. `run` exits 1 when a run fails: on the realistic cases that is a finding (the
+# ALOS methods fail there), so that exit is let through; a mistake (exit 2) still stops make.
 run: install
 	auvbench run all --method all --figures
 	auvbench montecarlo robustness-case1
 	auvbench montecarlo robustness-case2
+	auvbench run realistic-case1 realistic-case2 realistic-case2-wide --method all,ndo-absc-projected --figures \
+	  || test $$? -eq 1
+	auvbench montecarlo realism-case2
+	auvbench montecarlo realism-case2-wide
+	auvbench sweep authority-case2
+	auvbench sweep noise-case2
+	auvbench run remus-open-loop --method remus-step,remus-turn
+	auvbench run remus-case1 remus-case2 remus-survey --method all,ndo-absc-projected --figures || test $$? -eq 1
+	auvbench montecarlo remus-case2
 	auvbench table --paper
 	auvbench report
 
-# Does the ranking survive a real vehicle? The paper's cases through the vehicle's propeller and fins with
-# 10 Hz control and navigation errors (plus IV with a projected ALOS), their paired Monte Carlo study, the
-# fin-authority and navigation-noise sweeps, equal-budget tuning under realism, and the report's section (after `make run`).
-realism: install
-	auvbench run realistic-case1 realistic-case2 realistic-case2-wide --method all,ndo-absc-projected --figures
-	auvbench montecarlo realism-case2
-	auvbench sweep authority-case2
-	auvbench sweep noise-case2
+# Equal-budget tuning of the four, on the ideal, the realistic and the REMUS vehicle (a few minutes each on two
+# cores); rewrites the committed results/tuned/, results/realism/tuned/ and results/remus/tuned/ summaries the
+# report reads.
+tune: install
+	auvbench tune all --study tuning-case2 --budget 1024 --heldout 200
 	auvbench tune all --study tuning-realistic-case2 --budget 1024 --heldout 200 --out results/realism
+	auvbench tune all --study tuning-remus-case2 --budget 1024 --heldout 200 --out results/remus
 	auvbench report
 
 test: install

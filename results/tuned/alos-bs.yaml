@@ -2,14 +2,16 @@
 description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
   observer -- tuned by auvbench tune on tuning-case2'
 name: alos-bs-tuned
-guidance: {type: alos, k_alpha: 0.5737227655947682, k_beta: 0.07357630592230469, k_ct: 1.0,
-  k_cu: 1.0}
-controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 2.3992553296731423,
-  k_psi: 4.1194439554795625, k_u: 1.0, k_q: 1.6455847685213971, k_r: 0.2045729765813732,
-  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.009762392192663826, k_delta_2: 0.009762392192663826,
-  k_delta_3: 0.009762392192663826, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+guidance: {type: alos, k_alpha: 0.15290013911188602, k_beta: 0.05031835863742311,
+  k_ct: 1.0, k_cu: 1.0}
+controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 5.0163230785430635,
+  k_psi: 3.425530070268006, k_u: 1.0, k_q: 2.1582083793230025, k_r: 0.22161600026717848,
+  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.017052429251047878, k_delta_2: 0.017052429251047878,
+  k_delta_3: 0.017052429251047878, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   k_alpha:
     keys: [guidance.k_alpha]
@@ -43,7 +45,7 @@ provenance:
   made_by: auvbench tune
   tuned_from: alos-bs
   study: tuning-case2
-  study_hash: 2b2219532badcf0c51025a255ece2cec5582156530fd991b126662771a7422e9
+  study_hash: 948c4b9c1cf5b389632b48d87d65ead91805a7e17007b3398c87a7376038b2c1
   training_draws: 4
   training_seed: 11
   search_seed: 0
@@ -53,7 +55,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 0.890934117000459
-  default_objective_value: 8.146264594497001
-  gains_at_bounds: [k_r]
+  objective_value: 2.01365259596637
+  default_objective_value: 17.481426634280968
+  gains_at_bounds: [k_beta]
   auvbench_version: 0.1.0

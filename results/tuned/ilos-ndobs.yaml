@@ -2,15 +2,17 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-case2'
 name: ilos-ndobs-tuned
-guidance: {type: ilos, lookahead: 2.1806662469867133, sigma_y: 0.1262695573982736,
-  sigma_z: 0.1262695573982736}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 5.0097986970119,
-  k_psi: 0.8981101577257026, k_u: 1.0, k_q: 1.7927424124825044, k_r: 0.20500898613094576,
-  h_1: 3.8578427398069906, h_2: 3.8578427398069906, h_3: 3.8578427398069906, k_delta_1: 0.01550324292419828,
-  k_delta_2: 0.01550324292419828, k_delta_3: 0.01550324292419828, epsilon: 0.05, T_f: 0.05,
+guidance: {type: ilos, lookahead: 3.8473582572692293, sigma_y: 0.0578400413711083,
+  sigma_z: 0.0578400413711083}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9514768729322963,
+  k_psi: 0.5183712174102731, k_u: 1.0, k_q: 0.3110979418289764, k_r: 0.20457069153970162,
+  h_1: 18.311762179977503, h_2: 18.311762179977503, h_3: 18.311762179977503, k_delta_1: 0.07913879914438919,
+  k_delta_2: 0.07913879914438919, k_delta_3: 0.07913879914438919, epsilon: 0.05, T_f: 0.05,
   u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   lookahead:
     keys: [guidance.lookahead]
@@ -48,7 +50,7 @@ provenance:
   made_by: auvbench tune
   tuned_from: ilos-ndobs
   study: tuning-case2
-  study_hash: 2b2219532badcf0c51025a255ece2cec5582156530fd991b126662771a7422e9
+  study_hash: 948c4b9c1cf5b389632b48d87d65ead91805a7e17007b3398c87a7376038b2c1
   training_draws: 4
   training_seed: 11
   search_seed: 0
@@ -58,7 +60,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 0.7736659184142277
-  default_objective_value: 6.434233630345359
+  objective_value: 1.4440189366610152
+  default_objective_value: 13.325219893411944
   gains_at_bounds: [k_r]
   auvbench_version: 0.1.0

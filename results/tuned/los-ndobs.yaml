@@ -2,14 +2,16 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-case2'
 name: los-ndobs-tuned
-guidance: {type: los, lookahead: 1.6258123018061204}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 2.2396923512075477,
-  k_psi: 0.5008850893475167, k_u: 1.0, k_q: 6.411181929317978, k_r: 0.20251410658766938,
-  h_1: 5.584396336522639, h_2: 5.584396336522639, h_3: 5.584396336522639, k_delta_1: 0.00909409765162184,
-  k_delta_2: 0.00909409765162184, k_delta_3: 0.00909409765162184, epsilon: 0.05, T_f: 0.05,
-  u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+guidance: {type: los, lookahead: 3.565469037437982}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 2.5541872909520955,
+  k_psi: 0.6242738711056557, k_u: 1.0, k_q: 2.0388362752120606, k_r: 0.20177819052080934,
+  h_1: 6.030945971445851, h_2: 6.030945971445851, h_3: 6.030945971445851, k_delta_1: 0.028121460196086048,
+  k_delta_2: 0.028121460196086048, k_delta_3: 0.028121460196086048, epsilon: 0.05,
+  T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   lookahead:
     keys: [guidance.lookahead]
@@ -43,7 +45,7 @@ provenance:
   made_by: auvbench tune
   tuned_from: los-ndobs
   study: tuning-case2
-  study_hash: 2b2219532badcf0c51025a255ece2cec5582156530fd991b126662771a7422e9
+  study_hash: 948c4b9c1cf5b389632b48d87d65ead91805a7e17007b3398c87a7376038b2c1
   training_draws: 4
   training_seed: 11
   search_seed: 0
@@ -53,7 +55,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 0.7047010605721846
-  default_objective_value: 6.399241512077187
-  gains_at_bounds: [k_psi, k_r]
+  objective_value: 1.402514844628367
+  default_objective_value: 13.25350831357613
+  gains_at_bounds: [k_r]
   auvbench_version: 0.1.0

@@ -2,15 +2,17 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- tuned by auvbench tune on tuning-case2'
 name: ndo-absc-tuned
-guidance: {type: alos, k_alpha: 0.2849238021198689, k_beta: 0.06267587771620255, k_ct: 1.0,
-  k_cu: 1.0}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 4.584181465630024,
-  k_psi: 0.5121841465032178, k_u: 1.0, k_q: 1.365483335856225, k_r: 0.3171288674250447,
-  h_1: 2.597564795218018, h_2: 2.597564795218018, h_3: 2.597564795218018, k_delta_1: 0.007064376746113142,
-  k_delta_2: 0.007064376746113142, k_delta_3: 0.007064376746113142, epsilon: 0.05,
-  T_f: 0.05, u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+guidance: {type: alos, k_alpha: 0.27594694664301084, k_beta: 0.05310662661905874,
+  k_ct: 1.0, k_cu: 1.0}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 5.536262320586928,
+  k_psi: 0.5167907057753492, k_u: 1.0, k_q: 0.3966640499178479, k_r: 0.2162080698317276,
+  h_1: 2.647451330866031, h_2: 2.647451330866031, h_3: 2.647451330866031, k_delta_1: 0.01930617818599986,
+  k_delta_2: 0.01930617818599986, k_delta_3: 0.01930617818599986, epsilon: 0.05, T_f: 0.05,
+  u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   k_alpha:
     keys: [guidance.k_alpha]
@@ -48,7 +50,7 @@ provenance:
   made_by: auvbench tune
   tuned_from: ndo-absc
   study: tuning-case2
-  study_hash: 2b2219532badcf0c51025a255ece2cec5582156530fd991b126662771a7422e9
+  study_hash: 948c4b9c1cf5b389632b48d87d65ead91805a7e17007b3398c87a7376038b2c1
   training_draws: 4
   training_seed: 11
   search_seed: 0
@@ -58,7 +60,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 0.8210769376666507
-  default_objective_value: 8.94066062356685
-  gains_at_bounds: [k_psi]
+  objective_value: 1.7685368297630735
+  default_objective_value: 18.646396276026895
+  gains_at_bounds: []
   auvbench_version: 0.1.0

@@ -1,0 +1,61 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
+  observer -- tuned by auvbench tune on tuning-realistic-case2'
+name: alos-bs-tuned
+guidance: {type: alos, k_alpha: 0.15764781449184956, k_beta: 0.053316505201155565,
+  k_ct: 1.0, k_cu: 1.0}
+controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 1.1894140260992554,
+  k_psi: 0.778246000716479, k_u: 1.0, k_q: 9.900546475617956, k_r: 0.9328141528176709,
+  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.8615893093542631, k_delta_2: 0.8615893093542631,
+  k_delta_3: 0.8615893093542631, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
+thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
+search:
+  k_alpha:
+    keys: [guidance.k_alpha]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_beta:
+    keys: [guidance.k_beta]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: alos-bs
+  study: tuning-realistic-case2
+  study_hash: e0e4c8e66099603b2056c7295d302982595229746bf3c9c3271e259901019905
+  training_draws: 4
+  training_seed: 12
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 1.0669045084161264
+  default_objective_value: 10.0
+  gains_at_bounds: [k_q]
+  auvbench_version: 0.1.0

@@ -1,0 +1,66 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
+  sliding-mode control -- tuned by auvbench tune on tuning-realistic-case2'
+name: ilos-ndobs-tuned
+guidance: {type: ilos, lookahead: 2.0728048253643063, sigma_y: 1.0740970802997478,
+  sigma_z: 1.0740970802997478}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.5467320358212114,
+  k_psi: 1.0411003001453005, k_u: 1.0, k_q: 0.8832664989587556, k_r: 1.4968273616924754,
+  h_1: 5.581788078841515, h_2: 5.581788078841515, h_3: 5.581788078841515, k_delta_1: 0.67447003827729,
+  k_delta_2: 0.67447003827729, k_delta_3: 0.67447003827729, epsilon: 0.05, T_f: 0.05,
+  u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
+thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
+search:
+  lookahead:
+    keys: [guidance.lookahead]
+    bounds: [1.0, 5.0]
+    scale: linear
+  sigma:
+    keys: [guidance.sigma_y, guidance.sigma_z]
+    bounds: [0.05, 2.0]
+    scale: log
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+  h:
+    keys: [controller.h_1, controller.h_2, controller.h_3]
+    bounds: [0.5, 20.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: ilos-ndobs
+  study: tuning-realistic-case2
+  study_hash: e0e4c8e66099603b2056c7295d302982595229746bf3c9c3271e259901019905
+  training_draws: 4
+  training_seed: 12
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 0.9784013942682763
+  default_objective_value: 1.5373905459941954
+  gains_at_bounds: []
+  auvbench_version: 0.1.0

@@ -1,0 +1,61 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
+  sliding-mode control -- tuned by auvbench tune on tuning-realistic-case2'
+name: los-ndobs-tuned
+guidance: {type: los, lookahead: 1.878795191506427}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.6243165773331752,
+  k_psi: 1.5026997822968122, k_u: 1.0, k_q: 1.5290278350220834, k_r: 0.3190920859420331,
+  h_1: 3.102190956886891, h_2: 3.102190956886891, h_3: 3.102190956886891, k_delta_1: 0.9925824662317541,
+  k_delta_2: 0.9925824662317541, k_delta_3: 0.9925824662317541, epsilon: 0.05, T_f: 0.05,
+  u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
+thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
+search:
+  lookahead:
+    keys: [guidance.lookahead]
+    bounds: [1.0, 5.0]
+    scale: linear
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+  h:
+    keys: [controller.h_1, controller.h_2, controller.h_3]
+    bounds: [0.5, 20.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: los-ndobs
+  study: tuning-realistic-case2
+  study_hash: e0e4c8e66099603b2056c7295d302982595229746bf3c9c3271e259901019905
+  training_draws: 4
+  training_seed: 12
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 1.0364330387169234
+  default_objective_value: 1.544095095642005
+  gains_at_bounds: [k_delta]
+  auvbench_version: 0.1.0

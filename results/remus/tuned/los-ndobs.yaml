@@ -1,0 +1,61 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
+  sliding-mode control -- tuned by auvbench tune on tuning-remus-case2'
+name: los-ndobs-tuned
+guidance: {type: los, lookahead: 2.079937751412866}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 4.340527821341328,
+  k_psi: 1.2672419862246735, k_u: 1.0, k_q: 4.672352269048709, k_r: 5.3228518030844665,
+  h_1: 13.464205780683793, h_2: 13.464205780683793, h_3: 13.464205780683793, k_delta_1: 0.20816547923977072,
+  k_delta_2: 0.20816547923977072, k_delta_3: 0.20816547923977072, epsilon: 0.05, T_f: 0.05,
+  u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
+thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
+search:
+  lookahead:
+    keys: [guidance.lookahead]
+    bounds: [1.0, 5.0]
+    scale: linear
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+  h:
+    keys: [controller.h_1, controller.h_2, controller.h_3]
+    bounds: [0.5, 20.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: los-ndobs
+  study: tuning-remus-case2
+  study_hash: b463a74da640bd5c95fc10cb48cb8927f26a96aed8d91dae9b173d3e72120190
+  training_draws: 4
+  training_seed: 12
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 2.4877746412726665
+  default_objective_value: 3.0998221628345117
+  gains_at_bounds: []
+  auvbench_version: 0.1.0

@@ -1,0 +1,66 @@
+# Written by auvbench; the provenance section says how these gains were found.
+description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
+  control (NDO-ABSC) -- tuned by auvbench tune on tuning-remus-case2'
+name: ndo-absc-tuned
+guidance: {type: alos, k_alpha: 0.1199360858781577, k_beta: 1.121153706085929, k_ct: 1.0,
+  k_cu: 1.0}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 2.588945296153354,
+  k_psi: 0.5057838047308062, k_u: 1.0, k_q: 7.331499602701318, k_r: 0.20280336677173028,
+  h_1: 12.036308468225618, h_2: 12.036308468225618, h_3: 12.036308468225618, k_delta_1: 0.0005354569975201805,
+  k_delta_2: 0.0005354569975201805, k_delta_3: 0.0005354569975201805, epsilon: 0.05,
+  T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
+thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
+search:
+  k_alpha:
+    keys: [guidance.k_alpha]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_beta:
+    keys: [guidance.k_beta]
+    bounds: [0.05, 5.0]
+    scale: log
+  k_theta:
+    keys: [controller.k_theta]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_psi:
+    keys: [controller.k_psi]
+    bounds: [0.5, 8.0]
+    scale: log
+  k_q:
+    keys: [controller.k_q]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_r:
+    keys: [controller.k_r]
+    bounds: [0.2, 10.0]
+    scale: log
+  k_delta:
+    keys: [controller.k_delta_1, controller.k_delta_2, controller.k_delta_3]
+    bounds: [0.0001, 1.0]
+    scale: log
+  h:
+    keys: [controller.h_1, controller.h_2, controller.h_3]
+    bounds: [0.5, 20.0]
+    scale: log
+provenance:
+  made_by: auvbench tune
+  tuned_from: ndo-absc
+  study: tuning-remus-case2
+  study_hash: b463a74da640bd5c95fc10cb48cb8927f26a96aed8d91dae9b173d3e72120190
+  training_draws: 4
+  training_seed: 12
+  search_seed: 0
+  budget: 1024
+  simulations: 1024
+  objective:
+    metrics: [y_e_rmse, z_e_rmse]
+    divergence_penalty: 10.0
+    torque_penalty: 1.0
+  objective_value: 3.786720196588553
+  default_objective_value: 15.986261758713754
+  gains_at_bounds: [k_psi, k_r]
+  auvbench_version: 0.1.0
