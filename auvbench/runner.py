@@ -26,6 +26,8 @@ from auvbench.errors import ConfigError, PluginError
 from auvbench.guidance import guidance_params
 from auvbench.layout import (
     ID3,
+    IP,
+    IPHI,
     IS,
     IXPS,
     IXQ,
@@ -176,6 +178,9 @@ def prepare(
     X0 = np.zeros(n_states(scenario))
     for i, name in enumerate(PLANT_STATES):
         X0[i] = scenario.initial[name] + offsets.get(name, 0.0)
+    if scenario.plant_model != "table1":  # roll, where the plant has it
+        X0[IPHI] = scenario.initial.get("phi", 0.0) + offsets.get("phi", 0.0)
+        X0[IP] = scenario.initial.get("p", 0.0) + offsets.get("p", 0.0)
     engine.initialise(X0, pr, tab, mp)
     every = round(scenario.output_interval / scenario.dt) if store else scenario.n_steps
     n_window = round(scenario.window_start / scenario.dt)

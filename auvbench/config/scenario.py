@@ -271,6 +271,11 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         if spec.plant.scale or spec.plant.set:
             raise ConfigError(f"{source}: plant: perturbations of the Table 1 entries apply to table1 vehicles only")
     plant = _perturbed(vehicle, spec.plant, source)
+    initial = spec.initial.model_dump(exclude_defaults=True, include={"phi", "p"})  # roll: only where given
+    initial = {**spec.initial.model_dump(exclude={"phi", "p"}), **initial}
+    if plant_model == "table1" and ("phi" in initial or "p" in initial):
+        key = "phi" if "phi" in initial else "p"
+        raise ConfigError(f"{source}: initial.{key}: the {plant_model} plant has no roll (5-DOF); a 6-DOF vehicle has")
     params, (s0, s1) = _path(spec, source)
     schedules = {}
     for group in ("current", "disturbance"):
@@ -287,7 +292,7 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         "plant": table1_of(plant),
         "path": {"type": spec.path.type, **numbers, **({"points": points} if points else {}), "s_range": [s0, s1]},
         "schedules": {k: dump_schedule(v) for k, v in schedules.items()},
-        "initial": spec.initial.model_dump(),
+        "initial": initial,
         "duration": spec.duration,
         "dt": spec.dt,
         "output_interval": out_dt,
@@ -310,7 +315,7 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         path_params={**numbers, **({"points": points} if points else {})},
         s_range=(s0, s1),
         schedules=schedules,
-        initial=spec.initial.model_dump(),
+        initial=initial,
         duration=spec.duration,
         dt=spec.dt,
         output_interval=out_dt,

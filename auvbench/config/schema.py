@@ -83,6 +83,8 @@ class InitialSpec(_Strict):
     w_r: float
     q: float
     r: float
+    phi: float = 0.0  # roll and roll rate: 6-DOF plants only
+    p: float = 0.0
 
 
 class PathSpec(BaseModel):

@@ -129,11 +129,13 @@ def _check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None
     for i, key in enumerate((draws.get("plant") or {}).get("keys") or []):
         if key not in TABLE1_FIELDS:
             raise ConfigError(f"{source}: draws.plant.keys[{i}]: not a Table 1 parameter: {key!r}")
+    known = [
+        *scenario.initial,
+        *(k for k in ("phi", "p") if scenario.plant_model != "table1" and k not in scenario.initial),
+    ]
     for key in draws.get("initial", {}):
-        if key not in scenario.initial:
-            raise ConfigError(
-                f"{source}: draws.initial.{key}: not an initial-state entry (known: {', '.join(scenario.initial)})"
-            )
+        if key not in known:
+            raise ConfigError(f"{source}: draws.initial.{key}: not an initial-state entry (known: {', '.join(known)})")
     for group, dist_key in distributions(draws):
         dist = _dig(draws, group)
         lo_hi = dist.get("uniform")

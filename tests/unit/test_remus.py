@@ -307,3 +307,21 @@ def test_open_loop_agrees_with_dop853_on_the_same_equations(remus):
         x = sol.y[:, -1]
     scale = np.maximum(np.abs(x), 1e-3)
     assert np.max(np.abs(ours - x) / scale) < 1e-6
+
+
+def test_initial_roll_is_a_6dof_entry_and_matches_dop853_from_a_rolled_start(remus):
+    rm, fins, _ = remus
+    start = {"x": 0.0, "y": 0.0, "z": 0.0, "theta": 0.05, "psi": 0.3, "u_r": 1.0, "v_r": 0.1, "w_r": -0.05,
+             "q": 0.02, "r": -0.03, "phi": 0.3, "p": 0.1}  # fmt: skip
+    sc = load_scenario("remus-open-loop", {"duration": 20.0, "initial": start, "output_interval": 1.0})
+    res = run(sc, load_method("remus-step"))
+    names = ("x", "y", "z", "phi", "theta", "psi", "u_r", "v_r", "w_r", "p", "q", "r", "n_prop", "delta_s", "delta_r")
+    ours = res.states[-1, [STATES.index(n) for n in names]]
+    x0 = np.array([start.get(n, 0.0) for n in names])
+    d5 = math.radians(5.0)
+    sol = solve_ivp(lambda t, s: reference_rates(rm, fins, s, (1525.0, -d5, d5)), (0.0, 20.0), x0, method="DOP853",
+                    rtol=1e-12, atol=1e-12)  # fmt: skip
+    x = sol.y[:, -1]
+    assert np.max(np.abs(ours - x) / np.maximum(np.abs(x), 1e-3)) < 1e-6
+    with pytest.raises(Exception, match="initial.phi: the table1 plant has no roll"):
+        load_scenario("case2", {"initial": {**start, "phi": 0.3}})
