@@ -29,7 +29,7 @@ run: install
 	auvbench table --paper
 	auvbench report
 
-# Equal-budget tuning of the four, on the ideal, the realistic and the REMUS vehicle (a few minutes each on two
+# Equal-budget tuning of the four, on the ideal, the realistic and the REMUS vehicle (about 7 minutes each on two
 # cores); rewrites the committed results/tuned/, results/realism/tuned/ and results/remus/tuned/ summaries the
 # report reads.
 tune: install
