@@ -36,7 +36,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("config", ("config",)),
     ("engine", ("closed_loop", "engine", "external")),
     ("run", ("results", "runner")),
-    ("studies", ("batch", "stats", "study", "tuning")),
+    ("studies", ("batch", "stats", "aggregate", "study", "tuning")),
     ("report", ("report",)),
     ("top", ("api", "cli", "bench", "")),  # "" is the package itself (auvbench/__init__.py)
 ]

@@ -1,0 +1,90 @@
+"""Aggregate statistics across runs and scenario families, as benchmarks of neighbouring fields report them.
+
+Definitions (errors: lower is better; a failed run has an infinite error):
+
+- interquartile mean (IQM): the mean of the middle 50 % of the values, scipy.stats.trim_mean(x, 0.25)
+  (Agarwal et al., "Deep RL at the edge of the statistical precipice", NeurIPS 2021 — rliable);
+- stratified bootstrap: resample the runs of each stratum (a scenario family) with replacement, separately,
+  and recompute the statistic on the union; the 95 % interval is the 2.5 and 97.5 percentiles (rliable);
+- probability of improvement of A over B on paired draws: P(A beats B) = mean over draws of
+  1[a < b] + 1/2 1[a = b] (both failed: a tie);
+- performance profile of a method at tau: the fraction of draws on which its error is within tau times the
+  best method's error on that draw (Dolan and More, Math. Program. 2002);
+- normalised score of an error e in a family: 1 - e / w, w the largest mean error of the family's baseline
+  methods (0: as bad as the worst baseline on average, 1: zero error), -inf for a failed run.
+
+Issue 15 builds the suite and scoreboard on these; this module holds the definitions, tested against
+hand-computed values in tests/unit/test_aggregate.py.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+TAUS = np.linspace(1.0, 10.0, 91)  # the performance profile's grid
+
+
+def iqm(values) -> float:
+    """Interquartile mean: the mean of the values between the 25th and 75th percentiles (trimmed 25 % each)."""
+    from scipy.stats import trim_mean
+
+    x = np.asarray(values, dtype=float)
+    if x.size == 0:
+        return float("nan")
+    return float(trim_mean(x, 0.25))
+
+
+def stratified_bootstrap_ci(
+    strata: Sequence[np.ndarray],
+    statistic: Callable[[np.ndarray], float],
+    reps: int = 2000,
+    seed: int = 0,
+    level: float = 0.95,
+) -> tuple[float, float, float]:
+    """(statistic of the union, low, high): the percentile interval of ``statistic`` over ``reps`` stratified
+    bootstrap resamples (each stratum resampled with replacement to its own size)."""
+    groups = [np.asarray(g, dtype=float) for g in strata if len(g)]
+    if not groups:
+        return float("nan"), float("nan"), float("nan")
+    rng = np.random.default_rng(seed)
+    point = statistic(np.concatenate(groups))
+    draws = np.empty(reps)
+    for k in range(reps):
+        draws[k] = statistic(np.concatenate([g[rng.integers(0, g.size, g.size)] for g in groups]))
+    tail = 100.0 * (1.0 - level) / 2.0
+    low, high = np.percentile(draws, [tail, 100.0 - tail])
+    return float(point), float(low), float(high)
+
+
+def wins(a, b) -> np.ndarray:
+    """Per paired draw: 1 where error a < b, 1/2 where equal (both failed included), 0 where a > b."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return np.where(a < b, 1.0, np.where(a == b, 0.5, 0.0))
+
+
+def probability_of_improvement(a, b) -> float:
+    """P(A beats B) on paired draws (see the module's definition)."""
+    w = wins(a, b)
+    return float(w.mean()) if w.size else float("nan")
+
+
+def performance_profile(errors, taus=TAUS) -> np.ndarray:
+    """(n_methods, n_taus): per method, the fraction of draws (rows of ``errors``, one column per method) on
+    which its error is within tau times the best error of that draw. A draw whose best error is 0 counts a
+    method within every tau only if its own error is 0; a draw on which every method failed counts for none."""
+    e = np.asarray(errors, dtype=float)
+    best = e.min(axis=1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):  # inf / inf on draws where every method failed
+        ratio = np.where(best > 0.0, e / np.where(best > 0.0, best, 1.0), np.where(e == 0.0, 1.0, np.inf))
+    ratio = np.where(np.isfinite(best), ratio, np.inf)
+    return np.array([[float(np.mean(ratio[:, j] <= t)) for t in taus] for j in range(e.shape[1])])
+
+
+def normalised_scores(errors, worst_baseline_mean: float) -> np.ndarray:
+    """1 - e / w per run (w: the family's largest mean error among the baselines); -inf for failed runs."""
+    e = np.asarray(errors, dtype=float)
+    if not worst_baseline_mean > 0.0:
+        raise ValueError(f"normalised_scores: the worst baseline mean must be > 0, got {worst_baseline_mean}")
+    return np.where(np.isfinite(e), 1.0 - e / worst_baseline_mean, -np.inf)

@@ -1,0 +1,78 @@
+"""The aggregate statistics (auvbench.aggregate) on hand-computed arrays, and their properties."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from auvbench.aggregate import (
+    TAUS,
+    iqm,
+    normalised_scores,
+    performance_profile,
+    probability_of_improvement,
+    stratified_bootstrap_ci,
+    wins,
+)
+
+
+def test_iqm_is_the_mean_of_the_middle_half():
+    assert iqm([1, 2, 3, 4, 5, 6, 7, 8]) == pytest.approx((3 + 4 + 5 + 6) / 4)  # drops 1, 2 and 7, 8
+    assert iqm([10, 0, 0, 0]) == pytest.approx(0.0)  # one outlier of four is trimmed
+    assert iqm([1.0, 2.0, 3.0, 100.0, -100.0, 4.0, 5.0, 6.0]) == pytest.approx((2 + 3 + 4 + 5) / 4)
+    assert math.isnan(iqm([]))
+
+
+def test_wins_and_probability_of_improvement_by_hand():
+    a, b = [1.0, 2.0, 3.0, math.inf], [2.0, 2.0, 1.0, math.inf]
+    assert list(wins(a, b)) == [1.0, 0.5, 0.0, 0.5]  # lower error wins; both failed: a tie
+    assert probability_of_improvement(a, b) == pytest.approx(2.0 / 4)
+    assert probability_of_improvement([1.0, math.inf], [math.inf, 1.0]) == pytest.approx(0.5)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.tuples(st.floats(0, 10), st.floats(0, 10)), min_size=1, max_size=30))
+def test_probability_of_improvement_is_complementary(pairs):
+    a, b = np.array(pairs).T
+    assert probability_of_improvement(a, b) + probability_of_improvement(b, a) == pytest.approx(1.0)
+
+
+def test_performance_profile_by_hand():
+    # three draws, two methods: ratios to the best are (1, 2), (1.5, 1), (1, inf: B failed)
+    e = np.array([[1.0, 2.0], [3.0, 2.0], [4.0, math.inf]])
+    prof = performance_profile(e, taus=[1.0, 1.5, 2.0, 10.0])
+    assert prof[0].tolist() == pytest.approx([2 / 3, 1.0, 1.0, 1.0])
+    assert prof[1].tolist() == pytest.approx([1 / 3, 1 / 3, 2 / 3, 2 / 3])
+    both_failed = performance_profile(np.array([[math.inf, math.inf]]), taus=[10.0])
+    assert both_failed.tolist() == [[0.0], [0.0]]
+    assert performance_profile(np.array([[0.0, 1.0]]), taus=[10.0]).tolist() == [[1.0], [0.0]]
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.lists(st.floats(0.01, 10), min_size=3, max_size=3), min_size=1, max_size=20))
+def test_profiles_are_monotone_and_some_method_is_best_on_each_draw(rows):
+    prof = performance_profile(np.array(rows))
+    assert np.all(np.diff(prof, axis=1) >= 0.0)
+    assert prof[:, 0].sum() >= 1.0 - 1e-12  # at tau = 1 the best of each draw counts (ties count twice)
+    assert TAUS[0] == 1.0 and TAUS[-1] == 10.0
+
+
+def test_normalised_scores_by_hand():
+    s = normalised_scores([0.0, 0.5, 1.0, 2.0, math.inf], 1.0)
+    assert s.tolist() == [1.0, 0.5, 0.0, -1.0, -math.inf]
+    with pytest.raises(ValueError):
+        normalised_scores([1.0], 0.0)
+
+
+def test_stratified_bootstrap_keeps_each_stratum_size_and_brackets_the_point():
+    a, b = np.array([1.0, 2.0, 3.0]), np.array([10.0, 20.0])
+    point, low, high = stratified_bootstrap_ci([a, b], np.mean, reps=500, seed=3)
+    assert point == pytest.approx(np.mean([1, 2, 3, 10, 20]))
+    assert low <= point <= high
+    # each resample keeps 3 values of a and 2 of b: the mean can never fall below (3*1 + 2*10) / 5
+    assert low >= (3 * 1.0 + 2 * 10.0) / 5 - 1e-12 and high <= (3 * 3.0 + 2 * 20.0) / 5 + 1e-12
+    assert stratified_bootstrap_ci([a, b], np.mean, reps=500, seed=3) == (point, low, high)  # seeded
+    constant = stratified_bootstrap_ci([np.ones(4), 2 * np.ones(3)], iqm, reps=200)
+    assert constant[1] == constant[2] == pytest.approx(constant[0])
