@@ -27,34 +27,12 @@ RHO = 1026.0
 #: The allocation inverts the fin maps at no less than this relative speed (m/s): below it fins give little.
 U_MIN = 0.3
 
-NO_FINS = FinsModel(
-    RHO,
-    1.0,
-    1.0,
-    1.0,
-    1.0,
-    1.0,
-    1.0,
-    0.0,
-    0.0,
-    0.0,
-    1.0,
-    0.0,
-    0.0,
-    -1.0,
-    0.0,
-    0.0,
-    1.0,
-    math.inf,
-    0.0,
-    0.0,
-    -1.0,
-    0.0,
-    0.0,
-    1.0,
-    math.inf,
-    U_MIN,
-)
+#: The placeholder of a run with ideal actuators (the engine's Problem always carries the record): no fin
+#: area and no propeller, harmless values elsewhere (x < 0 as a fin's position must be).
+NO_FINS = FinsModel(**dict.fromkeys(FinsModel._fields, 0.0))._replace(
+    rho=RHO, diameter=1.0, kt_0=1.0, kt_max=1.0, kq_0=1.0, kq_max=1.0, j_max=1.0,
+    t_prop=1.0, t_s=1.0, t_r=1.0, x_s=-1.0, x_r=-1.0, stall_s=math.inf, stall_r=math.inf, u_min=U_MIN,
+)  # fmt: skip
 
 
 def fins_model(spec: dict[str, Any], scale: float = 1.0) -> FinsModel:

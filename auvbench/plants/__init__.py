@@ -19,4 +19,4 @@ PLANTS = {"table1": TABLE1, "remus100": REMUS100}
 GRAVITY = 9.81
 
 #: The placeholder of a run whose plant is not REMUS (the engine's Problem always carries the record).
-NO_REMUS = Remus(*([1.0] * 28), 1, 0.0)  # type: ignore[arg-type]
+NO_REMUS = Remus(**dict.fromkeys(Remus._fields, 1.0))._replace(strips=1, roll_torque=0.0)

@@ -14,13 +14,13 @@ the 6-DOF model near straight, level flight at the design speed u_d:
 
 from __future__ import annotations
 
+import math
+
 from auvbench.plants.remus100 import Remus
 
 
 def nominal_table1(rm: Remus, u_d: float) -> dict[str, float]:
     """The 21 Table 1 entries of the controllers' model of ``rm`` at the design speed ``u_d`` [m/s]."""
-    import math
-
     fade = math.exp(-rm.fade * u_d)
     dx = rm.L / rm.strips
     xs = [-rm.L / 2.0 + i * dx for i in range(rm.strips + 1)]

@@ -6,8 +6,11 @@ eta = (x, y, z, phi, theta, psi) and the body velocities relative to the water n
 the actuators (rpm n, stern planes delta_s, rudder delta_r) are states of their own. Everything about the
 centre of the hull (CO); the centre of gravity is z_g below it, the centre of buoyancy at the CO.
 
-    M nu_r' = tau + tau_liftdrag + tau_crossflow - (C_RB(nu_r) + C_A(nu_r) + D(U_r)) nu_r - g(eta)   (8.4)
-    eta' = [R(Theta) nu_r[0:3] + v_c ; T(Theta) nu_r[3:6]]                                         (2.40)
+    M nu_r' = tau + tau_liftdrag + tau_crossflow - (C_RB(nu_r) + C_A(nu_r) + D(U_r)) nu_r - g(eta)   (R1)
+    eta' = [R(Theta) nu_r[0:3] + v_c ; T(Theta) nu_r[3:6]]                                         (R2)
+
+(R1) is the PVS's remus100.dynamics (Fossen 2021, §8.4.2), (R2) its gnc.attitudeEuler with gnc.Rzyx and
+gnc.Tzyx (zyx Euler angles, Fossen 2021, §2.2); each function below names the PVS function it follows.
 
 with v_c the earth-frame current. The PVS integrates the velocity over ground nu = nu_r + nu_c with
 nu' = nu_c' + M^-1 (...), nu_c' its hand-written current derivative; for the yaw-rotated constant current it
@@ -149,7 +152,7 @@ def cross(a0, a1, a2, b0, b1, b2):
 
 @kernel
 def coriolis_rigid(rm: Remus, u, v, w, p, q, r):
-    """C_RB(nu) nu of M_RB about the CO (Fossen 2021, eq. 3.63 through m2c): with a = M_RB nu,
+    """C_RB(nu) nu of M_RB about the CO, as the PVS's gnc.m2c(M_RB, nu) builds it: with a = M_RB nu,
     [nu_2 x a_1 ; nu_1 x a_1 + nu_2 x a_2]."""
     mz = rm.m * rm.z_g
     a0, a1, a2 = rm.m * u + mz * q, rm.m * v - mz * p, rm.m * w
@@ -214,7 +217,7 @@ def restoring(rm: Remus, phi, theta):
 
 @kernel
 def rotation(phi, theta, psi):
-    """The nine entries of R_zyx(phi, theta, psi), row by row (Fossen 2021, eq. 2.18)."""
+    """The nine entries of R_zyx(phi, theta, psi), row by row (gnc.Rzyx; of (R2))."""
     cf, sf = math.cos(phi), math.sin(phi)
     ct, st = math.cos(theta), math.sin(theta)
     cp, sp = math.cos(psi), math.sin(psi)
@@ -238,7 +241,7 @@ def current_body(phi, theta, psi, cu, cv, cw):
 
 @kernel
 def euler_kinematics(phi, theta, psi, u, v, w, p, q, r, cu, cv, cw):
-    """eta' (Fossen 2021, eq. 2.40): R(Theta) nu_r[0:3] + v_c and T(Theta) omega."""
+    """eta' of (R2): R(Theta) nu_r[0:3] + v_c and T(Theta) omega (gnc.Rzyx, gnc.Tzyx)."""
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation(phi, theta, psi)
     cf, sf, ct, tt = math.cos(phi), math.sin(phi), math.cos(theta), math.tan(theta)
     return (
@@ -282,7 +285,7 @@ def mass_solve(rm: Remus, f0, f1, f2, f3, f4, f5):
 
 @kernel
 def remus_rates(rm: Remus, a: FinsModel, eta, nu, act, current, dist):
-    """(eta', nu_r') of eq. (8.4) at eta = (x, y, z, phi, theta, psi), nu = nu_r, act = (n [rpm], delta_s,
+    """(eta', nu_r') of (R1) and (R2) at eta = (x, y, z, phi, theta, psi), nu = nu_r, act = (n [rpm], delta_s,
     delta_r [rad]), the earth-frame current (cu, cv, cw) and disturbance accelerations (u, v, w, q, r)."""
     _, _, _, phi, theta, psi = eta
     u, v, w, p, q, r = nu

@@ -9,6 +9,7 @@ and navigation) when that is stored.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -65,7 +66,7 @@ def _table(out: Path, case: str, table1: str | None, by_key):
             row[f"{key} REMUS"] = metric_value(rec, key)
         row["REMUS run"] = run_status(rec)
         roll = _max_roll(out, case, m)
-        row["max |phi| (deg)"] = "-" if roll is None else f"{roll * 57.29577951308232:.1f}"
+        row["max |phi| (deg)"] = "-" if roll is None else f"{math.degrees(roll):.1f}"
         if not rec.get("diverged") and rec.get("sat_stern") is not None:
             row["saturated: prop / stern / rudder"] = (
                 f"{rec['sat_prop']:.0%} / {rec['sat_stern']:.0%} / {rec['sat_rudder']:.0%}"
@@ -85,7 +86,7 @@ def _open_loop_lines(out: Path, cases: list[str], by_key) -> list[str]:
             radius = f"a turning radius of {abs(u / r):.1f} m" if abs(r) > 1e-6 else "no turn"
             lines.append(
                 f"{case} / {m}: after {df['t'].iloc[-1]:.0f} s, u = {u:.2f} m/s and r = {r:.3f} rad/s over the last "
-                f"30 s ({radius}), max |phi| {df['phi'].abs().max() * 57.29577951308232:.1f} deg, "
+                f"30 s ({radius}), max |phi| {math.degrees(df['phi'].abs().max()):.1f} deg, "
                 f"rpm {df['n_prop'].iloc[-1]:.0f}"
             )
     return lines

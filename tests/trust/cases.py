@@ -72,6 +72,12 @@ def vehicle(**changes) -> dict:
 
 RUN = ["run", "case2", "--method", "ndo-absc", "--set", "case2.duration=1.0"]
 
+
+def run_file(sb: Path, scenario: str) -> list[str]:
+    """`auvbench run SCENARIO -m ndo-absc --out <sandbox>/out`: the command of most file cases."""
+    return ["run", scenario, "-m", "ndo-absc", "--out", str(sb / "out")]
+
+
 # ------------------------------------------------------------------------------ names that become paths
 
 for _i, (_name, _regex) in enumerate(
@@ -112,13 +118,13 @@ def _set_abs(sb):
 @case("names", "scenario-file-dots")
 def _dots(sb):
     path = _yaml(sb / "...yaml", scenario())
-    return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"expected an identifier"
+    return run_file(sb, path), 2, r"expected an identifier"
 
 
 @case("names", "scenario-file-space")
 def _space(sb):
     path = _yaml(sb / "my case.yaml", scenario())
-    return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"expected an identifier"
+    return run_file(sb, path), 2, r"expected an identifier"
 
 
 @case("names", "study-file-dots")
@@ -188,14 +194,14 @@ for _cmd in ("table", "report", "plot"):
 def _big(sb):
     path = sb / "big.yaml"
     path.write_text(yaml.safe_dump(scenario()) + "#" + "x" * 1_200_000 + "\n")
-    return ["run", str(path), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"big.yaml: .*MB.*limit"
+    return run_file(sb, str(path)), 2, r"big.yaml: .*MB.*limit"
 
 
 @case("bounds", "nesting-50000")
 def _deep(sb):
     path = sb / "deep.yaml"
     path.write_text("description: deep\nx: " + "[" * 50_000 + "]" * 50_000 + "\n")
-    return ["run", str(path), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"deep.yaml: .*nest"
+    return run_file(sb, str(path)), 2, r"deep.yaml: .*nest"
 
 
 @case("bounds", "alias-bomb")
@@ -205,7 +211,7 @@ def _bomb(sb):
         lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]")
     lines.append("description: *a9")
     (sb / "bomb.yaml").write_text("\n".join(lines) + "\n")
-    return ["run", str(sb / "bomb.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"bomb.yaml: .*alias"
+    return run_file(sb, str(sb / "bomb.yaml")), 2, r"bomb.yaml: .*alias"
 
 
 @case("bounds", "alias-bomb-method")
@@ -248,7 +254,7 @@ def _grid2(sb):
 def _gm(sb):
     data = scenario(duration=300.0)
     data["current"]["u"] = [{"start": 0.0, "terms": [{"kind": "gauss-markov", "a": 0.1, "tau": 10.0, "step": 1e-9}]}]
-    return ["run", _yaml(sb / "gm.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"AUVBENCH_MAX"
+    return run_file(sb, _yaml(sb / "gm.yaml", data)), 2, r"AUVBENCH_MAX"
 
 
 @case("bounds", "duration-1e9")
@@ -317,7 +323,7 @@ def _study_sweep(sb):
 def _dup(sb, kind):
     if kind == "scenario":
         text = (ROOT / "case2.yaml").read_text() + "dt: 0.02\n"
-        return ["run", str(_write(sb / "dup.yaml", text)), "-m", "ndo-absc", "--out", str(sb / "out")]
+        return run_file(sb, str(_write(sb / "dup.yaml", text)))
     if kind == "method":
         text = (ROOT / "methods" / "ndo-absc.yaml").read_text() + "description: again\n"
         return ["run", "case2", "-m", str(_write(sb / "dup.yaml", text)), "--out", str(sb / "out")]
@@ -348,13 +354,13 @@ for _kind in ("scenario", "method", "study"):
 def _latin_vehicle(sb):
     (sb / "v.yaml").write_bytes((ROOT / "vehicles" / "table1.yaml").read_bytes() + b"# \xff\xfe\n")
     path = _yaml(sb / "s.yaml", scenario(vehicle=str(sb / "v.yaml")))
-    return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"not UTF-8 text"
+    return run_file(sb, path), 2, r"not UTF-8 text"
 
 
 @case("bounds", "binary-scenario")
 def _binary(sb):
     (sb / "b.yaml").write_bytes(bytes(range(256)))
-    return ["run", str(sb / "b.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"b.yaml: not UTF-8"
+    return run_file(sb, str(sb / "b.yaml")), 2, r"b.yaml: not UTF-8"
 
 
 # ------------------------------------------------------------------------------ physics
@@ -379,7 +385,7 @@ for _id, _change, _regex in _VEHICLE_BAD:
     def _veh(sb, _change=_change, _regex=_regex):
         _yaml(sb / "v.yaml", vehicle(**_change))
         path = _yaml(sb / "s.yaml", scenario(vehicle=str(sb / "v.yaml")))
-        return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, _regex
+        return run_file(sb, path), 2, _regex
 
 
 for _id, _plant, _regex in [
@@ -392,7 +398,7 @@ for _id, _plant, _regex in [
     @case("physics", f"plant-{_id}")
     def _plant_bad(sb, _plant=_plant, _regex=_regex):
         path = _yaml(sb / "s.yaml", scenario(plant=_plant))
-        return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, _regex
+        return run_file(sb, path), 2, _regex
 
 
 @case("physics", "set-plant-scale-zero")
@@ -404,14 +410,14 @@ def _set_plant(sb):
 def _nan_wp(sb):
     text = (ROOT / "waypoints-case1.yaml").read_text().replace("[0.0, 0.0, 0.0]", "[.nan, 0.0, 0.0]", 1)
     path = _write(sb / "wp.yaml", text)
-    return ["run", str(path), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"path.points"
+    return run_file(sb, str(path)), 2, r"path.points"
 
 
 @case("physics", "inf-in-waypoints")
 def _inf_wp(sb):
     text = (ROOT / "waypoints-case1.yaml").read_text().replace("[0.0, 0.0, 0.0]", "[0.0, .inf, 0.0]", 1)
     path = _write(sb / "wp.yaml", text)
-    return ["run", str(path), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"path.points"
+    return run_file(sb, str(path)), 2, r"path.points"
 
 
 for _key, _value in [("initial.psi", ".nan"), ("dt", ".inf"), ("duration", ".nan"), ("path.amplitude", ".inf")]:
@@ -467,7 +473,7 @@ def realistic(**changes) -> dict:
 
 
 def _run_realistic(sb: Path, data: dict) -> list[str]:
-    return ["run", _yaml(sb / "r.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")]
+    return run_file(sb, _yaml(sb / "r.yaml", data))
 
 
 @case("realism", "sweep-authority-of-ideal-actuators")
@@ -852,38 +858,38 @@ def _plugin_study(sb):
 @case("files", "scenario-is-a-folder")
 def _folder(sb):
     (sb / "d.yaml").mkdir()
-    return ["run", str(sb / "d.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"d.yaml"
+    return run_file(sb, str(sb / "d.yaml")), 2, r"d.yaml"
 
 
 @case("files", "scenario-empty-file")
 def _empty(sb):
     (sb / "e.yaml").write_text("")
-    return ["run", str(sb / "e.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"e.yaml: expected a mapping"
+    return run_file(sb, str(sb / "e.yaml")), 2, r"e.yaml: expected a mapping"
 
 
 @case("files", "scenario-a-list")
 def _list(sb):
     (sb / "l.yaml").write_text("- 1\n- 2\n")
-    return ["run", str(sb / "l.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"l.yaml: expected a mapping"
+    return run_file(sb, str(sb / "l.yaml")), 2, r"l.yaml: expected a mapping"
 
 
 @case("files", "python-tag")
 def _pytag(sb):
     (sb / "p.yaml").write_text("description: !!python/object/apply:os.system ['touch pwned']\n")
-    return ["run", str(sb / "p.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"p.yaml: not valid YAML"
+    return run_file(sb, str(sb / "p.yaml")), 2, r"p.yaml: not valid YAML"
 
 
 @case("files", "tabs-in-yaml")
 def _tabs(sb):
     (sb / "t.yaml").write_text("description: x\n\tdt: 0.01\n")
-    return ["run", str(sb / "t.yaml"), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"t.yaml: not valid YAML"
+    return run_file(sb, str(sb / "t.yaml")), 2, r"t.yaml: not valid YAML"
 
 
 @case("files", "vehicle-unknown-key")
 def _veh_key(sb):
     _yaml(sb / "v.yaml", vehicle(mass=3.0))
     path = _yaml(sb / "s.yaml", scenario(vehicle=str(sb / "v.yaml")))
-    return ["run", path, "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"v.yaml: mass: unknown key"
+    return run_file(sb, path), 2, r"v.yaml: mass: unknown key"
 
 
 @case("files", "study-scenario-missing")
@@ -903,11 +909,11 @@ def _search(sb):
 def _wp2(sb):
     data = yaml.safe_load((ROOT / "waypoints-case1.yaml").read_text())
     data["path"]["points"] = [[0, 0, 0], [1, 1, 1]]
-    return ["run", _yaml(sb / "w.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"path.points"
+    return run_file(sb, _yaml(sb / "w.yaml", data)), 2, r"path.points"
 
 
 @case("files", "schedule-start-order")
 def _order(sb):
     data = scenario()
     data["current"]["u"][2]["start"] = 50.0
-    return ["run", _yaml(sb / "s.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")], 2, r"increasing order"
+    return run_file(sb, _yaml(sb / "s.yaml", data)), 2, r"increasing order"
