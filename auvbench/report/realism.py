@@ -24,6 +24,7 @@ from auvbench.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, nu
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
 from auvbench.report.evidence import Cell, Study, read_study
 from auvbench.report.tables import stored_metrics
+from auvbench.report.tuning import mean_ci
 from auvbench.results import read_manifest
 
 PREFIX = "realistic-"
@@ -90,13 +91,6 @@ def metric_value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:
     if rec.get("diverged"):
         return "failed"
     return format(rec[key], fmt)
-
-
-def _mean_ci(mean, low, high) -> str:
-    """'0.123 [0.110, 0.140]', or 'all failed' when no run survived (no mean)."""
-    if mean is None or mean != mean:
-        return "all failed"
-    return f"{mean:.3f} [{low:.3f}, {high:.3f}]"
 
 
 def _feasibility(out: Path, case: str, method: str) -> list[str]:
@@ -208,11 +202,7 @@ def study_table(study: Study, ideal: Study | None, label: str = "realistic"):
             s = s[(s["method"] == m) & (s["point"] == 0)]
             for key in KEYS:
                 r = s[s["metric"] == key].iloc[0]
-                row[f"{key} {column}"] = (
-                    "all failed"
-                    if r["n_ok"] == 0
-                    else f"{r['mean']:.3f} [{r['mean_ci_low']:.3f}, {r['mean_ci_high']:.3f}]"
-                )
+                row[f"{key} {column}"] = mean_ci(r, 3)
             r = s[s["metric"] == KEYS[0]].iloc[0]
             row[f"failed {column}"] = (
                 f"{r['failure_rate']:.0%} [{r['failure_rate_ci_low']:.0%}, {r['failure_rate_ci_high']:.0%}]"
@@ -275,12 +265,7 @@ def tuned_blocks(out: Path, where: Path = TUNED, title: str = "Gains tuned under
     for name, st in h["stats"].items():
         row = {"method": name}
         for key in KEYS:
-            s = st[key]
-            row[key] = (
-                "all failed"
-                if s.get("mean") is None
-                else f"{s['mean']:.3f} [{s['mean_ci_low']:.3f}, {s['mean_ci_high']:.3f}]"
-            )
+            row[key] = mean_ci(st[key], 3)
         row["failed"] = f"{st[KEYS[0]]['failure_rate']:.0%}"
         rows.append(row)
     return [

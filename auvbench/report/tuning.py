@@ -12,11 +12,13 @@ from auvbench.report.tables import stored_metrics
 from auvbench.tuning import POPULATION, RANK_METRICS
 
 
-def mean_ci(stats: dict) -> str:
-    """'mean [low, high]' of a held-out summary, or 'all failed' (no mean)."""
-    if stats.get("mean") is None:
+def mean_ci(stats, digits: int = 4) -> str:
+    """'mean [low, high]' of a summary (a held-out record or a study summary row), or 'all failed' when no
+    run survived (the mean is None or NaN)."""
+    mean = stats.get("mean")
+    if mean is None or mean != mean:
         return "all failed"
-    return f"{stats['mean']:.4f} [{stats['mean_ci_low']:.4f}, {stats['mean_ci_high']:.4f}]"
+    return f"{mean:.{digits}f} [{stats['mean_ci_low']:.{digits}f}, {stats['mean_ci_high']:.{digits}f}]"
 
 
 def _number(value, fmt: str) -> str:
