@@ -73,6 +73,7 @@ from auvbench.metrics import (
     A_ABS_RUDDER,
     A_ABS_STERN,
     A_N,
+    A_OUT,
     A_PEAK_M,
     A_PEAK_N,
     A_PEAK_X,
@@ -88,6 +89,7 @@ from auvbench.metrics import (
     A_ZE_ABS,
     A_ZE_SQ,
     N_ACC,
+    TARGETS,
 )
 
 __all__ = ["MethodParams", "Problem", "closed_loop", "flow_signals"]
@@ -211,6 +213,15 @@ def accumulate_actuators(acc, X, sig) -> None:
 
 
 @kernel
+def track_targets(acc, sig, n: int) -> None:
+    """Mark step n in each fixed target's accumulator when the path error is outside it (metrics.TARGETS)."""
+    err = max(abs(sig[S_YE]), abs(sig[S_ZE]))
+    for k in range(len(TARGETS)):
+        if err > TARGETS[k]:
+            acc[A_OUT[k]] = n + 1.0
+
+
+@kernel
 def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored, pr) -> int:
     """Book-keeping of step n at (t, X): store the row when due (every `every` steps, the last one, or a
     failure), and add its signals to the metrics when inside the window and not failed. Returns the new
@@ -221,6 +232,8 @@ def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG,
         XS[stored, :] = X
         SIG[stored, :] = sig0
         stored += 1
+    if status == FAIL_NONE:
+        track_targets(acc, sig0, n)
     if status == FAIL_NONE and n >= n_window:
         accumulate(acc, sig0)
         if pr.actuation == FINS:

@@ -19,7 +19,8 @@ METRIC_KEYS = tuple("x_e_mae x_e_rmse y_e_mae y_e_rmse z_e_mae z_e_rmse peak_X p
 #: the sums of |e| and e^2 of x_e, y_e, z_e, and the running peaks of |X_tau|, |M_tau|, |N_tau|.
 ACC = tuple(
     "n x_e_abs x_e_sq y_e_abs y_e_sq z_e_abs z_e_sq peak_X peak_M peak_N "
-    "sat_prop sat_stern sat_rudder travel_stern travel_rudder abs_stern abs_rudder".split()
+    "sat_prop sat_stern sat_rudder travel_stern travel_rudder abs_stern abs_rudder "
+    "out_0.5 out_0.2 out_0.1".split()
 )
 N_ACC = len(ACC)
 A_N = ACC.index("n")
@@ -39,6 +40,14 @@ A_TRAVEL_STERN = ACC.index("travel_stern")
 A_TRAVEL_RUDDER = ACC.index("travel_rudder")
 A_ABS_STERN = ACC.index("abs_stern")
 A_ABS_RUDDER = ACC.index("abs_rudder")
+
+#: Fixed targets (COCO-style): the path error eps, m, that a run must enter and then stay within, both
+#: |y_e| <= eps and |z_e| <= eps. The accumulator out_<eps> holds 1 + the last step at which a run was
+#: outside (0: never), over every step from t = 0, the metrics window aside.
+TARGETS = (0.5, 0.2, 0.1)
+A_OUT = tuple(ACC.index(f"out_{eps:g}") for eps in TARGETS)
+#: The keys of the fixed-target times: s from t = 0 until the run is within the target for good.
+TARGET_KEYS = tuple(f"t_within_{eps:g}" for eps in TARGETS)
 
 #: Metrics of runs with the vehicle's actuators: the share of steps at which each actuator's command hit its
 #: limit, the fin travel (integral of |delta'| dt, rad) and the mean |delta| (rad).
@@ -85,6 +94,16 @@ def actuator_metrics(acc, dt: float) -> dict[str, float]:
         "mean_abs_stern": float(acc[A_ABS_STERN] / n),
         "mean_abs_rudder": float(acc[A_ABS_RUDDER] / n),
     }
+
+
+def target_times(acc, dt: float, n_steps: int, failed: bool) -> dict[str, float]:
+    """TARGET_KEYS: the time after which the run stays within each target to its end (0 if never outside;
+    inf if outside at its last step, or failed); the accumulator counts steps, so the time is that count x dt."""
+    out = {}
+    for key, slot in zip(TARGET_KEYS, A_OUT, strict=True):
+        steps = acc[slot]
+        out[key] = math.inf if failed or steps > n_steps else float(steps * dt)
+    return out
 
 
 def relative_deviation(ours: float, paper: float) -> float:

@@ -51,7 +51,14 @@ from auvbench.layout import (
     SIGNALS,
     STATES,
 )
-from auvbench.metrics import A_N, ACTUATOR_METRIC_KEYS, METRIC_KEYS, actuator_metrics, from_accumulators
+from auvbench.metrics import (
+    A_N,
+    ACTUATOR_METRIC_KEYS,
+    METRIC_KEYS,
+    actuator_metrics,
+    from_accumulators,
+    target_times,
+)
 from auvbench.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.plants import GRAVITY, NO_REMUS, PLANTS
 from auvbench.plants.remus100 import remus_model
@@ -274,6 +281,8 @@ def outcome(out: engine.EngineOutput, missing=None, inp: engine.EngineInputs | N
     values = dict.fromkeys(METRIC_KEYS, missing) if failed else from_accumulators(out.acc)
     if inp is not None and inp.problem.actuation == FINS:
         values.update(dict.fromkeys(ACTUATOR_METRIC_KEYS, missing) if failed else actuator_metrics(out.acc, inp.dt))
+    if inp is not None:
+        values.update(target_times(out.acc, inp.dt, inp.n_steps, failed))
     return {
         **values,
         "diverged": failed,

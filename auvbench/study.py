@@ -160,8 +160,11 @@ def _chunk_path(folder: Path, task: Task) -> Path:
     return folder / "chunks" / f"{task.key}.csv"
 
 
-#: The first line of a chunk file: its row count and the sha256 of the CSV text after this line.
-_CHUNK_HEADER = "#auvbench-chunk rows={rows} sha256={digest}\n"
+#: The first line of a chunk file: its format, row count and the sha256 of the CSV text after this line. The
+#: format changes when the rows gain or lose columns (2: the fixed-target times), so that a chunk written by an
+#: older auvbench is recomputed rather than read with missing columns.
+CHUNK_FORMAT = 2
+_CHUNK_HEADER = "#auvbench-chunk format={format} rows={rows} sha256={digest}\n"
 
 
 def _write_chunk(folder: Path, task: Task, rows: list[dict[str, Any]]) -> None:
@@ -169,7 +172,9 @@ def _write_chunk(folder: Path, task: Task, rows: list[dict[str, Any]]) -> None:
 
     body = pd.DataFrame(rows).to_csv(index=False, float_format="%.17g")
     digest = hashlib.sha256(body.encode()).hexdigest()
-    atomic_write_text(_chunk_path(folder, task), _CHUNK_HEADER.format(rows=len(rows), digest=digest) + body)
+    atomic_write_text(
+        _chunk_path(folder, task), _CHUNK_HEADER.format(format=CHUNK_FORMAT, rows=len(rows), digest=digest) + body
+    )
 
 
 def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
@@ -181,14 +186,16 @@ def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
     except (OSError, UnicodeDecodeError):
         return None, "not readable text"
     head, _, body = text.partition("\n")
-    m = re.fullmatch(r"#auvbench-chunk rows=(\d+) sha256=([0-9a-f]{64})", head)
+    m = re.fullmatch(r"#auvbench-chunk (?:format=(\d+) )?rows=(\d+) sha256=([0-9a-f]{64})", head)
     if not m:
         return None, "no checksum line"
-    if hashlib.sha256(body.encode()).hexdigest() != m.group(2):
+    if m.group(1) != str(CHUNK_FORMAT):
+        return None, f"written by an older auvbench (chunk format {m.group(1) or 1}, now {CHUNK_FORMAT})"
+    if hashlib.sha256(body.encode()).hexdigest() != m.group(3):
         return None, "checksum mismatch"
     want = (task.last - task.first) * len(task.study.methods)
-    if int(m.group(1)) != want or body.count("\n") != want + 1:
-        return None, f"{m.group(1)} rows, expected {want}"
+    if int(m.group(2)) != want or body.count("\n") != want + 1:
+        return None, f"{m.group(2)} rows, expected {want}"
     return body, ""
 
 

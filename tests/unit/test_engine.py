@@ -195,3 +195,39 @@ def test_rate_limit_actuator_law():
     assert saturate(5.0, 3.0) == 3.0 and saturate(-5.0, 3.0) == -3.0 and saturate(1.0, math.inf) == 1.0
     assert rate_limited_rate(10.0, 0.0, 0.05, 50.0) == 50.0  # (10 - 0) / 0.05 = 200 > 50: slewing
     assert rate_limited_rate(1.0, 0.0, 0.05, 50.0) == pytest.approx(20.0)  # first-order inside the limit
+
+
+def test_fixed_target_times_equal_the_stored_trajectory():
+    """t_within_eps: the time after the last step with max(|y_e|, |z_e|) > eps, from t = 0 (metrics.TARGETS)."""
+    from auvbench.metrics import TARGET_KEYS, TARGETS
+    from auvbench.runner import outcome, prepare, simulate
+
+    sc = load_scenario("case1", {"duration": 60.0, "output_interval": 0.01, "metrics": {"window_start": 30.0}})
+    method = load_method("los-ndobs")
+    df = run(sc, method).to_pandas()
+    inp = prepare(sc, method, store=False)
+    out, _ = simulate(method, inp, sc.vehicle)
+    got = outcome(out, missing=float("nan"), inp=inp)
+    err = np.maximum(df["y_e"].abs().to_numpy(), df["z_e"].abs().to_numpy())
+    seen = 0
+    for key, eps in zip(TARGET_KEYS, TARGETS, strict=True):
+        outside = np.flatnonzero(err > eps)
+        if outside.size == 0:
+            want = 0.0
+        elif outside[-1] == len(err) - 1:
+            want = math.inf
+        else:
+            want = df["t"].to_numpy()[outside[-1] + 1]
+            seen += 1
+        assert got[key] == pytest.approx(want, abs=1e-9), key
+    assert seen >= 1  # at least one target entered within the run: the case is not trivial
+
+
+def test_target_times_by_hand():
+    from auvbench.metrics import A_OUT, N_ACC, target_times
+
+    acc = np.zeros(N_ACC)
+    acc[A_OUT[0]], acc[A_OUT[1]], acc[A_OUT[2]] = 0.0, 250.0, 1001.0  # never outside; step 249; the last step
+    t = target_times(acc, 0.01, 1000, failed=False)
+    assert list(t.values()) == [0.0, 2.5, math.inf]
+    assert set(target_times(acc, 0.01, 1000, failed=True).values()) == {math.inf}
