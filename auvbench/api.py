@@ -13,7 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.config import Method, Scenario, Study, load_method, load_scenario, load_study
+from auvbench.config import Method, Scenario, Study, Suite, load_method, load_scenario, load_study
 from auvbench.errors import UsageError
 from auvbench.paper import PAPER_CASES, PAPER_METHODS
 from auvbench.results import RunResult
@@ -173,6 +173,40 @@ def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list
     return chosen, wanted
 
 
+def _check_scheduler(scheduler) -> None:
+    if scheduler:
+        from auvbench.batch import check_scheduler_address
+
+        check_scheduler_address(scheduler)
+        try:
+            import dask.distributed  # noqa: F401
+        except ImportError:
+            raise UsageError("--scheduler needs dask: pip install 'auvbench[dask]'") from None
+
+
+def load_suite_for(ref: str, methods: list[str], n: int | None, seed: int | None, scheduler):
+    """A suite for the given method names or paths ('all': the paper's four), checked before any run."""
+    from auvbench.config import load_suite
+    from auvbench.plugins import check_methods
+
+    chosen = [load_method(r) for r in expand(methods, PAPER_METHODS, "method")]
+    suite = load_suite(ref, chosen, runs=n, seed=seed)
+    for fam in suite.families:
+        check_methods(fam.study.methods, fam.study.scenario.vehicle)
+    _check_scheduler(scheduler)
+    return suite
+
+
+def suite(suite: Suite, out: Path, jobs: int, scheduler: str | None = None, progress_bar=True, connect_timeout=10.0):
+    """Run a suite and write its scoreboard (json, csv, md) and figures under <out>/suites/<suite>/."""
+    from auvbench.report.suite import write_suite_report
+    from auvbench.suite import run_suite
+
+    result = run_suite(suite, out, jobs, scheduler, progress_bar, connect_timeout)
+    write_suite_report(result.folder, result.board)
+    return result
+
+
 def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params: list[str] | None, scheduler):
     """A study and its sweep grid, checked before any run (bounds, user laws built, dask importable)."""
     from auvbench.config import parse_sweep
@@ -187,14 +221,7 @@ def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params:
             raise UsageError(f"{study.name}: no sweep: give --param NAME=LO:HI:N or a `sweep:` section")
         check_grid(study, grid, "--param" if params else f"{Path(study.source).name}: sweep")
     check_methods(study.methods, study.scenario.vehicle)
-    if scheduler:
-        from auvbench.batch import check_scheduler_address
-
-        check_scheduler_address(scheduler)
-        try:
-            import dask.distributed  # noqa: F401
-        except ImportError:
-            raise UsageError("--scheduler needs dask: pip install 'auvbench[dask]'") from None
+    _check_scheduler(scheduler)
     return study, grid
 
 

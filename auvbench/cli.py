@@ -1,4 +1,5 @@
-"""The command-line interface: thin typer commands over auvbench.api (the only module importing typer).
+"""The command-line interface: thin typer commands over auvbench.api (with :mod:`auvbench.cli_base`, the
+shared group and options, and :mod:`auvbench.cli_suite`, the suite command, the only modules importing typer).
 
 A user's mistake (bad YAML, unknown name, missing results) is one line on stderr and exit code 2; a run
 that fails (diverges) is reported, the other runs go on, and the command exits with 1 at the end. Every
@@ -14,112 +15,22 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from typer.core import TyperGroup
 
-from auvbench.errors import AuvbenchError, UsageError
-
-INTERRUPTED = 130  # the shell's code for a process ended by Ctrl-C
-
-
-class _Commands(TyperGroup):
-    """The command group: every AuvbenchError, and every mistake on the command line that click finds (an
-    option that is not a number, an unknown option), becomes one line on stderr and its exit code."""
-
-    def invoke(self, ctx):
-        try:
-            return super().invoke(ctx)
-        except AuvbenchError as exc:
-            typer.echo(f"error: {exc}", err=True)
-            raise typer.Exit(exc.exit_code) from None
-
-    def main(self, *args, standalone_mode: bool = True, **kwargs):
-        if not standalone_mode:
-            return super().main(*args, standalone_mode=False, **kwargs)
-        try:
-            code = super().main(*args, standalone_mode=False, **kwargs)
-        except typer.exceptions.TyperException as exc:  # click's errors (typer carries its own click)
-            if type(exc).__name__ == "NoArgsIsHelpError":
-                exc.show()
-            else:
-                message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
-                typer.echo(f"error: {' '.join(message.split())}", err=True)
-            sys.exit(getattr(exc, "exit_code", 2))
-        except typer.Abort:
-            typer.echo("error: interrupted", err=True)
-            sys.exit(INTERRUPTED)
-        if code == INTERRUPTED:
-            typer.echo("error: interrupted", err=True)
-        sys.exit(code if isinstance(code, int) else 0)
-
-
-app = typer.Typer(
-    cls=_Commands,
-    add_completion=False,
-    no_args_is_help=True,
-    help="auvbench: reproduce and extend the 3D path-following comparison of NDO-ABSC, ALOS+BS, LOS+NDOBS "
-    "and ILOS+NDOBS for an underactuated AUV.",
+from auvbench import cli_suite
+from auvbench.cli_base import (
+    INTERRUPTED,
+    JobsOption,
+    OutOption,
+    SchedulerOption,
+    SeedOption,
+    TimeoutOption,
+    _at_least,
+    _destination,
+    _jobs,
+    _positive,
+    app,
 )
-
-OutOption = Annotated[Path, typer.Option("--out", "-o", help="Results folder (read and written).")]
-JobsOption = Annotated[int | None, typer.Option("--jobs", "-j", help="Local workers (default: all cores).")]
-SeedOption = Annotated[int | None, typer.Option("--seed", help="Seed (default: the study's).")]
-SchedulerOption = Annotated[
-    str | None,
-    typer.Option(
-        "--scheduler",
-        envvar="AUVBENCH_SCHEDULER",
-        help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes.",
-    ),
-]
-TimeoutOption = Annotated[
-    float, typer.Option("--connect-timeout", help="Seconds to reach the Dask scheduler before giving up.")
-]
-
-
-def _at_least(value, low, option: str, kind: str = "an integer"):
-    """An option's value, refused in one line below its lower bound (None passes: the default applies)."""
-    if value is not None and not value >= low:
-        raise UsageError(f"{option}: expected {kind} >= {low}, got {value}")
-    return value
-
-
-def _positive(value: float, option: str) -> float:
-    if not value > 0:
-        raise UsageError(f"{option}: expected a number of seconds > 0, got {value}")
-    return value
-
-
-def _version(value: bool) -> None:
-    if value:
-        from auvbench._version import __version__
-
-        typer.echo(f"auvbench {__version__}")
-        raise typer.Exit()
-
-
-@app.callback()
-def _main(
-    version: Annotated[
-        bool, typer.Option("--version", callback=_version, is_eager=True, help="Show the version and exit.")
-    ] = False,
-) -> None:
-    pass
-
-
-def _jobs(jobs: int | None) -> int:
-    from auvbench.batch import default_jobs
-
-    return _at_least(jobs, 1, "--jobs") or default_jobs()
-
-
-def _destination(out: Path, warm: bool = True) -> None:
-    """--out checked before any work; then the engine compiled (once per install) before any timed run."""
-    from auvbench import api
-    from auvbench.io import check_destination
-
-    check_destination(out)
-    if warm:
-        api.warm_up(lambda text: typer.echo(text, err=True))
+from auvbench.errors import UsageError
 
 
 @app.command()
@@ -411,6 +322,9 @@ def calibrate(
     typer.echo(f"wrote {out}/calibration.md, {out}/calibration.json, {out}/calibrated/*.yaml")
 
 
+app.command()(cli_suite.suite)
+
+
 @app.command("list")
 def list_() -> None:
     """Show the bundled scenarios and methods, one line each."""
@@ -431,14 +345,16 @@ def list_() -> None:
 def schema(
     out: Annotated[Path, typer.Option("--out", "-o", help="Folder for the JSON Schema files.")] = Path("."),
 ) -> None:
-    """Write JSON Schemas of the scenario, method and vehicle files (for editors that check YAML)."""
+    """Write JSON Schemas of the scenario, method, vehicle, study and suite files (for editors that check YAML)
+    and of the suite's scoreboard.json."""
     import json
 
     from auvbench.config.schema import json_schema
     from auvbench.io import atomic_write_text
+    from auvbench.scoreboard import json_schema as scoreboard_schema
 
     _destination(out, warm=False)
-    for kind, sch in json_schema().items():
+    for kind, sch in {**json_schema(), "scoreboard": scoreboard_schema()}.items():
         path = out / f"auvbench-{kind}.schema.json"
         atomic_write_text(path, json.dumps(sch, indent=2) + "\n")
         typer.echo(f"wrote {path}")

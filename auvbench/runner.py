@@ -21,6 +21,7 @@ from auvbench.actuators import ACTUATIONS, FINS, NO_FINS, RHO, fins_model
 from auvbench.actuators.forces import actuator_params
 from auvbench.closed_loop import OBSERVER_INPUTS
 from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
+from auvbench.config.method import incompatibility
 from auvbench.control import control_params
 from auvbench.errors import ConfigError, PluginError
 from auvbench.guidance import guidance_params
@@ -163,16 +164,9 @@ def prepare(
     ``store`` False only the first and last rows are kept (studies). ``run`` (a study's run index) seeds the
     sensor errors with the scenario's seed.
     """
-    if scenario.control_every and method.controller == "python":
-        raise ConfigError(
-            f"{method.name}: a python controller runs under continuous control only; "
-            f"{scenario.name} sets control.rate_hz"
-        )
-    if method.direct and scenario.actuation != "vehicle":
-        raise ConfigError(
-            f"{method.name}: controller.commands: rpm and fin commands need a scenario with `actuators: vehicle`; "
-            f"{scenario.name} has ideal actuators (give `thrust:` forces instead)"
-        )
+    why = incompatibility(scenario, method)
+    if why:
+        raise ConfigError(why)
     tab = env.pack({**scenario.schedules, **method.thrust}, scenario.duration)
     plant = None
     if conditions is not None or sweep is not None:

@@ -200,26 +200,31 @@ def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
 
 
 def run_chunks(
-    tasks: list[Task], folder: Path, jobs: int, scheduler: str | None = None, progress=None, connect_timeout=10.0
+    tasks: list[Task], folder, jobs: int, scheduler: str | None = None, progress=None, connect_timeout=10.0
 ) -> dict:
     """Run every task whose chunk is not on disk yet, or is damaged (recomputed); returns counts, the damaged
-    chunks with the reason, and the executor used."""
-    remove_stale_temporaries(folder / "chunks")
+    chunks with the reason, and the executor used. ``folder`` is the study's folder, or a function giving the
+    folder of each task (a suite runs the tasks of all its families in one pool)."""
+    folder_of = folder if callable(folder) else (lambda _t: folder)
+    for f in {folder_of(t) for t in tasks}:
+        remove_stale_temporaries(f / "chunks")
     damaged = []
     todo = []
     for t in tasks:
-        path = _chunk_path(folder, t)
+        path = _chunk_path(folder_of(t), t)
         if not path.exists():
             todo.append(t)
             continue
         body, why = _chunk_body(path, t)
         if body is None:
-            damaged.append((t.key, why))
+            damaged.append((f"{t.study.name}/{t.key}" if callable(folder) else t.key, why))
             path.unlink(missing_ok=True)
             todo.append(t)
-    n_methods = len(tasks[0].study.methods)
-    computed = sum(t.last - t.first for t in todo) * n_methods
-    on_disk = sum(t.last - t.first for t in tasks) * n_methods - computed
+
+    def sims(ts):
+        return sum((t.last - t.first) * len(t.study.methods) for t in ts)
+
+    computed = sims(todo)
     counts = {
         "chunks": len(tasks),
         "resumed_from": len(tasks) - len(todo),
@@ -227,20 +232,20 @@ def run_chunks(
         "damaged": damaged,
     }
     if progress is not None:
-        progress.update(on_disk)
+        progress.update(sims(tasks) - computed)
     if not todo:
         return {**counts, "executor": "none (all chunks on disk)"}
-    processes = batch.needs_processes(tasks[0].study.methods)
+    processes = batch.needs_processes(m for t in tasks for m in t.study.methods)
     for task, rows in batch.map_unordered(
         run_task,
         todo,
         jobs,
         processes,
         scheduler,
-        key=lambda t: f"auvbench-{folder.name}-{t.key}",
+        key=lambda t: f"auvbench-{folder_of(t).name}-{t.key}",
         connect_timeout=connect_timeout,
     ):
-        _write_chunk(folder, task, rows)
+        _write_chunk(folder_of(task), task, rows)
         if progress is not None:
             progress.update(len(rows))
     return {**counts, "executor": batch.describe(jobs, processes, scheduler)}
@@ -359,7 +364,11 @@ def run_study(
     start = time.perf_counter()
     with tqdm(total=total, desc=f"{study.name} ({kind})", unit="run", disable=None if progress_bar else True) as bar:
         info = run_chunks(tasks, folder, jobs, scheduler, bar, connect_timeout)
-    wall = time.perf_counter() - start
+    return collect_study(study, folder, tasks, kind, grid, info, time.perf_counter() - start)
+
+
+def collect_study(study: Study, folder: Path, tasks: list[Task], kind: str, grid, info: dict, wall: float):
+    """Read a study's finished chunks; write its runs table, summary.csv, paired.csv and study.json."""
     df = read_chunks(folder, tasks)
     runs_path = write_runs_table(folder, df)
     summary = summary_table(df, study)
@@ -378,7 +387,7 @@ def run_study(
         "reference": study.reference,
         "grid": {k: list(v) for k, v in grid.items()},
         "points": [dict(p) for p in points],
-        "simulations": total,
+        "simulations": sum(t.last - t.first for t in tasks) * len(study.methods),
         "chunks": info["chunks"],
         "chunks_resumed": info["resumed_from"],
         "chunks_damaged": [{"chunk": k, "why": w} for k, w in info["damaged"]],

@@ -36,9 +36,9 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("config", ("config",)),
     ("engine", ("closed_loop", "engine", "external")),
     ("run", ("results", "runner")),
-    ("studies", ("batch", "stats", "aggregate", "study", "tuning")),
+    ("studies", ("batch", "stats", "aggregate", "study", "tuning", "scoreboard", "suite")),
     ("report", ("report",)),
-    ("top", ("api", "cli", "bench", "")),  # "" is the package itself (auvbench/__init__.py)
+    ("top", ("api", "cli", "cli_base", "cli_suite", "bench", "")),  # "" is the package itself (auvbench/__init__.py)
 ]
 MAX_LINES = 500
 

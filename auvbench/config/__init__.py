@@ -1,8 +1,9 @@
-"""Configuration: the only package that reads scenario, method, vehicle and study files.
+"""Configuration: the only package that reads scenario, method, vehicle, study and suite files.
 
 Each file kind is parsed in one module (:mod:`~auvbench.config.scenario`, :mod:`~auvbench.config.method`,
-:mod:`~auvbench.config.study`) against its schema (:mod:`~auvbench.config.schema`); files are found by
-:mod:`~auvbench.config.files` and every mistake is one line (:mod:`~auvbench.config.messages`).
+:mod:`~auvbench.config.study`, :mod:`~auvbench.config.suite`) against its schema
+(:mod:`~auvbench.config.schema`); files are found by :mod:`~auvbench.config.files` and every mistake is one
+line (:mod:`~auvbench.config.messages`).
 """
 
 from auvbench.config.files import bundled_names, describe
@@ -10,6 +11,7 @@ from auvbench.config.method import Method, load_method, write_method_file
 from auvbench.config.scenario import Scenario, load_scenario, load_vehicle
 from auvbench.config.schema import json_schema
 from auvbench.config.study import PLANT_DRAW_KEYS, SWEEP_PARAMS, Study, load_study, parse_sweep
+from auvbench.config.suite import Family, Suite, load_suite
 from auvbench.errors import ConfigError
 from auvbench.io import canonical_hash as config_hash
 from auvbench.io import parse_yaml_value as parse_value
@@ -18,9 +20,11 @@ __all__ = [
     "PLANT_DRAW_KEYS",
     "SWEEP_PARAMS",
     "ConfigError",
+    "Family",
     "Method",
     "Scenario",
     "Study",
+    "Suite",
     "bundled_names",
     "config_hash",
     "describe",
@@ -28,6 +32,7 @@ __all__ = [
     "load_method",
     "load_scenario",
     "load_study",
+    "load_suite",
     "load_vehicle",
     "parse_sweep",
     "parse_value",

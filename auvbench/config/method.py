@@ -238,3 +238,19 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
     text = "# Written by auvbench; the provenance section says how these gains were found.\n"
     atomic_write_text(Path(path), text + dump_yaml(doc))
     return Path(path)
+
+
+def incompatibility(scenario, method: Method) -> str:
+    """Why a method cannot run a scenario (a config.Scenario) at all ('' if it can): the one check that
+    `prepare` and the suite share."""
+    if scenario.control_every and method.controller == "python":
+        return (
+            f"{method.name}: a python controller runs under continuous control only; "
+            f"{scenario.name} sets control.rate_hz"
+        )
+    if method.direct and scenario.actuation != "vehicle":
+        return (
+            f"{method.name}: controller.commands: rpm and fin commands need a scenario with `actuators: vehicle`; "
+            f"{scenario.name} has ideal actuators (give `thrust:` forces instead)"
+        )
+    return ""

@@ -1,4 +1,4 @@
-"""The pydantic schemas of the file kinds: scenario, method, vehicle and study.
+"""The pydantic schemas of the file kinds: scenario, method, vehicle, study and suite.
 
 Strict (a string is never a number), unknown keys are errors, and every model exports a JSON Schema for
 editors. What depends on registries or on several keys at once is checked by the loaders after this layer.
@@ -376,10 +376,31 @@ class StudyFile(_Strict):
     objective: ObjectiveSpec = ObjectiveSpec()  # for `auvbench tune`
 
 
+class FamilySpec(_Strict):
+    """One scenario family of a suite: a scenario, its per-run draws (the study draw format) and run count."""
+
+    name: str
+    group: str  # what the family stresses (paper, paths, currents, plant, realism, remus, ...)
+    scenario: str
+    runs: Annotated[int, Field(ge=1)]
+    description: str = ""
+    draws: DrawsSpec = DrawsSpec()
+
+
+class SuiteFile(_Strict):
+    description: str
+    seed: Annotated[int, Field(ge=0)]
+    baselines: Annotated[list[str], Field(min_length=1)] = ["alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"]
+    chunk_size: Annotated[int, Field(ge=1)] = 10
+    families: Annotated[list[FamilySpec], Field(min_length=1)]
+
+
 def json_schema() -> dict[str, Any]:
-    """JSON Schemas of the three file kinds, for editors that check YAML against a schema."""
+    """JSON Schemas of the file kinds, for editors that check YAML against a schema."""
     return {
         "scenario": ScenarioFile.model_json_schema(),
         "method": MethodFile.model_json_schema(),
         "vehicle": TypeAdapter(VehicleFile | RemusVehicleFile).json_schema(),  # Table 1, or a 6-DOF hull
+        "study": StudyFile.model_json_schema(),
+        "suite": SuiteFile.model_json_schema(),
     }

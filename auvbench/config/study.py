@@ -118,7 +118,7 @@ def _check_plant_factors(scenario: Scenario, keys, low: float, high: float, wher
         raise ConfigError(f"{where}: the plant would not be physical: {problems[0]}")
 
 
-def _check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None:
+def check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None:
     from auvbench import environment as env
     from auvbench.vehicle import TABLE1_FIELDS
 
@@ -208,7 +208,7 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
             f"{source}: reference: expected one of the study's methods ({', '.join(names)}), got {spec.reference!r}"
         )
     draws = spec.draws.model_dump(exclude_none=True)
-    _check_draws(draws, scenario, source)
+    check_draws(draws, scenario, source)
     sweep = {}
     for name, (lo, hi, n) in spec.sweep.items():
         _check_sweep_name(name, f"{source}: sweep")

@@ -1,5 +1,6 @@
 """Figures: the only package that imports matplotlib (Agg). Case figures (the paper's Figs 5-18) in
-:mod:`.case`, study figures in :mod:`.study`, the look of all of them in :mod:`.style`."""
+:mod:`.case`, study figures in :mod:`.study`, suite figures in :mod:`.suite`, the look of all of them in
+:mod:`.style`."""
 
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ from auvbench.report.figures.case import (
 )
 from auvbench.report.figures.study import METRIC_LABELS, fig_mc_boxes, fig_mc_ecdf, fig_sweep
 from auvbench.report.figures.style import FORMATS, PNG_DPI, T_START, label, plt, save, style, styles
+from auvbench.report.figures.suite import fig_poi, fig_profiles, fig_target_ecdf
 
 __all__ = [
     "DRAW",
@@ -42,9 +44,12 @@ __all__ = [
     "fig_mc_ecdf",
     "fig_path_3d",
     "fig_path_projections",
+    "fig_poi",
+    "fig_profiles",
     "fig_pitch",
     "fig_rates",
     "fig_sweep",
+    "fig_target_ecdf",
     "fig_velocities",
     "ilos_equivalent_angles",
     "label",

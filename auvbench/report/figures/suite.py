@@ -1,0 +1,81 @@
+"""Figures of a suite's scoreboard: performance profiles, fixed-target ECDFs per family, the probability-of-
+improvement matrix. Each draws from scoreboard.json's data only (so `auvbench report` can redraw them)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from auvbench.paper import numeral
+from auvbench.report.figures.study import _grid
+from auvbench.report.figures.style import label, legend, plt, styles
+
+
+def fig_profiles(board):
+    """Performance profiles (Dolan-More) of the path error over every paired draw of the common families."""
+    methods = board["methods"]
+    st = styles(methods)
+    fig, ax = plt.subplots(figsize=(6.0, 3.8), layout="constrained")
+    taus = np.asarray(board["profiles"]["taus"], dtype=float)
+    for m in methods:
+        curve = np.asarray([np.nan if v is None else v for v in board["profiles"]["curves"][m]], dtype=float)
+        ax.step(taus, curve, where="post", label=label(m), **st[m])
+    ax.set_xlabel(r"$\tau$: path error within $\tau$ times the best method's on the same draw")
+    ax.set_ylabel("fraction of draws")
+    ax.set_xscale("log")
+    ax.set_xticks([1, 2, 3, 5, 10], ["1", "2", "3", "5", "10"])
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3, which="both")
+    n = len(board["common_families"])
+    ax.set_title(f"{board['suite']}: performance profiles over {n} families (failed: never within)", fontsize=9)
+    legend(fig, [ax])
+    return fig
+
+
+def fig_target_ecdf(board):
+    """Per family: the fraction of (run, target) pairs whose run is within the target for good by time t
+    (targets |y_e|, |z_e| <= 0.5, 0.2, 0.1 m; COCO-style runtime ECDFs, never aggregated across families)."""
+    families = board["families"]
+    methods = board["methods"]
+    st = styles(methods)
+    fig, axes = _grid(len(families))
+    for ax, fam in zip(axes, families, strict=True):
+        for m in fam["methods"]:
+            y = np.asarray([np.nan if v is None else v for v in fam["ecdf"][m]], dtype=float)
+            t = np.linspace(0.0, fam["duration"], y.size)
+            ax.step(t, y, where="post", label=label(m), **st[m])
+        ax.set_title(fam["name"], fontsize=9)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("(run, target) pairs reached")
+        ax.set_ylim(0, 1.02)
+        ax.grid(alpha=0.3)
+    targets = ", ".join(f"{e:g}" for e in board["targets_m"])
+    fig.suptitle(f"{board['suite']}: time to stay within |y_e|, |z_e| <= {targets} m", fontsize=10)
+    legend(fig, axes)
+    return fig
+
+
+def fig_poi(board):
+    """The probability-of-improvement matrix: row method beats column method on a random draw (every family of
+    the common families weighs the same), with its 95 % stratified-bootstrap interval."""
+    methods = board["methods"]
+    p = np.array([[np.nan if c[0] is None else c[0] for c in row["over"]] for row in board["poi"]], dtype=float)
+    k = len(methods)
+    fig, ax = plt.subplots(figsize=(1.3 * k + 2.2, 1.0 * k + 1.4), layout="constrained")
+    im = ax.imshow(p, vmin=0.0, vmax=1.0, cmap="RdBu")
+    for i in range(k):
+        for j in range(k):
+            if i == j:
+                continue
+            lo, hi = board["poi"][i]["over"][j][1:]
+            text = f"{p[i, j]:.2f}" + ("" if lo is None else f"\n[{lo:.2f}, {hi:.2f}]")
+            ax.text(
+                j, i, text, ha="center", va="center", fontsize=7, color="black" if 0.25 < p[i, j] < 0.75 else "white"
+            )
+    names = [numeral(m) for m in methods]
+    ax.set_xticks(range(k), names)
+    ax.set_yticks(range(k), names)
+    ax.set_xlabel("over (column)")
+    ax.set_ylabel("P(row beats column)")
+    fig.colorbar(im, ax=ax, shrink=0.8)
+    ax.set_title(f"{board['suite']}: probability of improvement, path error", fontsize=9)
+    return fig

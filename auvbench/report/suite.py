@@ -1,0 +1,206 @@
+"""What a suite leaves for a reader: scoreboard.md and its figures (profiles.png, ecdf.png, poi.png), from
+scoreboard.json alone; and the text of `auvbench suite --compare`."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from auvbench.io import atomic_write_text
+from auvbench.paper import method_label
+
+FIGURES = ("profiles", "ecdf", "poi")
+
+
+def _num(v, fmt: str = ".3f") -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "—"
+    if isinstance(v, float) and math.isinf(v):
+        return "∞" if v > 0 else "−∞"
+    return format(v, fmt)
+
+
+def _ci(row: dict, key: str, fmt: str = ".3f") -> str:
+    if row.get(key) is None:
+        return "—"
+    return f"{_num(row[key], fmt)} [{_num(row.get(key + '_low'), fmt)}, {_num(row.get(key + '_high'), fmt)}]"
+
+
+def _failed(row: dict) -> str:
+    low, high = _num(row["failure_rate_low"], ".0%"), _num(row["failure_rate_high"], ".0%")
+    return f"{row['failures']}/{row['n']} [{low}, {high}]"
+
+
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return out + ["| " + " | ".join(r) + " |" for r in rows]
+
+
+def _time(v) -> str:
+    return "never" if v is None else f"{v:.0f} s"
+
+
+def headline(board: dict[str, Any]) -> list[str]:
+    """The aggregate table over the common families (used by scoreboard.md and the report)."""
+    common = board["common_families"]
+    rows = sorted(board["aggregate"], key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+    lines = [
+        f"Over the {len(common)} of {len(board['families'])} families that every method ran "
+        f"({', '.join(common) or 'none'}), best first:",
+        "",
+    ]
+    lines += _table(
+        ["method", "IQM normalised score [95 % CI]", "mean score [CI]", "failed [Wilson 95 %]"],
+        [[method_label(r["method"]), _ci(r, "score_iqm"), _ci(r, "score_mean"), _failed(r)] for r in rows],
+    )
+    lines += [
+        "",
+        "Normalised score of a run: max(1 − e / w, −1), e its path error sqrt(y_e RMSE² + z_e RMSE²) and w the "
+        "family's largest mean path error among the baselines; 1 is zero error, 0 the worst baseline on average, "
+        "−1 twice as bad or a failed run. Intervals: stratified bootstrap over the families (2,000 resamples).",
+    ]
+    return lines
+
+
+def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
+    """scoreboard.md: headline, per-family statistics, fixed targets, inputs, POI matrix, profiles."""
+    methods = board["methods"]
+    lines = [
+        f"# Scoreboard: {board['suite']}",
+        "",
+        board["description"],
+        "",
+        f"auvbench {board['auvbench_version']}, suite hash `{board['suite_hash'][:16]}`, seed {board['seed']}; "
+        f"baselines {', '.join(map(method_label, board['baselines']))}; methods "
+        f"{', '.join(map(method_label, methods))}. Every method runs on the same draws of a family (paired).",
+        "",
+        "## Standing",
+        "",
+        *headline(board),
+        "",
+        "## Per family (over the finished runs; failures beside)",
+        "",
+    ]
+    by_family: dict[str, list[dict]] = {}
+    for r in board["rows"]:
+        by_family.setdefault(r["family"], []).append(r)
+    rows = []
+    for fam in board["families"]:
+        for r in by_family.get(fam["name"], []):
+            rows.append(
+                [
+                    f"{fam['group']} / {fam['name']}",
+                    method_label(r["method"]),
+                    _ci(r, "score_iqm"),
+                    _ci(r, "y_e_rmse_iqm"),
+                    _ci(r, "z_e_rmse_iqm"),
+                    f"{_num(r['path_rmse_mean'])} / {_num(r['path_rmse_median'])}",
+                    _num(r["path_rmse_cvar95"]),
+                    _failed(r),
+                ]
+            )
+    lines += _table(
+        [
+            "family",
+            "method",
+            "score IQM [CI]",
+            "y_e RMSE IQM [CI] (m)",
+            "z_e RMSE IQM [CI] (m)",
+            "path error mean / median (m)",
+            "CVaR95 (m)",
+            "failed",
+        ],
+        rows,
+    )
+    eps = board["targets_m"]
+    lines += [
+        "",
+        "## Fixed targets",
+        "",
+        "Share of runs that enter and then stay within |y_e| ≤ ε and |z_e| ≤ ε (from t = 0), and the median "
+        "time to it (never: fewer than half do). ECDFs per family in `ecdf.png`.",
+        "",
+    ]
+    rows = []
+    for fam in board["families"]:
+        for r in by_family.get(fam["name"], []):
+            cells = [f"{_num(r[f'reached_{e:g}'], '.0%')} ({_time(r[f'median_t_{e:g}'])})" for e in eps]
+            rows.append([fam["name"], method_label(r["method"]), *cells])
+    lines += _table(["family", "method", *(f"ε = {e:g} m" for e in eps)], rows)
+    lines += ["", "## Inputs (medians of the peaks; saturation: share of steps at a limit, vehicle actuators)", ""]
+    rows = []
+    for fam in board["families"]:
+        for r in by_family.get(fam["name"], []):
+            sat = "/".join(_num(r[f"{s}_mean"], ".0%") for s in ("sat_prop", "sat_stern", "sat_rudder"))
+            peaks = [_num(r[f"{p}_median"], ".1f") for p in ("peak_X", "peak_M", "peak_N")]
+            rows.append([fam["name"], method_label(r["method"]), *peaks, sat])
+    lines += _table(["family", "method", "X (N)", "M (N m)", "N (N m)", "propeller/stern/rudder"], rows)
+    lines += ["", "## Probability of improvement (path error; row beats column on a random draw)", ""]
+    rows = []
+    for row in board["poi"]:
+        cells = [
+            "—" if other == row["method"] else f"{_num(c[0], '.2f')} [{_num(c[1], '.2f')}, {_num(c[2], '.2f')}]"
+            for other, c in zip(methods, row["over"], strict=True)
+        ]
+        rows.append([method_label(row["method"]), *cells])
+    lines += _table(["P(row > column)", *map(method_label, methods)], rows)
+    curves, taus = board["profiles"]["curves"], board["profiles"]["taus"]
+    at = {t: min(range(len(taus)), key=lambda i, t=t: abs(taus[i] - t)) for t in (1.0, 2.0, 5.0)}
+    lines += ["", "## Performance profiles (share of draws within τ × the best path error; `profiles.png`)", ""]
+    lines += _table(
+        ["method", "τ = 1 (best)", "τ = 2", "τ = 5"],
+        [[method_label(m), *(_num(curves[m][i], ".0%") for i in at.values())] for m in methods],
+    )
+    excluded = [(f["name"], e) for f in board["families"] for e in f["excluded"]]
+    if excluded:
+        lines += ["", "## Not run", ""]
+        lines += [f"- {name}: {e['why']}" for name, e in excluded]
+    lines += ["", "Figures: `profiles.png`, `ecdf.png`, `poi.png`.", ""]
+    if compared_note:
+        lines += [compared_note, ""]
+    return "\n".join(lines)
+
+
+def write_suite_report(folder: Path, board: dict[str, Any]) -> list[Path]:
+    """scoreboard.md and the three figures into a suite's folder."""
+    from auvbench.report import figures
+
+    atomic_write_text(folder / "scoreboard.md", scoreboard_markdown(board))
+    written = [folder / "scoreboard.md"]
+    for name, draw in zip(FIGURES, (figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi), strict=True):
+        fig = draw(board)
+        try:
+            written += figures.save(fig, folder / name, ("png",))
+        finally:
+            figures.plt.close(fig)
+    return written
+
+
+def comparison_text(result: dict[str, Any], show_all: bool = False) -> str:
+    """The lines `auvbench suite --compare` prints: the suites, then each significant difference."""
+    diffs = result["differences"]
+    counts = {v: sum(d["verdict"] == v for d in diffs) for v in ("significant", "within noise", "identical")}
+    lines = []
+    if not result["same_suite"]:
+        lines.append(
+            f"note: the suites differ ({result['suites'][0]} vs {result['suites'][1]}, different hashes): "
+            "the draws are not the same"
+        )
+    if result["versions"][0] != result["versions"][1]:
+        lines.append(f"auvbench {result['versions'][0]} vs {result['versions'][1]}")
+    for what, keys in (("only in A", result["only_in_a"]), ("only in B", result["only_in_b"])):
+        if keys:
+            lines.append(f"{what}: {', '.join(keys)}")
+    for d in diffs:
+        if d["verdict"] == "significant" or (show_all and d["verdict"] != "identical"):
+            a, b = d["a"], d["b"]
+            lines.append(
+                f"{d['verdict']}: {d['family']} / {d['method']} / {d['statistic']}: "
+                f"A {_num(a[0])} [{_num(a[1])}, {_num(a[2])}] vs B {_num(b[0])} [{_num(b[1])}, {_num(b[2])}]"
+            )
+    lines.append(
+        f"{counts['significant']} significant difference(s) (95 % intervals apart), {counts['within noise']} within "
+        f"noise, {counts['identical']} identical, of {len(diffs)} compared"
+    )
+    return "\n".join(lines)
