@@ -178,6 +178,8 @@ def test_schema_command(tmp_path):
     res = invoke("schema", "--out", str(tmp_path))
     assert res.exit_code == 0
     assert json.loads((tmp_path / "auvbench-scenario.schema.json").read_text())["title"] == "ScenarioFile"
+    assert json.loads((tmp_path / "auvbench-suite.schema.json").read_text())["title"] == "SuiteFile"
+    assert json.loads((tmp_path / "auvbench-scoreboard.schema.json").read_text())["$id"] == "auvbench-scoreboard/1"
 
 
 def test_parallel_runs_equal_serial_runs(tmp_path):

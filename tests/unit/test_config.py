@@ -200,8 +200,9 @@ def test_plant_perturbation_leaves_the_controller_model_alone(tmp_path):
 
 def test_json_schema_exports():
     schemas = json_schema()
-    assert set(schemas) == {"scenario", "method", "vehicle"}
+    assert set(schemas) == {"scenario", "method", "vehicle", "study", "suite"}
     assert "duration" in schemas["scenario"]["properties"]
+    assert "families" in schemas["suite"]["properties"] and "draws" in schemas["study"]["properties"]
 
 
 def test_gauss_markov_terms_are_validated(tmp_path):
