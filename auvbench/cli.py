@@ -327,11 +327,12 @@ app.command()(cli_suite.suite)
 
 @app.command("list")
 def list_() -> None:
-    """Show the bundled scenarios and methods, one line each."""
+    """Show the bundled scenarios, methods, vehicles, studies and suites, one line each."""
     from auvbench.config import bundled_names, describe
     from auvbench.plugins import entry_point_methods
 
-    for title, kind in (("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles"), ("studies", "studies")):
+    kinds = ("scenarios", ""), ("methods", "methods"), ("vehicles", "vehicles"), ("studies", "studies")
+    for title, kind in (*kinds, ("suites", "suites")):
         typer.echo(f"{title}:")
         names = bundled_names(kind)
         if kind == "methods":

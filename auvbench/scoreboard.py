@@ -135,6 +135,7 @@ def build(suite, families_runs) -> dict[str, Any]:
         "suite": suite.name,
         "description": suite.description,
         "suite_hash": suite.hash,
+        "draws_hash": suite.draws_hash,
         "seed": suite.seed,
         "baselines": list(suite.baselines),
         "methods": methods,
@@ -249,6 +250,7 @@ def json_schema() -> dict[str, Any]:
             "auvbench_version",
             "suite",
             "suite_hash",
+            "draws_hash",
             "seed",
             "baselines",
             "methods",
@@ -264,6 +266,7 @@ def json_schema() -> dict[str, Any]:
             "auvbench_version": {"type": "string"},
             "suite": {"type": "string"},
             "suite_hash": {"type": "string", "pattern": "^[0-9a-f]{64}$"},
+            "draws_hash": {"type": "string", "pattern": "^[0-9a-f]{64}$"},
             "seed": {"type": "integer"},
             "baselines": {"type": "array", "items": {"type": "string"}},
             "methods": {"type": "array", "items": {"type": "string"}},
@@ -305,7 +308,8 @@ COMPARED = (
 def compare(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
     """Every (family or the common families, method, statistic) the two scoreboards share, judged: identical,
     within noise (the two 95 % intervals overlap) or significant (they do not: a conservative test, about
-    p < 0.006 for two independent normal estimates). Also whether the suites and versions are the same."""
+    p < 0.006 for two independent normal estimates). Also whether the suites (methods included), the draws
+    and the versions are the same."""
 
     def keyed(board):
         out = {(r["family"], r["method"]): r for r in board["rows"]}
@@ -329,6 +333,7 @@ def compare(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
             found.append({"family": key[0], "method": key[1], "statistic": what, "a": pa, "b": pb, "verdict": verdict})
     return {
         "same_suite": a.get("suite_hash") == b.get("suite_hash"),
+        "same_draws": a.get("draws_hash") == b.get("draws_hash"),
         "versions": (a.get("auvbench_version"), b.get("auvbench_version")),
         "suites": (a.get("suite"), b.get("suite")),
         "only_in_a": sorted(f"{f}/{m}" for f, m in set(ra) - set(rb)),

@@ -46,3 +46,5 @@ def test_every_snippet_runs_as_written(tmp_path):
         ran += 1
     assert ran >= 3  # the API example, the tutorial's commands and its Python line
     assert (tmp_path / "tutorial" / "case2" / "pid" / "metrics.json").is_file()
+    board = tmp_path / "tutorial" / "suites" / "quick" / "scoreboard.json"
+    assert board.is_file() and '"pid"' in board.read_text()

@@ -55,6 +55,13 @@ class Suite:
         """sha256 of the resolved suite (families, draws, runs, seed, every method's resolved file)."""
         return canonical_hash(self.resolved)
 
+    @property
+    def draws_hash(self) -> str:
+        """sha256 of what fixes the draws (every family's scenario, draws, runs and seed), not the methods: two
+        scoreboards with the same draws_hash ran their methods on the same conditions."""
+        keep = ("study", "scenario", "draws", "runs", "seed")
+        return canonical_hash([{k: f.study.resolved[k] for k in keep} for f in self.families])
+
 
 def family_seed(seed: int, name: str) -> int:
     """The seed a family draws from (see the module docstring)."""

@@ -24,6 +24,7 @@ from auvbench.report.realism import TITLE as REALISM
 from auvbench.report.realism import realism_blocks, realistic_cases
 from auvbench.report.remus import TITLE as REMUS
 from auvbench.report.remus import remus_blocks, remus_cases
+from auvbench.report.suite import SUITE_TITLE, suite_blocks
 from auvbench.report.tables import merged, metrics_table, stored_metrics, window_note
 from auvbench.report.tuning import tuning_blocks
 
@@ -81,8 +82,10 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     tuning = tuning_blocks(out)
     realism = realism_blocks(out)
     remus = remus_blocks(out)
+    suite = suite_blocks(out)
     sections = ["Findings", "The paper's claims, checked"] + (["How the ranking depends on tuning"] if tuning else [])
-    sections += ([REALISM] if realism else []) + ([REMUS] if remus else []) + cases
+    sections += ([REALISM] if realism else []) + ([REMUS] if remus else []) + ([SUITE_TITLE] if suite else [])
+    sections += cases
     blocks: list[tuple[str, Any]] = [
         ("h1", "auvbench report: the NDO-ABSC comparison study, reproduced"),
         (
@@ -108,6 +111,7 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     blocks += tuning
     blocks += realism
     blocks += remus
+    blocks += suite
     table = metrics_table(out, paper=True)
     for case in cases:
         blocks.append(("h2", case))

@@ -32,6 +32,14 @@ def _failed(row: dict) -> str:
     return f"{row['failures']}/{row['n']} [{low}, {high}]"
 
 
+def poi_cells(board: dict[str, Any], row: dict[str, Any]) -> list[str]:
+    """One row of the probability-of-improvement matrix as text: 'p [low, high]', '—' on the diagonal."""
+    return [
+        "—" if other == row["method"] else f"{_num(c[0], '.2f')} [{_num(c[1], '.2f')}, {_num(c[2], '.2f')}]"
+        for other, c in zip(board["methods"], row["over"], strict=True)
+    ]
+
+
 def _table(header: list[str], rows: list[list[str]]) -> list[str]:
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     return out + ["| " + " | ".join(r) + " |" for r in rows]
@@ -41,10 +49,15 @@ def _time(v) -> str:
     return "never" if v is None else f"{v:.0f} s"
 
 
+def ranked(board: dict[str, Any]) -> list[dict[str, Any]]:
+    """The aggregate rows, best IQM normalised score first (undefined last)."""
+    return sorted(board["aggregate"], key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+
+
 def headline(board: dict[str, Any]) -> list[str]:
     """The aggregate table over the common families (used by scoreboard.md and the report)."""
     common = board["common_families"]
-    rows = sorted(board["aggregate"], key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+    rows = ranked(board)
     lines = [
         f"Over the {len(common)} of {len(board['families'])} families that every method ran "
         f"({', '.join(common) or 'none'}), best first:",
@@ -139,11 +152,7 @@ def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
     lines += ["", "## Probability of improvement (path error; row beats column on a random draw)", ""]
     rows = []
     for row in board["poi"]:
-        cells = [
-            "—" if other == row["method"] else f"{_num(c[0], '.2f')} [{_num(c[1], '.2f')}, {_num(c[2], '.2f')}]"
-            for other, c in zip(methods, row["over"], strict=True)
-        ]
-        rows.append([method_label(row["method"]), *cells])
+        rows.append([method_label(row["method"]), *poi_cells(board, row)])
     lines += _table(["P(row > column)", *map(method_label, methods)], rows)
     curves, taus = board["profiles"]["curves"], board["profiles"]["taus"]
     at = {t: min(range(len(taus)), key=lambda i, t=t: abs(taus[i] - t)) for t in (1.0, 2.0, 5.0)}
@@ -182,11 +191,13 @@ def comparison_text(result: dict[str, Any], show_all: bool = False) -> str:
     diffs = result["differences"]
     counts = {v: sum(d["verdict"] == v for d in diffs) for v in ("significant", "within noise", "identical")}
     lines = []
-    if not result["same_suite"]:
+    if not result["same_draws"]:
         lines.append(
-            f"note: the suites differ ({result['suites'][0]} vs {result['suites'][1]}, different hashes): "
-            "the draws are not the same"
+            f"note: not the same draws ({result['suites'][0]} vs {result['suites'][1]}: their draws_hash differs); "
+            "a difference may come from the conditions, not the methods"
         )
+    elif not result["same_suite"]:
+        lines.append("same draws; the methods' files differ (their suite_hash differs)")
     if result["versions"][0] != result["versions"][1]:
         lines.append(f"auvbench {result['versions'][0]} vs {result['versions'][1]}")
     for what, keys in (("only in A", result["only_in_a"]), ("only in B", result["only_in_b"])):
@@ -204,3 +215,82 @@ def comparison_text(result: dict[str, Any], show_all: bool = False) -> str:
         f"noise, {counts['identical']} identical, of {len(diffs)} compared"
     )
     return "\n".join(lines)
+
+
+# ------------------------------------------------------------------------------------ the report's section
+
+SUITE_TITLE = "Where the methods stand across a suite"
+REPORTED_SUITE = "standard"
+
+
+def suite_blocks(out: Path) -> list[tuple[str, Any]]:
+    """The report's section on the stored scoreboard of the standard suite (`make suite`), or nothing."""
+    import json
+
+    import pandas as pd
+
+    path = Path(out) / "suites" / REPORTED_SUITE / "scoreboard.json"
+    if not path.is_file():
+        return []
+    board = json.loads(path.read_text(encoding="utf-8"))
+    methods = board["methods"]
+    head = pd.DataFrame(
+        [
+            {
+                "method": method_label(r["method"]),
+                "IQM normalised score [95 % CI]": _ci(r, "score_iqm"),
+                "mean score [CI]": _ci(r, "score_mean"),
+                "failed [Wilson 95 %]": _failed(r),
+            }
+            for r in ranked(board)
+        ]
+    )
+    by = {(r["family"], r["method"]): r for r in board["rows"]}
+    per_family = pd.DataFrame(
+        [
+            {
+                "family": f"{fam['group']} / {fam['name']}",
+                **{
+                    method_label(m): (
+                        "not run"
+                        if (fam["name"], m) not in by
+                        else f"{_num(by[fam['name'], m]['score_iqm'], '.2f')} ({by[fam['name'], m]['failures']} failed)"
+                    )
+                    for m in methods
+                },
+            }
+            for fam in board["families"]
+        ]
+    )
+    poi = pd.DataFrame(
+        [
+            {
+                "P(row beats column)": method_label(row["method"]),
+                **dict(zip(map(method_label, methods), poi_cells(board, row), strict=True)),
+            }
+            for row in board["poi"]
+        ]
+    )
+    folder = Path("suites") / REPORTED_SUITE
+    runs = sorted({f["runs"] for f in board["families"]})
+    return [
+        ("h2", SUITE_TITLE),
+        (
+            "p",
+            f"`auvbench suite {REPORTED_SUITE} --method all,ndo-absc-projected` (`make suite`): "
+            f"{len(board['families'])} scenario families in "
+            f"{len({f['group'] for f in board['families']})} groups, {', '.join(map(str, runs))} paired draws "
+            f"each, every method on the same draws. Full scoreboard: `{folder.as_posix()}/scoreboard.md`. "
+            "The headline aggregates normalised scores only as an interquartile mean with stratified-bootstrap "
+            "intervals (rliable's recommendation); the families are always shown one by one beside it.",
+        ),
+        ("table", head),
+        ("p", headline(board)[-1]),
+        ("h3", "Per family: IQM normalised score (failures of the draws)"),
+        ("table", per_family),
+        ("h3", "Probability of improvement (path error)"),
+        ("table", poi),
+        ("image", ((folder / "profiles.png").as_posix(), "Performance profiles of the path error")),
+        ("image", ((folder / "ecdf.png").as_posix(), "Fixed-target ECDFs per family")),
+        ("image", ((folder / "poi.png").as_posix(), "Probability-of-improvement matrix")),
+    ]

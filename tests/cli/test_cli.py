@@ -34,7 +34,7 @@ def test_version():
 def test_list_shows_bundled_files_one_line_each():
     res = invoke("list")
     assert res.exit_code == 0
-    for name in ("case1", "case2", "alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc", "open-loop", "table1"):
+    for name in ("case1", "case2", "alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc", "open-loop", "table1", "quick"):
         line = next(ln for ln in res.output.splitlines() if ln.strip().startswith(name + " "))
         assert len(line.split()) > 2  # the name and its description
 

@@ -68,6 +68,9 @@ def test_families_draw_from_their_own_seeds_and_pair_the_methods(serial):
     assert [f.study.seed for f in suite.families] == [family_seed(7, "c2"), family_seed(7, "hx")]
     assert family_seed(7, "c2") != family_seed(7, "hx") and family_seed(7, "c2") == family_seed(7, "c2")
     assert all([m.name for m in fam.study.methods] == list(suite.baselines) for fam in suite.families)
+    more = load_suite(suite.source, [load_method("ndo-absc-projected")])
+    assert more.draws_hash == suite.draws_hash and more.hash != suite.hash  # a method more: the same draws
+    assert load_suite(suite.source, seed=8).draws_hash != suite.draws_hash
     runs = pd.read_csv(Path(result.record["families"]["c2"]) / "runs.csv")
     drawn = [c for c in runs.columns if c.endswith(("_scale", "_offset"))]
     assert (runs.groupby("run")[drawn].nunique() == 1).all().all()  # same conditions for every method

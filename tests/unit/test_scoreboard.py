@@ -53,7 +53,13 @@ def _suite():
     )
     fam = SimpleNamespace(name="fam", group="g", study=study, excluded=())
     suite = SimpleNamespace(
-        name="s", description="d", hash="0" * 64, seed=1, baselines=("b1", "b2"), methods=tuple(methods)
+        name="s",
+        description="d",
+        hash="0" * 64,
+        draws_hash="1" * 64,
+        seed=1,
+        baselines=("b1", "b2"),
+        methods=tuple(methods),
     )
     return suite, fam
 
