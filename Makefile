@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run tune test regen lint bench
+.PHONY: install run tune suite test regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
@@ -36,6 +36,12 @@ tune: install
 	auvbench tune all --study tuning-case2 --budget 1024 --heldout 200
 	auvbench tune all --study tuning-realistic-case2 --budget 1024 --heldout 200 --out results/realism
 	auvbench tune all --study tuning-remus-case2 --budget 1024 --heldout 200 --out results/remus
+	auvbench report
+
+# The standard suite (9 scenario families x 50 paired draws) for the four and IV with a bounded ALOS; rewrites
+# the committed scoreboard (results/suites/standard/scoreboard.{md,csv,json}) that the report reads.
+suite: install
+	auvbench suite standard --method all,ndo-absc-projected
 	auvbench report
 
 test: install

@@ -5,6 +5,7 @@ Every figure is the median of several repeats, with the min and max, on this mac
 - us per RK4 step per paper method (one warm 300 s case-2 run, the loop only);
 - the cost of a run against its number of steps (1x, 2x, 4x);
 - the 8-run study end to end (`auvbench run all --method all`, from process start to results written, warm);
+- the quick suite end to end (`auvbench suite quick`: the four on 9 families x 2 draws, scoreboard and figures);
 - the cold compile (an empty cache) of the first run;
 - runs/s for a batch of perturbed case-2 runs on all cores, compiled and interpreted (AUVBENCH_JIT=0);
 - the start-up of `auvbench --help` and `auvbench list`, and the memory a 300 s run allocates.
@@ -109,6 +110,16 @@ def study_end_to_end(repeats: int) -> dict[str, float]:
         cmd = [exe, "run", "all", "--method", "all", "--out", tmp]
         _wall(cmd)  # warm the cache
         return stats([_wall(cmd) for _ in range(repeats)])
+
+
+def quick_suite(repeats: int, n: int | None = None) -> dict[str, float]:
+    """`auvbench suite quick` (the four, 9 families x 2 draws) from process start to scoreboard written, warm
+    cache, each repeat into an empty folder (nothing resumed)."""
+    exe = shutil.which("auvbench") or "auvbench"
+    extra = ["--n", str(n)] if n else []
+    with tempfile.TemporaryDirectory() as tmp:
+        _wall([exe, "suite", "quick", *extra, "--out", f"{tmp}/warm"])
+        return stats([_wall([exe, "suite", "quick", *extra, "--out", f"{tmp}/{i}"]) for i in range(repeats)])
 
 
 _ONE_RUN = (
@@ -242,6 +253,8 @@ def main(argv=None) -> None:
     print(f"  a 300 s run stores {doc['memory']['stored_rows']} rows in {doc['memory']['allocated_MB']:.2f} MB")
     doc["study_8_runs_s"] = study_end_to_end(1 if args.quick else reps)
     print(f"  auvbench run all --method all: {doc['study_8_runs_s']['median']:.2f} s end to end")
+    doc["quick_suite_s"] = quick_suite(1 if args.quick else reps, 1 if args.quick else None)
+    print(f"  auvbench suite quick: {doc['quick_suite_s']['median']:.2f} s end to end")
     if not args.quick:
         doc["cold_compile_s"] = cold_compile(reps)
         print(f"  cold compile: {doc['cold_compile_s']['median']:.1f} s")

@@ -24,7 +24,7 @@ from auvbench.report.realism import TITLE as REALISM
 from auvbench.report.realism import realism_blocks, realistic_cases
 from auvbench.report.remus import TITLE as REMUS
 from auvbench.report.remus import remus_blocks, remus_cases
-from auvbench.report.suite import SUITE_TITLE, suite_blocks
+from auvbench.report.suite import SUITE_TITLE, draw_missing_suite_figures, suite_blocks
 from auvbench.report.tables import merged, metrics_table, stored_metrics, window_note
 from auvbench.report.tuning import tuning_blocks
 
@@ -222,6 +222,7 @@ def write_report(out: Path) -> list[Path]:
     missing = [c for c in cases if not all((Path(out) / c / "figures" / f"{n}.png").is_file() for n in FIGURES)]
     if missing:
         plot_cases(out, missing)
+    draw_missing_suite_figures(out)
     blocks = report_blocks(out)
     md, html_path = Path(out) / "report.md", Path(out) / "report.html"
     atomic_write_text(md, to_markdown(blocks))

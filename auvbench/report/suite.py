@@ -173,10 +173,15 @@ def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
 
 def write_suite_report(folder: Path, board: dict[str, Any]) -> list[Path]:
     """scoreboard.md and the three figures into a suite's folder."""
+    atomic_write_text(folder / "scoreboard.md", scoreboard_markdown(board))
+    return [folder / "scoreboard.md", *suite_figures(folder, board)]
+
+
+def suite_figures(folder: Path, board: dict[str, Any]) -> list[Path]:
+    """profiles.png, ecdf.png and poi.png of a scoreboard, into its folder."""
     from auvbench.report import figures
 
-    atomic_write_text(folder / "scoreboard.md", scoreboard_markdown(board))
-    written = [folder / "scoreboard.md"]
+    written = []
     for name, draw in zip(FIGURES, (figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi), strict=True):
         fig = draw(board)
         try:
@@ -221,6 +226,16 @@ def comparison_text(result: dict[str, Any], show_all: bool = False) -> str:
 
 SUITE_TITLE = "Where the methods stand across a suite"
 REPORTED_SUITE = "standard"
+
+
+def draw_missing_suite_figures(out: Path) -> None:
+    """The reported suite's figures, drawn from its stored scoreboard.json when a PNG is missing (the
+    repository keeps the scoreboard's text, not its pictures)."""
+    import json
+
+    folder = Path(out) / "suites" / REPORTED_SUITE
+    if (folder / "scoreboard.json").is_file() and not all((folder / f"{n}.png").is_file() for n in FIGURES):
+        suite_figures(folder, json.loads((folder / "scoreboard.json").read_text(encoding="utf-8")))
 
 
 def suite_blocks(out: Path) -> list[tuple[str, Any]]:

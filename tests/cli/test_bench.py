@@ -17,6 +17,7 @@ def test_quick_bench_writes_its_record(tmp_path, capsys):
         "scaling",
         "memory",
         "study_8_runs_s",
+        "quick_suite_s",
         "batch_compiled",
         "batch_interpreted",
         "compiled_over_interpreted",

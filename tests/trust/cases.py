@@ -917,3 +917,78 @@ def _order(sb):
     data = scenario()
     data["current"]["u"][2]["start"] = 50.0
     return run_file(sb, _yaml(sb / "s.yaml", data)), 2, r"increasing order"
+
+
+# ------------------------------------------------------------------------------------------ suites
+
+
+def suite_file(sb: Path, **changes) -> str:
+    _yaml(sb / "short.yaml", scenario())
+    family = {"name": "short", "group": "paper", "scenario": str(sb / "short.yaml"), "runs": 2}
+    data = {"description": "x", "seed": 1, "families": [family]}
+    data.update(changes)
+    return _yaml(sb / "mysuite.yaml", data)
+
+
+@case("suites", "unknown-key")
+def _suite_key(sb):
+    return ["suite", suite_file(sb, colour="red"), "--out", str(sb / "out")], 2, r"mysuite.yaml: colour: unknown key"
+
+
+@case("suites", "family-twice")
+def _suite_twice(sb):
+    fam = {"name": "a", "group": "g", "scenario": "case2", "runs": 1}
+    cmd = ["suite", suite_file(sb, families=[fam, fam]), "--out", str(sb / "out")]
+    return cmd, 2, r"families\[1\]: name: the family 'a' is listed twice"
+
+
+@case("suites", "family-scenario-missing")
+def _suite_scenario(sb):
+    fam = {"name": "a", "group": "g", "scenario": str(sb / "nowhere.yaml"), "runs": 1}
+    cmd = ["suite", suite_file(sb, families=[fam]), "--out", str(sb / "out")]
+    return cmd, 2, r"families\[0\] \(a\): scenario: .*no such scenario file"
+
+
+@case("suites", "unknown-baseline")
+def _suite_baseline(sb):
+    cmd = ["suite", suite_file(sb, baselines=["nope"]), "--out", str(sb / "out")]
+    return cmd, 2, r"baselines: unknown method 'nope'"
+
+
+@case("suites", "family-name-a-path")
+def _suite_name(sb):
+    fam = {"name": "../escape", "group": "g", "scenario": "case2", "runs": 1}
+    return ["suite", suite_file(sb, families=[fam]), "--out", str(sb / "out")], 2, r"families\[0\]: name: expected"
+
+
+@case("suites", "runs-past-the-limit")
+def _suite_runs(sb):
+    return ["suite", suite_file(sb), "--n", "1000000000", "--out", str(sb / "out")], 2, r"runs \(or --n\)"
+
+
+@case("suites", "no-suite")
+def _suite_none(sb):
+    return ["suite", "--out", str(sb / "out")], 2, r"expected a suite"
+
+
+@case("suites", "compare-not-a-scoreboard")
+def _suite_cmp(sb):
+    (sb / "a.json").write_text(json.dumps({"rows": []}))
+    return ["suite", "--compare", str(sb / "a.json"), str(sb / "a.json")], 2, r"a.json: not a scoreboard"
+
+
+@case("suites", "compare-not-json")
+def _suite_cmp_text(sb):
+    (sb / "a.json").write_text("{")
+    return ["suite", "--compare", str(sb / "a.json"), str(sb / "a.json")], 2, r"not a scoreboard \(not JSON"
+
+
+@case("suites", "compare-missing")
+def _suite_cmp_missing(sb):
+    return ["suite", "--compare", str(sb / "a.json"), str(sb / "b.json")], 2, r"a.json: cannot read"
+
+
+@case("suites", "compare-damaged")
+def _suite_cmp_damaged(sb):
+    (sb / "a.json").write_text(json.dumps({"schema": "auvbench-scoreboard/1", "rows": 3}))
+    return ["suite", "--compare", str(sb / "a.json"), str(sb / "a.json")], 2, r"rows: expected a list"

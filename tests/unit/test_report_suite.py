@@ -1,0 +1,66 @@
+"""The suite's report: scoreboard.md, the three figures and the report section, from a hand-made scoreboard."""
+
+import json
+
+import pytest
+
+from auvbench.report import figures
+from auvbench.report.suite import (
+    comparison_text,
+    draw_missing_suite_figures,
+    scoreboard_markdown,
+    suite_blocks,
+    write_suite_report,
+)
+from auvbench.scoreboard import build, compare, to_json_data
+from tests.unit.test_scoreboard import _runs, _suite
+
+
+@pytest.fixture(scope="module")
+def board():
+    suite, fam = _suite()
+    return to_json_data(build(suite, [(fam, _runs())]))
+
+
+def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
+    md = scoreboard_markdown(board)
+    assert md.index("## Standing") < md.index("## Per family") < md.index("## Fixed targets")
+    standing = md[md.index("## Standing") : md.index("## Per family")]
+    rows = [line for line in standing.splitlines() if line.startswith("| ") and "method" not in line]
+    assert [r.split(" | ")[0] for r in rows] == ["| b1", "| law", "| b2"]  # best IQM score first (0, 0, -0.07)
+    assert "| g / fam | b2 |" in md and "1/2 [" in md  # b2's failure with its Wilson interval
+    assert "never" in md  # b1 never reaches the 0.1 m target
+    assert "## Probability of improvement" in md and "## Performance profiles" in md
+
+
+def test_figures_are_drawn_from_the_json(board, tmp_path):
+    written = write_suite_report(tmp_path, board)
+    assert [p.name for p in written] == ["scoreboard.md", "profiles.png", "ecdf.png", "poi.png"]
+    for fig in (figures.fig_profiles(board), figures.fig_target_ecdf(board), figures.fig_poi(board)):
+        assert fig.axes
+        figures.plt.close(fig)
+
+
+def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
+    assert suite_blocks(tmp_path) == []  # nothing stored: no section
+    folder = tmp_path / "suites" / "standard"
+    folder.mkdir(parents=True)
+    (folder / "scoreboard.json").write_text(json.dumps(board))
+    draw_missing_suite_figures(tmp_path)
+    assert all((folder / f"{n}.png").is_file() for n in ("profiles", "ecdf", "poi"))
+    blocks = suite_blocks(tmp_path)
+    assert blocks[0] == ("h2", "Where the methods stand across a suite")
+    tables = [v for k, v in blocks if k == "table"]
+    assert list(tables[0]["method"]) == ["b1", "law", "b2"]
+    assert set(tables[1].columns) == {"family", "b1", "b2", "law"}
+
+
+def test_comparison_text_counts_and_names_the_significant(board):
+    other = json.loads(json.dumps(board))
+    other["draws_hash"] = "2" * 64
+    row = other["rows"][0]
+    row["score_iqm"], row["score_iqm_low"], row["score_iqm_high"] = 7.0, 6.0, 8.0
+    text = comparison_text(compare(board, other))
+    assert text.splitlines()[0].startswith("note: not the same draws")
+    assert f"significant: fam / {row['method']} / IQM normalised score" in text
+    assert text.splitlines()[-1].startswith("1 significant difference(s)")
