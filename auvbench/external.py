@@ -7,16 +7,18 @@ tableau; metrics, failure checks and storage are the engine's.
 
 - A plain Python law runs in the loop interpreted (:func:`python_law_stage`, calling the compiled kernels).
 - A :class:`~auvbench.plugins.CompiledLaw` runs in a compiled copy of the loop (:func:`compiled_law_stage`),
-  specialised for its function on first use in a process (so not cached on disk).
+  specialised for its function on first use in a process (so not cached on disk); the closed loop it calls
+  is compiled once, on its own, and cached on disk.
 """
 
 from __future__ import annotations
 
+import types
 from typing import Any, NamedTuple
 
 import numpy as np
 
-from auvbench import engine
+from auvbench import engine, jit
 from auvbench import environment as env
 from auvbench.errors import PluginError
 from auvbench.jit import kernel
@@ -115,6 +117,21 @@ class CompiledContext(NamedTuple):
     out: np.ndarray  # X, M, N, then the law's state rates
 
 
+def _called_closed_loop():
+    """engine.closed_loop compiled as a function of its own (not inlined; cached on disk): the compiled law's
+    stage calls it twice, and inlining the whole closed loop twice into a loop that is compiled per law made
+    that compile take ~2 minutes and ~2.4 GB per process (measured)."""
+    if not jit.ENABLED:
+        return engine.closed_loop
+    py = engine.closed_loop.py_func
+    fn = types.FunctionType(py.__code__, py.__globals__, "closed_loop_called")
+    fn.__qualname__ = "closed_loop_called"  # its own name in numba's on-disk cache
+    return jit.compile_loop(fn, cache=True)
+
+
+closed_loop_called = _called_closed_loop()
+
+
 @kernel
 def compiled_law_stage(t, X, E, dX, sig, pr, ctx: CompiledContext) -> None:
     """One stage of a law under the compiled contract: signals, ``fn(t, x, sig, z, p, out)``, then the plant."""
@@ -123,12 +140,12 @@ def compiled_law_stage(t, X, E, dX, sig, pr, ctx: CompiledContext) -> None:
     Eu[env.THR_X] = 0.0
     Eu[env.THR_M] = 0.0
     Eu[env.THR_N] = 0.0
-    engine.closed_loop(X[:n], Eu, dX[:n], sig, pr, ctx.method)
+    closed_loop_called(X[:n], Eu, dX[:n], sig, pr, ctx.method)
     ctx.fn(t, X[:n], sig, X[n:], ctx.p, out)
     Eu[env.THR_X] = out[0]
     Eu[env.THR_M] = out[1]
     Eu[env.THR_N] = out[2]
-    engine.closed_loop(X[:n], Eu, dX[:n], sig, pr, ctx.method)
+    closed_loop_called(X[:n], Eu, dX[:n], sig, pr, ctx.method)
     dX[n:] = out[3:]
 
 
