@@ -18,7 +18,12 @@ Definitions (errors: lower is better; a failed run has an infinite error):
 
 The suite's scoreboard (auvbench.scoreboard) is built on these; this module holds the definitions, tested
 against hand-computed values in tests/unit/test_aggregate.py. rliable itself is not a dependency: its
-definitions are a few lines of numpy/scipy, and it would pull jax/tensorflow-era dependencies into the install.
+definitions are a few lines of numpy/scipy, and rliable 1.2.0 installs ten more packages (arch, statsmodels,
+seaborn, ...) whose bootstrap module then fails at import with pandas 3 (arch 7.2.0: a TypeError in
+deprecate_kwarg; checked 2026-12-15). Checked against rliable.metrics on 200 random (runs x tasks) matrices:
+our IQM of the pooled scores equals aggregate_iqm exactly. rliable's probability of improvement compares every
+run of X with every run of Y (unpaired, Mann-Whitney); ours compares the two methods on the same draw, as the
+suite's draws are paired.
 """
 
 from __future__ import annotations

@@ -13,6 +13,7 @@ from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.evidence import Cell, paper_studies
 from auvbench.report.realism import realism_finding
 from auvbench.report.remus import remus_finding
+from auvbench.report.suite import suite_finding
 from auvbench.report.tables import stored_metrics
 from auvbench.results import read_manifest
 
@@ -126,5 +127,6 @@ def findings(out: Path) -> list[str]:
         ("Robustness", _robustness(studies)),
         ("Real vehicle", realism_finding(out)),
         ("Second vehicle", remus_finding(out)),
+        ("Suite", suite_finding(out)),
     ]
     return [f"**{topic}**: {text[0].upper()}{text[1:]}" for topic, text in found if text]

@@ -46,7 +46,7 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
 
 
 def _time(v) -> str:
-    return "never" if v is None else f"{v:.0f} s"
+    return "never" if v is None or not math.isfinite(v) else f"{v:.0f} s"
 
 
 def ranked(board: dict[str, Any]) -> list[dict[str, Any]]:
@@ -71,7 +71,9 @@ def headline(board: dict[str, Any]) -> list[str]:
         "",
         "Normalised score of a run: max(1 − e / w, −1), e its path error sqrt(y_e RMSE² + z_e RMSE²) and w the "
         "family's largest mean path error among the baselines; 1 is zero error, 0 the worst baseline on average, "
-        "−1 twice as bad or a failed run. Intervals: stratified bootstrap over the families (2,000 resamples).",
+        "−1 twice as bad or a failed run. Intervals: stratified bootstrap over the families (2,000 resamples). "
+        "The IQM drops the best and the worst quarter of the runs, so failures in up to a quarter of the draws do "
+        "not move it: read it beside the mean and the failure rate.",
     ]
     return lines
 
@@ -309,3 +311,29 @@ def suite_blocks(out: Path) -> list[tuple[str, Any]]:
         ("image", ((folder / "ecdf.png").as_posix(), "Fixed-target ECDFs per family")),
         ("image", ((folder / "poi.png").as_posix(), "Probability-of-improvement matrix")),
     ]
+
+
+def suite_finding(out: Path) -> str | None:
+    """The report's finding on the stored standard scoreboard: who leads by IQM score, and who fails often."""
+    import json
+
+    path = Path(out) / "suites" / REPORTED_SUITE / "scoreboard.json"
+    if not path.is_file():
+        return None
+    board = json.loads(path.read_text(encoding="utf-8"))
+    rows = [r for r in ranked(board) if r["score_iqm"] is not None]
+    if not rows:
+        return None
+    base = [r for r in rows if r["method"] in board["baselines"]]
+    text = (
+        f"across the {len(board['common_families'])} scenario families of the standard suite "
+        f"({board['families'][0]['runs']} paired draws each), {method_label(rows[0]['method'])} has the best "
+        f"IQM normalised score, {_ci(rows[0], 'score_iqm', '.2f')}"
+    )
+    if base and base[0] is not rows[0]:
+        text += f"; of the paper's four, {method_label(base[0]['method'])} ({_ci(base[0], 'score_iqm', '.2f')})"
+    failing = [r for r in rows if r["failure_rate"] is not None and r["failure_rate"] > 0.05]
+    if failing:
+        text += "; " + ", ".join(f"{method_label(r['method'])} fails {r['failure_rate']:.0%}" for r in failing)
+        text += " of the draws, which the IQM (it drops the worst quarter) does not show"
+    return text + f" ([suite](#{SUITE_TITLE.lower().replace(' ', '-')}))."

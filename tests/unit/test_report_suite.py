@@ -10,6 +10,7 @@ from auvbench.report.suite import (
     draw_missing_suite_figures,
     scoreboard_markdown,
     suite_blocks,
+    suite_finding,
     write_suite_report,
 )
 from auvbench.scoreboard import build, compare, to_json_data
@@ -31,6 +32,9 @@ def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
     assert "| g / fam | b2 |" in md and "1/2 [" in md  # b2's failure with its Wilson interval
     assert "never" in md  # b1 never reaches the 0.1 m target
     assert "## Probability of improvement" in md and "## Performance profiles" in md
+    suite, fam = _suite()
+    raw = scoreboard_markdown(build(suite, [(fam, _runs())]))  # as `auvbench suite` writes it: inf, not null
+    assert "never" in raw and "inf s" not in raw and raw == md
 
 
 def test_figures_are_drawn_from_the_json(board, tmp_path):
@@ -42,7 +46,7 @@ def test_figures_are_drawn_from_the_json(board, tmp_path):
 
 
 def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
-    assert suite_blocks(tmp_path) == []  # nothing stored: no section
+    assert suite_blocks(tmp_path) == [] and suite_finding(tmp_path) is None  # nothing stored: no section
     folder = tmp_path / "suites" / "standard"
     folder.mkdir(parents=True)
     (folder / "scoreboard.json").write_text(json.dumps(board))
@@ -53,6 +57,8 @@ def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
     tables = [v for k, v in blocks if k == "table"]
     assert list(tables[0]["method"]) == ["b1", "law", "b2"]
     assert set(tables[1].columns) == {"family", "b1", "b2", "law"}
+    finding = suite_finding(tmp_path)  # b1 and law tie at IQM 0; b2 fails half its draws
+    assert finding.startswith("across the 1 scenario families") and "b2 fails 50%" in finding
 
 
 def test_comparison_text_counts_and_names_the_significant(board):
