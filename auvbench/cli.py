@@ -29,6 +29,7 @@ from auvbench.cli_base import (
     _jobs,
     _positive,
     app,
+    echo_pool,
 )
 from auvbench.errors import UsageError
 
@@ -172,15 +173,7 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
     _destination(out)
     result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout)
     record = result.record
-    if record["chunks_damaged"]:
-        damaged = ", ".join(f"{d['chunk']} ({d['why']})" for d in record["chunks_damaged"])
-        typer.echo(f"recomputed {len(record['chunks_damaged'])} damaged chunk(s): {damaged}", err=True)
-    rate = record["simulations_per_s"]
-    typer.echo(
-        f"{record['simulations']} simulations in {record['wall_time_s']:.1f} s"
-        + (f" ({rate:.1f}/s)" if rate else "")
-        + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
-    )
+    echo_pool(record, f"{record['simulations']} simulations")
     typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")
     failed = result.runs[result.runs["diverged"].astype(bool)]
     if len(failed):

@@ -107,6 +107,20 @@ def _jobs(jobs: int | None) -> int:
     return _at_least(jobs, 1, "--jobs") or default_jobs()
 
 
+def echo_pool(record: dict, simulations: str) -> None:
+    """What a study or suite tells about its pool: the damaged chunks it recomputed (stderr), then
+    '<simulations> in T s (R/s), K of C chunks were already done; <executor>'."""
+    if record["chunks_damaged"]:
+        damaged = ", ".join(f"{d['chunk']} ({d['why']})" for d in record["chunks_damaged"])
+        typer.echo(f"recomputed {len(record['chunks_damaged'])} damaged chunk(s): {damaged}", err=True)
+    rate = record["simulations_per_s"]
+    typer.echo(
+        f"{simulations} in {record['wall_time_s']:.1f} s"
+        + (f" ({rate:.1f}/s)" if rate else "")
+        + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
+    )
+
+
 def _destination(out: Path, warm: bool = True) -> None:
     """--out checked before any work; then the engine compiled (once per install) before any timed run."""
     from auvbench import api

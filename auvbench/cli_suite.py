@@ -16,6 +16,7 @@ from auvbench.cli_base import (
     _destination,
     _jobs,
     _positive,
+    echo_pool,
 )
 from auvbench.errors import UsageError
 
@@ -71,15 +72,7 @@ def suite(
     _destination(out)
     result = api.suite(chosen, out, n_jobs, scheduler, connect_timeout=timeout)
     rec = result.record
-    if rec["chunks_damaged"]:
-        damaged = ", ".join(f"{d['chunk']} ({d['why']})" for d in rec["chunks_damaged"])
-        typer.echo(f"recomputed {len(rec['chunks_damaged'])} damaged chunk(s): {damaged}", err=True)
-    rate = rec["simulations_per_s"]
-    typer.echo(
-        f"{rec['simulations']} simulations over {len(chosen.families)} families in {rec['wall_time_s']:.1f} s"
-        + (f" ({rate:.1f}/s)" if rate else "")
-        + f", {rec['chunks_resumed']} of {rec['chunks']} chunks were already done; {rec['executor']}"
-    )
+    echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")
     for fam in chosen.families:
         for _, why in fam.excluded:
             typer.echo(f"not run on {fam.name}: {why}", err=True)

@@ -1,11 +1,7 @@
 """Studies: determinism across executors and worker counts, resume after an interruption, validation."""
 
 import json
-import os
-import signal
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -16,6 +12,7 @@ from typer.testing import CliRunner
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_study, parse_sweep
 from auvbench.study import draw_conditions, plan, read_chunks, run_chunks, run_study, study_folder
+from tests.study.interrupt import kill_part_way
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -84,15 +81,9 @@ def test_resume_after_a_killed_study_equals_an_uninterrupted_one(tmp_path, seria
     study_path = _short_study(tmp_path, runs=200, chunk=1, duration=20.0)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "auvbench.cli", "montecarlo", study_path, "--out", str(out), "--jobs", "1"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     study = load_study(study_path)
     chunks = study_folder(out, study, "montecarlo", {}) / "chunks"
-    deadline = time.monotonic() + 240
-    while time.monotonic() < deadline and len(list(chunks.glob("*.csv"))) < 3:
-        time.sleep(0.02)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    done = len(list(chunks.glob("*.csv")))
+    done = kill_part_way(cmd, lambda: len(list(chunks.glob("*.csv"))))
     assert 3 <= done < 200, "the study should have been killed part-way"
     record = run_study(study, out, "montecarlo", {}, jobs=1, progress_bar=False).record
     assert record["chunks_resumed"] == done

@@ -2,11 +2,7 @@
 methods that cannot run a family, the suite command and --compare."""
 
 import json
-import os
-import signal
-import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -18,6 +14,7 @@ from auvbench.cli import app
 from auvbench.config import ConfigError, load_method, load_suite
 from auvbench.config.suite import family_seed
 from auvbench.suite import run_suite
+from tests.study.interrupt import kill_part_way
 
 ROOT = Path(__file__).resolve().parents[2]
 PID = ROOT / "tests" / "fixtures" / "auvbench_pid" / "auvbench_pid" / "pid.yaml"
@@ -105,14 +102,8 @@ def test_a_killed_suite_resumes_to_the_same_scoreboard(tmp_path, serial):
     path = _suite(tmp_path, runs=60, chunk=1, families=None)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "auvbench.cli", "suite", path, "--out", str(out), "--jobs", "1"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     root = out / "suites" / "mini" / "studies"
-    deadline = time.monotonic() + 240
-    while time.monotonic() < deadline and len(list(root.glob("*/*/chunks/*.csv"))) < 3:
-        time.sleep(0.02)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    done = len(list(root.glob("*/*/chunks/*.csv")))
+    done = kill_part_way(cmd, lambda: len(list(root.glob("*/*/chunks/*.csv"))))
     assert 3 <= done < 120, "the suite should have been killed part-way"
     assert not (out / "suites" / "mini" / "scoreboard.json").exists()
     suite = load_suite(path)
