@@ -41,8 +41,10 @@ def poi_cells(board: dict[str, Any], row: dict[str, Any]) -> list[str]:
 
 
 def _table(header: list[str], rows: list[list[str]]) -> list[str]:
-    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    return out + ["| " + " | ".join(r) + " |" for r in rows]
+    """A markdown table through pandas (tabulate), as summary.md and report.md write theirs."""
+    import pandas as pd
+
+    return pd.DataFrame(rows, columns=header).to_markdown(index=False).splitlines()
 
 
 def _time(v) -> str:

@@ -28,8 +28,9 @@ def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
     assert md.index("## Standing") < md.index("## Per family") < md.index("## Fixed targets")
     standing = md[md.index("## Standing") : md.index("## Per family")]
     rows = [line for line in standing.splitlines() if line.startswith("| ") and "method" not in line]
-    assert [r.split(" | ")[0] for r in rows] == ["| b1", "| law", "| b2"]  # best IQM score first (0, 0, -0.07)
-    assert "| g / fam | b2 |" in md and "1/2 [" in md  # b2's failure with its Wilson interval
+    assert [r.split("|")[1].strip() for r in rows] == ["b1", "law", "b2"]  # best IQM score first (0, 0, -0.07)
+    b2 = next(line for line in md.splitlines() if line.startswith("| g / fam") and "| b2 " in line)
+    assert "1/2 [" in b2  # b2's failure with its Wilson interval
     assert "never" in md  # b1 never reaches the 0.1 m target
     assert "## Probability of improvement" in md and "## Performance profiles" in md
     suite, fam = _suite()
