@@ -14,8 +14,10 @@ starts a fresh cache instead of running stale machine code.
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 import sys
+import types
 from pathlib import Path
 
 ENABLED = os.environ.get("AUVBENCH_JIT", "1") != "0" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
@@ -56,6 +58,23 @@ if ENABLED:
         """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``)."""
         return numba.njit(cache=cache, nogil=True, error_model="numpy")(fn)
 
+    from numba.core import types as _nbt
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def _float_of_bits(typingctx, bits):
+        """The float64 whose IEEE bits are the int64 ``bits`` (one LLVM bitcast, which vectorises)."""
+
+        def codegen(context, builder, signature, args):
+            return builder.bitcast(args[0], context.get_value_type(_nbt.float64))
+
+        return _nbt.float64(_nbt.int64), codegen
+
+    @kernel
+    def pow2(k: int) -> float:
+        """2.0**k for an integer -1022 <= k <= 1023, from its exponent bits."""
+        return _float_of_bits((k + 1023) << 52)
+
 else:
 
     def kernel(fn):
@@ -65,6 +84,65 @@ else:
     def compile_loop(fn, cache: bool):
         """Interpreted mode: return fn unchanged."""
         return fn
+
+    def pow2(k: int) -> float:
+        """2.0**k for an integer -1022 <= k <= 1023."""
+        return math.ldexp(1.0, k)
+
+
+def _is_kernel(value) -> bool:
+    """A function of this package compiled (or, interpreted, meant to be compiled) by :func:`kernel`."""
+    fn = getattr(value, "py_func", value)
+    return isinstance(fn, types.FunctionType) and fn.__module__.startswith("auvbench.")
+
+
+def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict | None = None):
+    """A copy of ``fn`` and of every kernel it calls, down the tree, with the globals in ``replace`` swapped.
+
+    ``replace`` maps objects — a module (``math``), a kernel (``angles.wrap``) — to their stand-ins; a module
+    of this package that ``fn`` reads attributes of (``env.evaluate_pieces``) is copied with its kernels
+    copied the same way. The copies are new functions named ``<qualname><suffix>`` (so numba's on-disk cache
+    keeps them apart from the originals); the equations stay written once. A stand-in compiled by
+    :func:`compile_loop` is used as it is (a function of its own, not inlined). ``fn`` itself is returned as
+    a plain function for :func:`compile_loop` (``compiled`` False: its kernels are plain functions too).
+    """
+    memo = {} if _memo is None else _memo
+
+    def swap(value):
+        if id(value) in memo:
+            return memo[id(value)]
+        for original, stand_in in replace.items():
+            if value is original:  # a stand-in kernel is itself copied (it may read the replaced math), a
+                inline = getattr(stand_in, "targetoptions", {}).get("inline", "always")  # compiled loop is not
+                copy = _is_kernel(stand_in) and stand_in is not value and inline == "always"
+                return swap(stand_in) if copy else stand_in
+        if isinstance(value, types.ModuleType) and value.__name__.startswith("auvbench."):
+            proxy = types.ModuleType(value.__name__ + suffix)
+            memo[id(value)] = proxy
+            proxy.__dict__.update({k: swap(v) if _is_kernel(v) else v for k, v in vars(value).items()})
+            return proxy
+        if _is_kernel(value) and (hasattr(value, "py_func") or not (compiled and ENABLED)):
+            out = variant(value, replace, suffix, compiled, memo)
+            out = kernel(out) if compiled and ENABLED else out
+            memo[id(value)] = out
+            return out
+        return value
+
+    py = getattr(fn, "py_func", fn)
+    names = set()
+    stack = [py.__code__]
+    while stack:  # the names of fn's code and of any code nested in it (comprehensions)
+        code = stack.pop()
+        names.update(code.co_names)
+        stack.extend(c for c in code.co_consts if isinstance(c, types.CodeType))
+    glb = dict(py.__globals__)
+    for name in names & set(glb):
+        glb[name] = swap(glb[name])
+    new = types.FunctionType(py.__code__, glb, py.__name__, py.__defaults__, py.__closure__)
+    new.__qualname__ = py.__qualname__ + suffix
+    new.__module__ = py.__module__
+    new.__doc__ = py.__doc__
+    return new
 
 
 #: The compiled loops a first run may need (continuous and sampled control).

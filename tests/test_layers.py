@@ -16,7 +16,10 @@ PACKAGE = Path(__file__).resolve().parents[1] / "auvbench"
 
 #: The layers, lowest first: a module may import its own layer and the layers before it, never a later one.
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("ground", ("_version", "errors", "limits", "io", "angles", "jit", "metrics", "layout", "scenarios")),
+    (
+        "ground",
+        ("_version", "errors", "limits", "io", "angles", "jit", "vecmath", "soa", "metrics", "layout", "scenarios"),
+    ),
     (
         "model",
         (
@@ -34,7 +37,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
         ),
     ),
     ("config", ("config",)),
-    ("engine", ("closed_loop", "engine", "external")),
+    ("engine", ("closed_loop", "engine", "external", "lanes")),
     ("run", ("results", "runner")),
     ("studies", ("batch", "stats", "aggregate", "study", "tuning", "scoreboard", "suite")),
     ("report", ("report",)),
