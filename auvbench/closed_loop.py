@@ -245,12 +245,18 @@ def observer_rates(y, X, dX, f1, f2, f3, tX, tM, tN, cp: ControlParams, md: Vehi
 
 
 @kernel
+def ideal_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
+    """Ideal actuators take the force commands themselves."""
+    return Xc, Mc, Nc
+
+
+@kernel
 def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
     """The commands of the actuators for the force commands: themselves (ideal) or, for the vehicle's propeller
     and fins, the allocation at the measured relative velocity (its commands and limit flags into sig); an
     open loop's rpm and fin commands go to the actuators as they are, within their limits."""
     if pr.actuation != FINS:
-        return Xc, Mc, Nc
+        return ideal_commands(Xc, Mc, Nc, y, sig, pr, mp)
     if mp.direct:
         a = pr.fins
         n, ds, dr = saturate(Xc, a.max_rpm), saturate(Mc, a.max_s), saturate(Nc, a.max_r)
@@ -265,6 +271,18 @@ def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
 
 
 @kernel
+def ideal_actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
+    """Ideal actuators: the commands (c1, c2, c3) as (X, Y, Z, M, N), or the rate-limited actuator states."""
+    if ap.rate_limited:
+        dX[IXA] = rate_limited_rate(c1, X[IXA], ap.act_T, ap.X_rate)
+        dX[IMA] = rate_limited_rate(c2, X[IMA], ap.act_T, ap.M_rate)
+        dX[INA] = rate_limited_rate(c3, X[INA], ap.act_T, ap.N_rate)
+        return X[IXA], 0.0, 0.0, X[IMA], X[INA]
+    dX[IXA] = dX[IMA] = dX[INA] = 0.0
+    return c1, 0.0, 0.0, c2, c3
+
+
+@kernel
 def actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
     """The actuators' state rates towards their commands (c1, c2, c3), and the forces (X, Y, Z, M, N) they
     apply to the plant in its true flow. Ideal: the commands, or the rate-limited actuator states."""
@@ -276,13 +294,15 @@ def actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
         dX[IXA] = dX[IMA] = dX[INA] = 0.0
         sig[S_DSD], sig[S_DRD] = dX[IDS], dX[IDR]
         return achieved_forces(a, X[IN_PROP], X[IDS], X[IDR], X[IU], X[IV], X[IW])
-    if ap.rate_limited:
-        dX[IXA] = rate_limited_rate(c1, X[IXA], ap.act_T, ap.X_rate)
-        dX[IMA] = rate_limited_rate(c2, X[IMA], ap.act_T, ap.M_rate)
-        dX[INA] = rate_limited_rate(c3, X[INA], ap.act_T, ap.N_rate)
-        return X[IXA], 0.0, 0.0, X[IMA], X[INA]
-    dX[IXA] = dX[IMA] = dX[INA] = 0.0
-    return c1, 0.0, 0.0, c2, c3
+    return ideal_actuate(X, dX, sig, c1, c2, c3, pr, ap)
+
+
+@kernel
+def ideal_observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr: Problem, mp: MethodParams):
+    """:func:`observed_input` with ideal actuators: the command, or the applied forces."""
+    if mp.observer_input == OBSERVER_COMMANDED:
+        return Xc, Mc, Nc
+    return fX, fM, fN
 
 
 @kernel
@@ -294,7 +314,7 @@ def observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr: Problem, mp: MethodParams):
     if pr.actuation == FINS:
         aX, _, _, aM, aN = achieved_forces(pr.fins, X[IN_PROP], X[IDS], X[IDR], y[IU], y[IV], y[IW])
         return aX, aM, aN
-    return fX, fM, fN
+    return ideal_observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr, mp)
 
 
 @kernel
@@ -315,11 +335,17 @@ def remus_plant_rates(X, E, dX, sig, pr: Problem) -> None:
 
 @kernel
 def plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
-    """The plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and the environment E (a
-    6-DOF plant computes its own forces: :func:`remus_plant_rates`)."""
+    """The plant's state rates under the forces (fX, fY, fZ, fM, fN) and the environment E: Table 1's, or a
+    6-DOF plant's, which computes its own forces (:func:`remus_plant_rates`)."""
     if pr.plant_kind == REMUS100:
         remus_plant_rates(X, E, dX, sig, pr)
-        return
+    else:
+        table1_plant_rates(X, E, dX, sig, pr, fX, fY, fZ, fM, fN)
+
+
+@kernel
+def table1_plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
+    """The 5-DOF plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and environment E."""
     th, ps = X[ITH], X[IPS]
     u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
     cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]

@@ -180,6 +180,12 @@ def failure(X, sig, pr: Problem) -> int:
         probe += sig[j] * 0.0
     if probe != 0.0:
         return FAIL_NONFINITE
+    return limit_failure(X, sig, pr)
+
+
+@kernel
+def limit_failure(X, sig, pr: Problem) -> int:
+    """The limits of SPEC §8 on finite values: FAIL_NONE, or which limit the step broke."""
     if abs(X[ITH]) >= pr.theta_max:
         return FAIL_PITCH
     if abs(sig[S_YE]) > pr.y_max:
@@ -229,8 +235,10 @@ def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG,
     if n % every == 0 or n == n_steps or status != FAIL_NONE:
         flow_signals(X, E0, sig0, pr)
         T[stored] = t
-        XS[stored, :] = X
-        SIG[stored, :] = sig0
+        for j in range(X.shape[0]):  # element by element: X and sig0 may be lanes of the lanes engine
+            XS[stored, j] = X[j]
+        for j in range(sig0.shape[0]):
+            SIG[stored, j] = sig0[j]
         stored += 1
     if status == FAIL_NONE:
         track_targets(acc, sig0, n)

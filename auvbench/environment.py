@@ -179,25 +179,31 @@ def select_pieces(tab: ScheduleTable, t_piece: float, piece) -> None:
 
 
 @kernel
+def term_value(kind: int, a: float, omega: float, phi: float, first: int, samples, t: float) -> float:
+    """One term of a schedule at time t (eqs 38-40): a constant, a sinusoid, or a Gauss-Markov series
+    interpolated linearly from its entry ``first`` of ``samples``."""
+    if kind == TERM_CONST:
+        return a
+    if kind == TERM_SIN:
+        return a * math.sin(omega * t + phi)
+    if kind == TERM_COS:
+        return a * math.cos(omega * t + phi)
+    x = t * omega
+    j = int(x)
+    frac = x - j
+    j += first
+    return a * ((1.0 - frac) * samples[j] + frac * samples[j + 1])
+
+
+@kernel
 def evaluate_pieces(tab: ScheduleTable, piece, t: float, out) -> None:
     """Every channel at time t, each from its selected piece: the sum of the terms (eqs 38-40)."""
     for channel in range(piece.shape[0]):
         k = piece[channel]
         value = 0.0
         for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
-            kind = tab.term_kind[i]
-            if kind == TERM_CONST:
-                value += tab.term_a[i]
-            elif kind == TERM_SIN:
-                value += tab.term_a[i] * math.sin(tab.term_omega[i] * t + tab.term_phi[i])
-            elif kind == TERM_COS:
-                value += tab.term_a[i] * math.cos(tab.term_omega[i] * t + tab.term_phi[i])
-            else:  # Gauss-Markov: linear interpolation in its sampled series
-                x = t * tab.term_omega[i]
-                j = int(x)
-                frac = x - j
-                j += tab.term_first[i]
-                value += tab.term_a[i] * ((1.0 - frac) * tab.samples[j] + frac * tab.samples[j + 1])
+            kind, first = tab.term_kind[i], tab.term_first[i]
+            value += term_value(kind, tab.term_a[i], tab.term_omega[i], tab.term_phi[i], first, tab.samples, t)
         out[channel] = value
 
 

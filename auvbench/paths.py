@@ -140,19 +140,31 @@ def path_point(kind: int, prm, s: float):
 
     ``prm`` is the path's parameter tuple from :func:`pack_params`, in the order of PATH_TYPES[...].params.
     """
+    if kind == WAYPOINTS:
+        return waypoints_point(prm, s)
+    return formula_point(kind, prm, s)
+
+
+@kernel
+def waypoints_point(prm, s: float):
+    """:func:`path_point` of a spline through waypoints: the segment holding s, searched in its table."""
+    tab = prm[N_PATH_PRM]
+    i = max(0, min(tab.shape[0] - 1, np.searchsorted(tab[:, 0], s, side="right") - 1))
+    d = s - tab[i, 0]  # beyond the last waypoint the last cubic is extrapolated
+    x, x1, x2 = _cubic(tab[i, 1], tab[i, 2], tab[i, 3], tab[i, 4], d)
+    y, y1, y2 = _cubic(tab[i, 5], tab[i, 6], tab[i, 7], tab[i, 8], d)
+    z, z1, z2 = _cubic(tab[i, 9], tab[i, 10], tab[i, 11], tab[i, 12], d)
+    return x, y, z, x1, y1, z1, x2, y2, z2
+
+
+@kernel
+def formula_point(kind: int, prm, s: float):
+    """:func:`path_point` of a path given by a formula (S-curve, helix, line): straight-line code, no search."""
     if kind == S_CURVE:
         a, half, slope = prm[0], prm[1], prm[2]
         w = math.pi / half
         sn, cs = math.sin(w * s), math.cos(w * s)
         return s, a * sn, slope * s, 1.0, a * w * cs, slope, 0.0, -a * w * w * sn, 0.0
-    if kind == WAYPOINTS:
-        tab = prm[N_PATH_PRM]
-        i = max(0, min(tab.shape[0] - 1, np.searchsorted(tab[:, 0], s, side="right") - 1))
-        d = s - tab[i, 0]  # beyond the last waypoint the last cubic is extrapolated
-        x, x1, x2 = _cubic(tab[i, 1], tab[i, 2], tab[i, 3], tab[i, 4], d)
-        y, y1, y2 = _cubic(tab[i, 5], tab[i, 6], tab[i, 7], tab[i, 8], d)
-        z, z1, z2 = _cubic(tab[i, 9], tab[i, 10], tab[i, 11], tab[i, 12], d)
-        return x, y, z, x1, y1, z1, x2, y2, z2
     if kind == HELIX:
         x0, y0, z0, rad, pitch, ph = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
         k = math.sqrt(rad * rad + pitch * pitch)  # arc length per radian
