@@ -1,0 +1,132 @@
+"""The lanes engine against the scalar engine (the reference): the paper's runs, perturbed study batches,
+failures; and each lane's independence of the block it runs in."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from auvbench import engine, jit, lanes
+from auvbench.config import load_method, load_scenario, load_study
+from auvbench.paper import PAPER_CASES, PAPER_METHODS
+from auvbench.runner import outcome, prepare
+from auvbench.study import draw_conditions, simulate_run, simulate_runs
+
+pytestmark = [
+    pytest.mark.skipif(not jit.ENABLED, reason="the lanes engine is a compiled engine"),
+    pytest.mark.usefixtures("lanes_compiled"),
+]
+
+RTOL = 1e-9  # the issue's bound; the measured agreement is ~1e-13
+
+
+def assert_same_outcome(a: dict, b: dict, where: str) -> None:
+    assert a.keys() == b.keys(), where
+    for key, x in a.items():
+        y = b[key]
+        if isinstance(x, float) and isinstance(y, float):
+            if math.isnan(x) or math.isnan(y) or math.isinf(x) or math.isinf(y):
+                assert (math.isnan(x) and math.isnan(y)) or x == y, f"{where}: {key} {x} != {y}"
+            else:
+                assert abs(x - y) <= RTOL * max(abs(x), abs(y), 1e-300), f"{where}: {key} {x} vs {y}"
+        else:
+            assert x == y, f"{where}: {key} {x!r} != {y!r}"
+
+
+@pytest.mark.parametrize("case", PAPER_CASES)
+def test_the_paper_runs_match_the_scalar_engine(case):
+    for method in PAPER_METHODS:
+        inp = prepare(load_scenario(case), load_method(method))
+        ref, got = engine.simulate(inp), lanes.simulate_lanes([inp])[0]
+        assert (got.status, got.n_stored) == (ref.status, ref.n_stored)
+        assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), f"{case}/{method}")
+        n = ref.n_stored
+        assert np.array_equal(got.t[:n], ref.t[:n])
+        np.testing.assert_allclose(got.states[:n], ref.states[:n], rtol=RTOL, atol=1e-9)
+        np.testing.assert_allclose(got.signals[:n], ref.signals[:n], rtol=RTOL, atol=1e-9)
+
+
+def _study(runs: int, **scenario_changes):
+    st = load_study("robustness-case2", runs=runs)
+    return dataclasses.replace(st, scenario=load_scenario("case2", scenario_changes))
+
+
+def test_a_perturbed_study_batch_matches_the_scalar_engine():
+    """Runs drawn as a study draws them (currents, disturbances, plant +-20 %, start), every method."""
+    st = _study(48, duration=100.0)
+    draws = {run: draw_conditions(st, run) for run in range(st.runs)}
+    for method in st.methods:
+        got = simulate_runs(st, method, draws, {}, "lanes")
+        ref = simulate_runs(st, method, draws, {}, "scalar")
+        for run in draws:
+            assert_same_outcome(ref[run], got[run], f"{method.name} run {run}")
+
+
+def test_failures_are_classified_alike_at_the_same_step():
+    st = _study(32, duration=60.0, **{"limits.cross_track": 1.5, "limits.vertical": 1.0})
+    draws = {run: draw_conditions(st, run) for run in range(st.runs)}
+    failed = 0
+    for method in st.methods:
+        got = simulate_runs(st, method, draws, {}, "lanes")
+        ref = simulate_runs(st, method, draws, {}, "scalar")
+        for run in draws:
+            assert (got[run]["failure"], got[run]["t_diverged"]) == (ref[run]["failure"], ref[run]["t_diverged"])
+            assert_same_outcome(ref[run], got[run], f"{method.name} run {run}")
+            failed += bool(ref[run]["diverged"])
+    assert 0 < failed < st.runs * len(st.methods)  # both kinds of lane were in the blocks
+
+
+def test_a_lane_does_not_depend_on_its_block():
+    """The same run alone, among others, in another position, beside failing lanes: the same bits."""
+    st = _study(12, duration=40.0, **{"limits.cross_track": 2.0})
+    method = load_method("ndo-absc")
+    inputs = [prepare(st.scenario, method, draw_conditions(st, r), {}, store=False) for r in range(12)]
+    together = lanes.simulate_lanes(inputs)
+    backwards = lanes.simulate_lanes(inputs[::-1])[::-1]
+    assert any(o.status != engine.FAIL_NONE for o in together) and any(o.status == 0 for o in together)
+    for i, inp in enumerate(inputs[:4]):
+        alone = lanes.simulate_lanes([inp])[0]
+        for other in (together[i], backwards[i]):
+            assert np.array_equal(other.acc, alone.acc)
+            assert (other.status, other.n_stored) == (alone.status, alone.n_stored)
+            assert other.t_fail == alone.t_fail or (math.isnan(other.t_fail) and math.isnan(alone.t_fail))
+            assert np.array_equal(other.states[: other.n_stored], alone.states[: alone.n_stored])
+
+
+def test_auto_keeps_small_groups_on_the_scalar_engine():
+    st = _study(lanes.MIN_RUNS - 1, duration=20.0)
+    method = st.methods[0]
+    draws = {run: draw_conditions(st, run) for run in range(st.runs)}
+    got = simulate_runs(st, method, draws, {}, "auto")
+    for run, conditions in draws.items():
+        ref = simulate_run(st, method, conditions, {}, run)
+        assert got[run].keys() == ref.keys()
+        assert all(got[run][k] == v or (v != v and got[run][k] != got[run][k]) for k, v in ref.items())
+
+
+def test_runs_the_lanes_engine_cannot_take_say_why():
+    from auvbench.actuators import IDEAL
+
+    def why(inp):
+        return lanes.unsupported(inp)
+
+    short = {"duration": 1.0}
+    method = load_method("ndo-absc")
+    realistic = prepare(load_scenario("realistic-case2", short), method)
+    remus = prepare(load_scenario("remus-case2", short), method)
+    assert "sampled control" in why(realistic) and "sampled control" in why(remus)
+    continuous = remus._replace(control_every=0)
+    assert "actuators" in why(continuous)
+    assert "6-DOF" in why(continuous._replace(problem=continuous.problem._replace(actuation=IDEAL)))
+    assert "waypoint" in why(prepare(load_scenario("waypoints-case1", short), method))
+    with pytest.raises(ValueError, match="simulate_lanes: sampled control"):
+        lanes.simulate_lanes([realistic])
+
+
+def test_a_schedule_phase_beyond_the_sin_range_goes_to_the_scalar_engine():
+    inp = prepare(load_scenario("case2", {"duration": 1.0}), load_method("ndo-absc"))
+    tab = inp.schedules
+    fast = inp._replace(schedules=tab._replace(term_omega=np.full_like(tab.term_omega, 1e9)))
+    assert lanes.unsupported(inp) == ""
+    assert "range" in lanes.unsupported(fast)
