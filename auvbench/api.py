@@ -101,6 +101,20 @@ def warm_up(notify=None) -> bool:
     return True
 
 
+def warm_up_lanes(notify=None) -> bool:
+    """Compile the lanes engine before a study that uses it, if its on-disk cache is empty (``notify`` says
+    so first); returns whether it compiled."""
+    from auvbench import lanes
+    from auvbench.runner import prepare
+
+    if lanes.is_compiled():
+        return False
+    if notify is not None:
+        notify("compiling the lanes engine, once per install or upgrade (about 4-5 min on two cores) ...")
+    lanes.simulate_lanes([prepare(load_scenario("case2", {"duration": 0.01}), load_method("ndo-absc"))])
+    return True
+
+
 def split_names(values: list[str]) -> list[str]:
     """Names given repeated or comma-separated, in order, without blanks."""
     out = []
@@ -197,12 +211,15 @@ def load_suite_for(ref: str, methods: list[str], n: int | None, seed: int | None
     return suite
 
 
-def suite(suite: Suite, out: Path, jobs: int, scheduler: str | None = None, progress_bar=True, connect_timeout=10.0):
+def suite(
+    suite: Suite, out: Path, jobs: int, scheduler: str | None = None, progress_bar=True, connect_timeout=10.0,
+    engine: str = "scalar",
+):  # fmt: skip
     """Run a suite and write its scoreboard (json, csv, md) and figures under <out>/suites/<suite>/."""
     from auvbench.report.suite import write_suite_report
     from auvbench.suite import run_suite
 
-    result = run_suite(suite, out, jobs, scheduler, progress_bar, connect_timeout)
+    result = run_suite(suite, out, jobs, scheduler, progress_bar, connect_timeout, engine)
     write_suite_report(result.folder, result.board)
     return result
 
@@ -234,12 +251,13 @@ def study(
     scheduler: str | None = None,
     progress_bar=True,
     connect_timeout: float = 10.0,
+    engine: str = "scalar",
 ):
     """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md)."""
     from auvbench.report.studies import write_study_report
     from auvbench.study import run_study
 
-    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar, connect_timeout)
+    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar, connect_timeout, engine)
     write_study_report(result)
     return result
 

@@ -19,6 +19,7 @@ import typer
 from auvbench import cli_suite
 from auvbench.cli_base import (
     INTERRUPTED,
+    EngineOption,
     JobsOption,
     OutOption,
     SchedulerOption,
@@ -26,6 +27,7 @@ from auvbench.cli_base import (
     TimeoutOption,
     _at_least,
     _destination,
+    _engine,
     _jobs,
     _positive,
     app,
@@ -159,9 +161,10 @@ def report(out: OutOption = Path("results")) -> None:
         typer.echo(f"wrote {path}")
 
 
-def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, params=None):
+def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, params=None, engine="scalar"):
     from auvbench import api
 
+    engine = _engine(engine)
     _at_least(n, 1, "--n")
     _at_least(seed, 0, "--seed")
     n_jobs, timeout = _jobs(jobs), _positive(timeout, "--connect-timeout")
@@ -170,8 +173,8 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
         from auvbench.batch import probe_scheduler
 
         probe_scheduler(scheduler, timeout)  # a wrong address is told before the engine compiles
-    _destination(out)
-    result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout)
+    _destination(out, engine=engine)
+    result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
     typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")
@@ -193,9 +196,10 @@ def montecarlo(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
+    engine: EngineOption = "scalar",
 ) -> None:
     """Run every method on the same N random conditions; write per-run metrics, a summary and figures."""
-    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "montecarlo")
+    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "montecarlo", engine=engine)
 
 
 @app.command()
@@ -210,9 +214,10 @@ def sweep(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
+    engine: EngineOption = "scalar",
 ) -> None:
     """Metrics against swept parameters, one line per method (a band where the study draws conditions)."""
-    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "sweep", param)
+    _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "sweep", param, engine)
 
 
 def _methods_arg(refs: list[str], overrides=None):

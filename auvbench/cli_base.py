@@ -66,6 +66,15 @@ SchedulerOption = Annotated[
         help="A Dask scheduler (tcp://HOST:PORT) to send the chunks to; default: local processes.",
     ),
 ]
+EngineOption = Annotated[
+    str,
+    typer.Option(
+        "--engine",
+        help="scalar: one run at a time (the reference); lanes: 8 runs of a method side by side where the lanes "
+        "engine can run them (ideal actuators, continuous control, the 5-DOF plant, no waypoints; ~1.6-1.9x "
+        "faster, a one-time compile of ~4 min; metrics equal to ~1e-12); auto: lanes for chunks of >= 4 such runs.",
+    ),
+]
 TimeoutOption = Annotated[
     float, typer.Option("--connect-timeout", help="Seconds to reach the Dask scheduler before giving up.")
 ]
@@ -101,6 +110,15 @@ def _main(
     pass
 
 
+def _engine(engine: str) -> str:
+    """The --engine value, checked (the names are :data:`auvbench.lanes.ENGINES`, kept here without importing
+    the engine, so that a wrong name is told at once)."""
+    engines = ("auto", "scalar", "lanes")
+    if engine not in engines:
+        raise UsageError(f"--engine: expected one of {', '.join(engines)}, got {engine!r}")
+    return engine
+
+
 def _jobs(jobs: int | None) -> int:
     from auvbench.batch import default_jobs
 
@@ -118,14 +136,18 @@ def echo_pool(record: dict, simulations: str) -> None:
         f"{simulations} in {record['wall_time_s']:.1f} s"
         + (f" ({rate:.1f}/s)" if rate else "")
         + f", {record['chunks_resumed']} of {record['chunks']} chunks were already done; {record['executor']}"
+        + ("" if record.get("engine", "scalar") == "scalar" else f"; engine {record['engine']}")
     )
 
 
-def _destination(out: Path, warm: bool = True) -> None:
-    """--out checked before any work; then the engine compiled (once per install) before any timed run."""
+def _destination(out: Path, warm: bool = True, engine: str = "scalar") -> None:
+    """--out checked before any work; then the engine (and the lanes engine if a study uses it) compiled, once
+    per install, before any timed run."""
     from auvbench import api
     from auvbench.io import check_destination
 
     check_destination(out)
     if warm:
         api.warm_up(lambda text: typer.echo(text, err=True))
+        if engine != "scalar":
+            api.warm_up_lanes(lambda text: typer.echo(text, err=True))

@@ -8,12 +8,14 @@ from typing import Annotated
 import typer
 
 from auvbench.cli_base import (
+    EngineOption,
     JobsOption,
     OutOption,
     SchedulerOption,
     TimeoutOption,
     _at_least,
     _destination,
+    _engine,
     _jobs,
     _positive,
     echo_pool,
@@ -39,6 +41,7 @@ def suite(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
+    engine: EngineOption = "scalar",
     compare: Annotated[
         tuple[Path, Path] | None,
         typer.Option(
@@ -61,6 +64,7 @@ def suite(
     from auvbench import api
     from auvbench.report.suite import headline
 
+    engine = _engine(engine)
     _at_least(n, 1, "--n")
     _at_least(seed, 0, "--seed")
     n_jobs, timeout = _jobs(jobs), _positive(connect_timeout, "--connect-timeout")
@@ -69,8 +73,8 @@ def suite(
         from auvbench.batch import probe_scheduler
 
         probe_scheduler(scheduler, timeout)
-    _destination(out)
-    result = api.suite(chosen, out, n_jobs, scheduler, connect_timeout=timeout)
+    _destination(out, engine=engine)
+    result = api.suite(chosen, out, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
     rec = result.record
     echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")
     for fam in chosen.families:

@@ -25,8 +25,9 @@ from typing import Any
 
 import numpy as np
 
-from auvbench import batch
+from auvbench import batch, lanes
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
+from auvbench.engine import simulate as engine_simulate
 from auvbench.errors import ResultsError
 from auvbench.io import atomic_write_bytes, atomic_write_text, remove_stale_temporaries, write_json
 from auvbench.metrics import METRIC_KEYS
@@ -45,6 +46,7 @@ class Task:
     values: tuple[tuple[str, float], ...]  # the sweep point: (parameter, value) pairs
     first: int
     last: int
+    engine: str = "scalar"  # lanes.ENGINES: which engine runs the chunk's simulations
 
     @property
     def key(self) -> str:
@@ -97,35 +99,69 @@ def plant_keys(study: Study) -> tuple[str, ...]:
     return tuple((study.draws.get("plant") or {}).get("keys") or PLANT_DRAW_KEYS)
 
 
-def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float], run: int = 0):
-    """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record.
-
-    ``run`` (the run index) seeds the sensor errors of a scenario with sensors, with the scenario's seed."""
-    sc = study.scenario
+def _prepare_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float], run: int):
+    """A run's engine inputs, or (None, its failure record) when the drawn plant is not physical."""
     try:
-        inp = prepare(sc, method, conditions, sweep, plant_keys(study), store=False, run=run)
+        return prepare(study.scenario, method, conditions, sweep, plant_keys(study), store=False, run=run), None
     except NonPhysicalPlant as exc:  # recorded as a failed run at t = 0, with its conditions
         nan = float("nan")
-        return {
+        return None, {
             **dict.fromkeys(METRIC_KEYS, nan),
             "diverged": True,
             "t_diverged": 0.0,
             "failure": f"the drawn plant is not physical: {exc}",
         }
-    out, _ = simulate(method, inp, sc.vehicle)
+
+
+def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict[str, float], run: int = 0):
+    """One method on one run's conditions (and sweep point): its metrics (NaN if failed) and failure record.
+
+    ``run`` (the run index) seeds the sensor errors of a scenario with sensors, with the scenario's seed."""
+    inp, failed = _prepare_run(study, method, conditions, sweep, run)
+    if inp is None:
+        return failed
+    out, _ = simulate(method, inp, study.scenario.vehicle)
     return outcome(out, missing=float("nan"), inp=inp)
+
+
+def simulate_runs(study: Study, method, draws: dict[int, dict[str, float]], sweep: dict[str, float], engine: str):
+    """One method on several runs ({run: conditions}): {run: result}, each as :func:`simulate_run` gives it.
+
+    With ``engine`` 'lanes' every run the lanes engine supports goes on lanes (:mod:`auvbench.lanes`), the
+    others on the scalar engine; 'auto' does so when at least lanes.MIN_RUNS runs can share lanes; 'scalar'
+    never. Which engine ran a run depends only on the study, never on the machine or the executor."""
+    if engine == "scalar" or not lanes.method_supported(method):
+        return {run: simulate_run(study, method, c, sweep, run) for run, c in draws.items()}
+    results, groups = {}, {}
+    for run, conditions in draws.items():
+        inp, failed = _prepare_run(study, method, conditions, sweep, run)
+        if inp is None:
+            results[run] = failed
+        elif lanes.unsupported(inp):
+            results[run] = outcome(simulate(method, inp, study.scenario.vehicle)[0], missing=float("nan"), inp=inp)
+        else:
+            groups.setdefault(lanes.block_key(inp), []).append((run, inp))
+    for members in groups.values():
+        inputs = [inp for _, inp in members]
+        if engine == "auto" and len(inputs) < lanes.MIN_RUNS:
+            outs = [engine_simulate(inp) for inp in inputs]
+        else:
+            outs = lanes.simulate_lanes(inputs)
+        for (run, inp), out in zip(members, outs, strict=True):
+            results[run] = outcome(out, missing=float("nan"), inp=inp)
+    return {run: results[run] for run in draws}
 
 
 def run_task(task: Task) -> list[dict[str, Any]]:
     """Every method on runs [first, last) of one sweep point: one row per (run, method)."""
     sweep = dict(task.values)
-    rows = []
-    for run in range(task.first, task.last):
-        conditions = draw_conditions(task.study, run)
-        for method in task.study.methods:
-            result = simulate_run(task.study, method, conditions, sweep, run)
-            rows.append({"point": task.point, "run": run, "method": method.name, **sweep, **conditions, **result})
-    return rows
+    draws = {run: draw_conditions(task.study, run) for run in range(task.first, task.last)}
+    results = {m.name: simulate_runs(task.study, m, draws, sweep, task.engine) for m in task.study.methods}
+    return [
+        {"point": task.point, "run": run, "method": m.name, **sweep, **conditions, **results[m.name][run]}
+        for run, conditions in draws.items()
+        for m in task.study.methods
+    ]
 
 
 # -------------------------------------------------------------------------------------------- planning
@@ -139,17 +175,19 @@ def sweep_points(grid: dict[str, tuple[float, float, int]]) -> list[tuple[tuple[
     return [tuple(p) for p in itertools.product(*axes)]
 
 
-def plan(study: Study, grid: dict[str, tuple[float, float, int]]) -> list[Task]:
+def plan(study: Study, grid: dict[str, tuple[float, float, int]], engine: str = "scalar") -> list[Task]:
     tasks = []
     for p, values in enumerate(sweep_points(grid)):
         for first in range(0, study.runs, study.chunk_size):
-            tasks.append(Task(study, p, values, first, min(study.runs, first + study.chunk_size)))
+            tasks.append(Task(study, p, values, first, min(study.runs, first + study.chunk_size), engine))
     return tasks
 
 
-def study_folder(out: Path, study: Study, kind: str, grid) -> Path:
-    """``<out>/studies/<study>/<kind>-<hash>``: the hash covers the resolved study, seed, runs and grid."""
-    h = config_hash({**study.resolved, "kind": kind, "grid": {k: list(v) for k, v in grid.items()}})
+def study_folder(out: Path, study: Study, kind: str, grid, engine: str = "scalar") -> Path:
+    """``<out>/studies/<study>/<kind>-<hash>``: the hash covers the resolved study, seed, runs and grid, and
+    the engine unless it is the scalar one (the lanes engine's numbers differ in the last digits)."""
+    extra = {} if engine == "scalar" else {"engine": engine}
+    h = config_hash({**study.resolved, "kind": kind, "grid": {k: list(v) for k, v in grid.items()}, **extra})
     return Path(out) / "studies" / study.name / f"{kind}-{h[:12]}"
 
 
@@ -354,12 +392,13 @@ def run_study(
     scheduler: str | None = None,
     progress_bar: bool = True,
     connect_timeout: float = 10.0,
+    engine: str = "scalar",
 ) -> StudyResult:
     """Plan, execute (resuming), collect and summarise one study; writes its data files."""
     from tqdm import tqdm
 
-    folder = study_folder(out, study, kind, grid)
-    tasks = plan(study, grid)
+    folder = study_folder(out, study, kind, grid, engine)
+    tasks = plan(study, grid, engine)
     total = sum(t.last - t.first for t in tasks) * len(study.methods)
     start = time.perf_counter()
     with tqdm(total=total, desc=f"{study.name} ({kind})", unit="run", disable=None if progress_bar else True) as bar:
@@ -392,6 +431,7 @@ def collect_study(study: Study, folder: Path, tasks: list[Task], kind: str, grid
         "chunks_resumed": info["resumed_from"],
         "chunks_damaged": [{"chunk": k, "why": w} for k, w in info["damaged"]],
         "executor": info["executor"],
+        "engine": tasks[0].engine if tasks else "scalar",
         "wall_time_s": wall,
         "simulations_per_s": (computed / wall) if computed > 0 and wall > 0 else None,
         "runs_table": runs_path.name,

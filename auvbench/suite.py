@@ -43,13 +43,14 @@ def run_suite(
     scheduler: str | None = None,
     progress_bar: bool = True,
     connect_timeout: float = 10.0,
+    engine: str = "scalar",
 ) -> SuiteResult:
     """Every family's runs (one pool, resuming), each family's study files, then scoreboard.json/.csv."""
     from tqdm import tqdm
 
     folder = suite_folder(out, suite)
-    folders = {f.name: study_folder(folder, f.study, KIND, {}) for f in suite.families}
-    tasks = {f.name: plan(f.study, {}) for f in suite.families}
+    folders = {f.name: study_folder(folder, f.study, KIND, {}, engine) for f in suite.families}
+    tasks = {f.name: plan(f.study, {}, engine) for f in suite.families}
     every = [t for f in suite.families for t in tasks[f.name]]
     total = sum((t.last - t.first) * len(t.study.methods) for t in every)
     start = time.perf_counter()
@@ -77,6 +78,7 @@ def run_suite(
         "chunks_damaged": [{"chunk": k, "why": w} for k, w in info["damaged"]],
         "simulations_computed": computed,
         "executor": info["executor"],
+        "engine": engine,
         "wall_time_s": wall,
         "simulations_per_s": (computed / wall) if computed > 0 and wall > 0 else None,
         "cores": os.cpu_count(),

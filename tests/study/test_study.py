@@ -202,3 +202,28 @@ def test_unknown_scheduler_is_a_clear_error(tmp_path):
         app, ["montecarlo", _short_study(tmp_path), "--out", str(tmp_path / "o"), "--scheduler", "tcp://127.0.0.1:9"]
     )
     assert res.exit_code == 2 and res.output.startswith("error: tcp://127.0.0.1:9:")
+
+
+@pytest.mark.usefixtures("lanes_compiled")
+def test_a_study_on_lanes_is_identical_across_workers_and_close_to_the_scalar_one(tmp_path, serial_reference):
+    from auvbench import jit
+
+    if not jit.ENABLED:
+        pytest.skip("the lanes engine is a compiled engine")
+    study, ref = serial_reference
+    tasks = plan(study, {}, engine="lanes")
+    run_chunks(tasks, tmp_path / "one", jobs=1)
+    run_chunks(tasks, tmp_path / "two", jobs=2)
+    lanes_runs = read_chunks(tmp_path / "one", tasks)
+    pd.testing.assert_frame_equal(read_chunks(tmp_path / "two", tasks), lanes_runs, check_exact=True)
+    pd.testing.assert_frame_equal(lanes_runs, ref, check_exact=False, rtol=1e-9, atol=0.0)
+    assert study_folder(tmp_path, study, "montecarlo", {}, "lanes") != study_folder(tmp_path, study, "montecarlo", {})
+
+
+def test_montecarlo_on_lanes_from_the_command_line(tmp_path, lanes_compiled):
+    study_path = _short_study(tmp_path, runs=8, chunk=8)
+    res = CliRunner().invoke(app, ["montecarlo", study_path, "--out", str(tmp_path / "o"), "--engine", "auto"])
+    assert res.exit_code == 0, res.output
+    assert "engine auto" in res.output
+    record = json.loads((next((tmp_path / "o" / "studies" / "study").iterdir()) / "study.json").read_text())
+    assert record["engine"] == "auto" and record["simulations"] == 32

@@ -682,6 +682,13 @@ _OPTION_BAD = [
     ("montecarlo-n-zero", ["montecarlo", "robustness-case2", "--n", "0"], r"--n: expected an integer >= 1"),
     ("montecarlo-seed-negative", ["montecarlo", "robustness-case2", "--seed", "-1"], r"--seed: expected"),
     ("montecarlo-jobs-0", ["montecarlo", "robustness-case2", "--jobs", "0"], r"--jobs: expected"),
+    (
+        "montecarlo-engine-unknown",
+        ["montecarlo", "robustness-case2", "--engine", "gpu"],
+        r"--engine: expected one of auto, scalar, lanes, got 'gpu'",
+    ),
+    ("sweep-engine-unknown", ["sweep", "sweep-current-case2", "--engine", "fast"], r"--engine: expected one of"),
+    ("suite-engine-unknown", ["suite", "quick", "--engine", "LANES"], r"--engine: expected one of"),
     ("sweep-n-zero", ["sweep", "sweep-current-case2", "--n", "0"], r"--n: expected"),
     ("sweep-seed-negative", ["sweep", "sweep-current-case2", "--seed", "-2"], r"--seed: expected"),
     ("sweep-param-bad", ["sweep", "sweep-current-case2", "--param", "current.scale=1:2"], r"NAME=LO:HI:N"),
