@@ -7,7 +7,10 @@ Every figure is the median of several repeats, with the min and max, on this mac
 - the 8-run study end to end (`auvbench run all --method all`, from process start to results written, warm);
 - the quick suite end to end (`auvbench suite quick`: the four on 9 families x 2 draws, scoreboard and figures);
 - the cold compile (an empty cache) of the first run;
-- runs/s for a batch of perturbed case-2 runs on all cores, compiled and interpreted (AUVBENCH_JIT=0);
+- runs/s for a batch of perturbed case-2 runs on all cores, compiled and interpreted (AUVBENCH_JIT=0), and
+  on the lanes engine (WIDTH runs side by side), with its us per step beside the scalar engine's, and what
+  each half of it buys (our own math alone, the lanes layout alone, both);
+- the worst error of our own elementary functions against libm, in ulp;
 - the start-up of `auvbench --help` and `auvbench list`, and the memory a 300 s run allocates.
 
 Usage: python -m auvbench.bench [--repeats 5] [--batch 200] [--interpreted-runs 4] [--quick] [--out results]
@@ -30,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from auvbench import engine, jit
+from auvbench import engine, jit, vecmath
 from auvbench._version import __version__
 from auvbench.batch import default_jobs
 from auvbench.config import load_method, load_scenario
@@ -39,6 +42,7 @@ from auvbench.layout import IPS, IX, IY, N_STATES, PLANT_STATES
 from auvbench.metrics import from_accumulators
 from auvbench.paper import PAPER_METHODS
 from auvbench.runner import prepare
+from auvbench.soa import WIDTH
 
 
 def stats(samples) -> dict[str, float]:
@@ -141,10 +145,10 @@ def cold_compile(repeats: int) -> dict[str, float]:
     return out
 
 
-@functools.lru_cache(maxsize=4)
-def _batch_inputs(duration: float):
+@functools.lru_cache(maxsize=16)
+def _batch_inputs(duration: float, method: str = "ndo-absc"):
     sc = load_scenario("case2", {"duration": duration})
-    return sc, _inputs("case2", "ndo-absc", {"duration": duration})
+    return sc, _inputs("case2", method, {"duration": duration})
 
 
 def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
@@ -152,8 +156,14 @@ def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
 
     The configuration is read once per worker; each run draws its own factors from (seed, i).
     """
+    res = engine.simulate(_perturbed_inputs(i, seed, duration))
+    return from_accumulators(res.acc)["y_e_rmse"]
+
+
+def _perturbed_inputs(i: int, seed: int, duration: float = 300.0, method: str = "ndo-absc") -> engine.EngineInputs:
+    """The inputs of run i of the perturbed batch."""
     rng = np.random.default_rng([seed, i])
-    sc, inp = _batch_inputs(duration)
+    sc, inp = _batch_inputs(duration, method)
     tab = inp.schedules._replace(term_a=inp.schedules.term_a * rng.uniform(0.5, 1.5, inp.schedules.term_a.shape))
     X0 = np.zeros(N_STATES)
     for j, name in enumerate(PLANT_STATES):
@@ -162,8 +172,7 @@ def _perturbed_run(i: int, seed: int, duration: float = 300.0) -> float:
     X0[IY] += rng.normal(0.0, 1.0)
     X0[IPS] += rng.uniform(-0.2, 0.2)
     engine.initialise(X0, inp.problem, tab, inp.method)
-    res = engine.simulate(inp._replace(X0=X0, schedules=tab, n_window=0))
-    return from_accumulators(res.acc)["y_e_rmse"]
+    return inp._replace(X0=X0, schedules=tab, n_window=0)
 
 
 def batch(n: int, jobs: int, duration: float = 300.0, seed: int = 1) -> float:
@@ -178,11 +187,77 @@ def batch(n: int, jobs: int, duration: float = 300.0, seed: int = 1) -> float:
         return time.perf_counter() - t0
 
 
-def batch_rate(n: int, jobs: int, repeats: int, duration: float = 300.0) -> dict[str, float]:
-    walls = [batch(n, jobs, duration) for _ in range(repeats)]
+def batch_rate(n: int, jobs: int, repeats: int, duration: float = 300.0, timer=None) -> dict[str, float]:
+    """runs/s of the batch, timed by ``timer`` (default :func:`batch`; :func:`lanes_batch` on lanes)."""
+    walls = [(timer or batch)(n, jobs, duration) for _ in range(repeats)]
     out = stats([n / w for w in walls])
     out["runs"], out["jobs"], out["duration_s"], out["wall_s_median"] = n, jobs, duration, float(np.median(walls))
     return out
+
+
+def lanes_batch(n: int, jobs: int, duration: float, seed: int = 1, loop=None) -> float:
+    """Wall time of the same n perturbed runs on the lanes engine: blocks of WIDTH runs on `jobs` threads."""
+    from auvbench import lanes
+
+    def block(first: int) -> None:
+        lanes.simulate_lanes([_perturbed_inputs(i, seed, duration) for i in range(first, min(n, first + WIDTH))], loop)
+
+    with ThreadPoolExecutor(jobs) as pool:
+        list(pool.map(block, range(0, jobs * WIDTH, WIDTH)))  # warm: load the cache in every worker
+        t0 = time.perf_counter()
+        list(pool.map(block, range(0, n, WIDTH)))
+        return time.perf_counter() - t0
+
+
+def lanes_per_step(repeats: int, duration: float = 300.0) -> dict[str, dict[str, float]]:
+    """us per RK4 step and run of a block of WIDTH perturbed case-2 runs on lanes, beside the scalar engine's
+    on the same runs, per method."""
+    from auvbench import lanes
+
+    out = {"first_call": {"cache_was_empty": not lanes.is_compiled()}}
+    for method in PAPER_METHODS:
+        inputs = [_perturbed_inputs(i, 1, duration, method) for i in range(WIDTH)]
+        steps = inputs[0].n_steps * WIDTH
+        out["first_call"].setdefault("seconds", _timed(lanes.simulate_lanes, inputs))  # compiles if the cache is empty
+        t_lanes = [_timed(lanes.simulate_lanes, inputs) / steps * 1e6 for _ in range(repeats)]
+        t_scalar = [sum(_time_simulate(inp) for inp in inputs) / steps * 1e6 for _ in range(repeats)]
+        s = stats(t_lanes)
+        s["scalar_median"] = float(np.median(t_scalar))
+        s["speedup"] = s["scalar_median"] / s["median"]
+        out[method] = s
+    return out
+
+
+def lanes_breakdown(repeats: int, duration: float = 300.0) -> dict[str, dict[str, float]]:
+    """What each half of the lanes engine buys (ndo-absc, a block of WIDTH perturbed runs, us per run-step):
+    the scalar engine; the scalar engine with our own math; the lanes layout with libm (not vectorised);
+    both (the lanes engine). The two middle ones are compiled here only (once; cached)."""
+    import math
+
+    from auvbench import angles, lanes, vecmath
+
+    inputs = [_perturbed_inputs(i, 1, duration) for i in range(WIDTH)]
+    steps = inputs[0].n_steps * WIDTH
+    own = jit.compile_loop(jit.variant(engine._simulate, {math: vecmath.MATH, angles.wrap: vecmath.wrap}, "_own"), True)
+    libm = {k: v for k, v in lanes.REPLACE.items() if k not in (math, angles.wrap)}
+    layout = lanes.build(libm, f"_layout{WIDTH}")
+    ways = {
+        "scalar": lambda: [engine.simulate(i) for i in inputs],
+        "own_math_alone": lambda: [own(i, i.method) for i in inputs],
+        "layout_alone": lambda: lanes.simulate_lanes(inputs, layout),
+        "lanes": lambda: lanes.simulate_lanes(inputs),
+    }
+    out = {}
+    for name, fn in ways.items():
+        fn()  # warm (compile or load)
+        out[name] = stats([_timed(fn) / steps * 1e6 for _ in range(repeats)])
+    return out
+
+
+def _timed(fn, *args) -> float:
+    t0 = time.perf_counter()
+    fn(*args)
+    return time.perf_counter() - t0
 
 
 def interpreted_rate(n: int, jobs: int, repeats: int, duration: float = 300.0) -> dict[str, float]:
@@ -260,6 +335,22 @@ def main(argv=None) -> None:
         print(f"  cold compile: {doc['cold_compile_s']['median']:.1f} s")
     doc["batch_compiled"] = batch_rate(args.batch, jobs, reps, duration)
     print(f"  batch of {args.batch} perturbed case-2 runs: {doc['batch_compiled']['median']:.1f} runs/s")
+    doc["lanes_us_per_step"] = lanes_per_step(reps, duration)
+    first = doc["lanes_us_per_step"].pop("first_call")
+    doc["lanes_first_call"] = first
+    print(f"  lanes engine, first call: {first['seconds']:.1f} s (empty cache: {first['cache_was_empty']})")
+    for m, s in doc["lanes_us_per_step"].items():
+        print(
+            f"  {m:<11} lanes {s['median']:.3f} us/step per run beside scalar {s['scalar_median']:.3f} "
+            f"({s['speedup']:.2f}x, {WIDTH} lanes)"
+        )
+    doc["batch_lanes"] = {**batch_rate(args.batch, jobs, reps, duration, lanes_batch), "lanes": WIDTH}
+    print(f"  the same batch on lanes: {doc['batch_lanes']['median']:.1f} runs/s")
+    doc["lanes_breakdown_us_per_step"] = lanes_breakdown(reps, duration)
+    parts = ", ".join(f"{k} {v['median']:.3f}" for k, v in doc["lanes_breakdown_us_per_step"].items())
+    print(f"  what each half buys (us/step per run): {parts}")
+    doc["vecmath_worst_ulp"] = vecmath.accuracy()
+    print("  own math, worst error against libm (ulp): " + str(doc["vecmath_worst_ulp"]))
     doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)
     ratio = doc["batch_compiled"]["median"] / doc["batch_interpreted"]["median"]
     doc["compiled_over_interpreted"] = ratio
