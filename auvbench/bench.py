@@ -346,9 +346,10 @@ def main(argv=None) -> None:
         )
     doc["batch_lanes"] = {**batch_rate(args.batch, jobs, reps, duration, lanes_batch), "lanes": WIDTH}
     print(f"  the same batch on lanes: {doc['batch_lanes']['median']:.1f} runs/s")
-    doc["lanes_breakdown_us_per_step"] = lanes_breakdown(reps, duration)
-    parts = ", ".join(f"{k} {v['median']:.3f}" for k, v in doc["lanes_breakdown_us_per_step"].items())
-    print(f"  what each half buys (us/step per run): {parts}")
+    if not args.quick:  # two more compiled loops (minutes): not in the quick check
+        doc["lanes_breakdown_us_per_step"] = lanes_breakdown(reps, duration)
+        parts = ", ".join(f"{k} {v['median']:.3f}" for k, v in doc["lanes_breakdown_us_per_step"].items())
+        print(f"  what each half buys (us/step per run): {parts}")
     doc["vecmath_worst_ulp"] = vecmath.accuracy()
     print("  own math, worst error against libm (ulp): " + str(doc["vecmath_worst_ulp"]))
     doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)

@@ -9,7 +9,7 @@ def test_stats_median_min_max():
     assert stats([3.0, 1.0, 2.0]) == {"median": 2.0, "min": 1.0, "max": 3.0, "n": 3}
 
 
-def test_quick_bench_writes_its_record(tmp_path, capsys):
+def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
     main(["--quick", "--out", str(tmp_path)])
     doc = json.loads((tmp_path / "bench-quick.json").read_text())
     for key in (
@@ -23,8 +23,14 @@ def test_quick_bench_writes_its_record(tmp_path, capsys):
         "compiled_over_interpreted",
         "startup_s",
         "cores",
+        "lanes_us_per_step",
+        "lanes_first_call",
+        "batch_lanes",
+        "vecmath_worst_ulp",
     ):
         assert key in doc
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
+    assert set(doc["lanes_us_per_step"]) == set(doc["us_per_rk4_step"])
+    assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp"].values())
     assert doc["memory"]["stored_rows"] == 3001
     assert "us/RK4 step" in capsys.readouterr().out
