@@ -71,8 +71,9 @@ EngineOption = Annotated[
     typer.Option(
         "--engine",
         help="scalar: one run at a time (the reference); lanes: 8 runs of a method side by side where the lanes "
-        "engine can run them (ideal actuators, continuous control, the 5-DOF plant, no waypoints; ~1.6-1.9x "
-        "faster, a one-time compile of ~4 min; metrics equal to ~1e-12); auto: lanes for chunks of >= 4 such runs.",
+        "engine can run them (ideal actuators, continuous control, the 5-DOF plant, no waypoints; about 2x the "
+        "runs/s, after a one-time compile of minutes; metrics equal to ~1e-13); auto: lanes for chunks of >= 4 "
+        "such runs.",
     ),
 ]
 TimeoutOption = Annotated[
