@@ -22,6 +22,13 @@ def table1():
     return load_scenario("case1").vehicle
 
 
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(items):
+    """The tests that need the lanes engine run last, so that its background compile (:class:`_Warmer`)
+    overlaps the other tests instead of holding one up."""
+    items.sort(key=lambda item: "lanes_compiled" in getattr(item, "fixturenames", ()))
+
+
 class _Warmer:
     """A background compile of the lanes engine (or nothing, when its cache is there)."""
 
