@@ -203,7 +203,7 @@ def lanes_batch(n: int, jobs: int, duration: float, seed: int = 1, loop=None) ->
         lanes.simulate_lanes([_perturbed_inputs(i, seed, duration) for i in range(first, min(n, first + WIDTH))], loop)
 
     with ThreadPoolExecutor(jobs) as pool:
-        list(pool.map(block, range(0, jobs * WIDTH, WIDTH)))  # warm: load the cache in every worker
+        list(pool.map(block, range(0, min(n, jobs * WIDTH), WIDTH)))  # warm: load the cache in the workers
         t0 = time.perf_counter()
         list(pool.map(block, range(0, n, WIDTH)))
         return time.perf_counter() - t0

@@ -332,6 +332,8 @@ def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
     """Run runs on lanes, WIDTH at a time (the last block padded with copies of its first run, whose results
     are dropped); they must share :func:`block_key` and pass :func:`unsupported`. Each run's result is the
     same whatever block it falls in. ``loop``: another :func:`build` of the loop (the bench's breakdown)."""
+    if not inputs:
+        return []
     first = inputs[0]
     for inp in inputs:
         why = unsupported(inp)

@@ -94,6 +94,10 @@ def test_a_lane_does_not_depend_on_its_block():
             assert np.array_equal(other.states[: other.n_stored], alone.states[: alone.n_stored])
 
 
+def test_no_runs_is_no_results():
+    assert lanes.simulate_lanes([]) == []
+
+
 def test_auto_keeps_small_groups_on_the_scalar_engine():
     st = _study(lanes.MIN_RUNS - 1, duration=20.0)
     method = st.methods[0]
