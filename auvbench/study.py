@@ -27,7 +27,6 @@ import numpy as np
 
 from auvbench import batch, lanes
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
-from auvbench.engine import simulate as engine_simulate
 from auvbench.errors import ResultsError
 from auvbench.io import atomic_write_bytes, atomic_write_text, remove_stale_temporaries, write_json
 from auvbench.metrics import METRIC_KEYS
@@ -144,7 +143,7 @@ def simulate_runs(study: Study, method, draws: dict[int, dict[str, float]], swee
     for members in groups.values():
         inputs = [inp for _, inp in members]
         if engine == "auto" and len(inputs) < lanes.MIN_RUNS:
-            outs = [engine_simulate(inp) for inp in inputs]
+            outs = [simulate(method, inp, study.scenario.vehicle)[0] for inp in inputs]
         else:
             outs = lanes.simulate_lanes(inputs)
         for (run, inp), out in zip(members, outs, strict=True):

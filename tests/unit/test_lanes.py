@@ -94,6 +94,15 @@ def test_a_lane_does_not_depend_on_its_block():
             assert np.array_equal(other.states[: other.n_stored], alone.states[: alone.n_stored])
 
 
+def test_the_cli_checks_the_engines_the_lanes_module_knows():
+    from auvbench.cli_base import _engine
+    from auvbench.errors import UsageError
+
+    assert all(_engine(e) == e for e in lanes.ENGINES)
+    with pytest.raises(UsageError):
+        _engine("fast")
+
+
 def test_no_runs_is_no_results():
     assert lanes.simulate_lanes([]) == []
 
