@@ -263,7 +263,15 @@ def study(
 
 
 def tune(
-    study: Study, methods: list[Method], budget: int, seed: int, out: Path, jobs: int, heldout: int, heldout_seed: int
+    study: Study,
+    methods: list[Method],
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    heldout: int,
+    heldout_seed: int,
+    engine: str = "scalar",
 ) -> dict[str, Any]:
     """Equal-budget tuning, held-out evaluation, and their summary.md."""
     from auvbench.io import atomic_write_text
@@ -271,7 +279,7 @@ def tune(
     from auvbench.report.tuning import tuning_markdown
     from auvbench.tuning import tune_all
 
-    summary = tune_all(study, methods, budget, seed, out, jobs, heldout, heldout_seed)
+    summary = tune_all(study, methods, budget, seed, out, jobs, heldout, heldout_seed, engine)
     if summary["heldout_result"] is not None:
         write_study_report(summary["heldout_result"])
     atomic_write_text(Path(out) / "tuned" / "summary.md", tuning_markdown(summary))
@@ -279,13 +287,19 @@ def tune(
 
 
 def calibrate(
-    methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int
+    methods: list[Method],
+    scenarios: tuple[Scenario, ...],
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    engine: str = "scalar",
 ) -> dict[str, Any]:
     """Calibration to the paper's tables, and calibration.md."""
     from auvbench.io import atomic_write_text
     from auvbench.report.tuning import calibration_markdown
     from auvbench.tuning import calibrate_all
 
-    summary = calibrate_all(methods, scenarios, budget, seed, out, jobs)
+    summary = calibrate_all(methods, scenarios, budget, seed, out, jobs, engine)
     atomic_write_text(Path(out) / "calibration.md", calibration_markdown(summary))
     return summary

@@ -245,6 +245,7 @@ def tune(
     heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
+    engine: EngineOption = "scalar",
 ) -> None:
     """Tune each method with the same simulation budget on training draws; judge it on held-out draws."""
     from auvbench import api, limits
@@ -257,6 +258,7 @@ def tune(
     _at_least(heldout, 0, "--heldout")
     _at_least(heldout_seed, 0, "--heldout-seed")
     n_jobs = _jobs(jobs)
+    engine = _engine(engine)
     limits.check("RUNS", heldout, "--heldout")
     st = load_study(study, runs=train)
     meths = _methods_arg(methods)
@@ -264,9 +266,9 @@ def tune(
     _searchable(meths)
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
-    _destination(out)
+    _destination(out, engine=engine)
     try:
-        summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed)
+        summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     for r in summary["tuned"]:
@@ -288,6 +290,7 @@ def calibrate(
     cases: Annotated[str, typer.Option("--cases", help="The two scenarios, comma-separated.")] = "case1,case2",
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
+    engine: EngineOption = "scalar",
 ) -> None:
     """Gains that bring each method's 8 metrics closest to the paper's Tables 2-3 (a fidelity probe)."""
     from auvbench import api, limits
@@ -299,6 +302,7 @@ def calibrate(
     _at_least(budget, 1, "--budget")
     _at_least(seed, 0, "--seed")
     n_jobs = _jobs(jobs)
+    engine = _engine(engine)
     meths = _methods_arg(methods, {"variants.frame": frame} if frame else None)
     limits.check("SIMULATIONS", budget * len(meths), "--budget")
     for m in meths:
@@ -310,9 +314,9 @@ def calibrate(
     if sorted(sc.name for sc in scenarios) != sorted(PAPER_CASES):
         names = ", ".join(sc.name for sc in scenarios) or "none"
         raise UsageError(f"--cases: expected the paper's two cases (scenarios named case1 and case2), got {names}")
-    _destination(out)
+    _destination(out, engine=engine)
     try:
-        s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs)
+        s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs, engine)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     w = s["within"]

@@ -10,11 +10,12 @@ loop is not written twice: it is :func:`auvbench.closed_loop.closed_loop` itself
 - the pieces a lanes configuration does not take swapped for the ones it does (ideal actuators, the 5-DOF
   plant, a path given by a formula), so that the loop carries no branch it never runs.
 
-What may differ between the lanes of a block is what a study draws: the initial state, the simulated
-vehicle (Table 1) and the schedules' term values (their pieces and terms are shared). Everything else —
-method, step, horizon, path, limits — is common; :func:`block_key` says which runs can share a block. All
-the lanes' per-stage values live in one workspace block at offsets the compiler knows (see OFF_X), so that
-it can prove the loop's writes never overlap its reads and vectorise it without run-time checks.
+What may differ between the lanes of a block is what a study draws or a search tries: the initial state,
+the simulated vehicle (Table 1), the schedules' term values (their pieces and terms are shared) and the
+method's gains. Everything else — the method's laws, step, horizon, path, limits — is common;
+:func:`block_key` says which runs can share a block. All the lanes' per-stage values live in one workspace
+block at offsets the compiler knows (see OFF_X), so that it can prove the loop's writes never overlap its
+reads and vectorise it without run-time checks.
 
 Each lane is computed exactly as it would be alone — its own operations in the scalar loop's order, the
 lane count and the other lanes have no effect on a bit of it (tests/unit/test_lanes.py) — and it differs
@@ -34,6 +35,7 @@ from auvbench import angles, jit, paths, vecmath
 from auvbench import closed_loop as cl
 from auvbench import environment as env
 from auvbench.actuators import IDEAL
+from auvbench.control import ControlParams
 from auvbench.engine import (
     FAIL_NONE,
     FAIL_NONFINITE,
@@ -45,6 +47,7 @@ from auvbench.engine import (
     limit_failure,
     record_step,
 )
+from auvbench.guidance import GuidanceParams
 from auvbench.jit import kernel
 from auvbench.layout import N_SIGNALS, N_STATES
 from auvbench.metrics import N_ACC
@@ -82,6 +85,43 @@ def lane_problem(pr: cl.Problem, p) -> cl.Problem:
 
 
 assert len(cl.Problem._fields) == 13, "lane_problem lists every Problem field"
+
+
+#: A method's gains, which may differ between the lanes of a block (its kinds, actuators and frame may not).
+GUIDANCE_GAINS = GuidanceParams._fields[1:]
+CONTROL_GAINS = ControlParams._fields[3:]
+assert GuidanceParams._fields[:1] == ("code",) and ControlParams._fields[:3] == ("code", "observer", "sgn")
+assert len(GUIDANCE_GAINS) == 9 and len(CONTROL_GAINS) == 16, "lane_method lists every gain"
+
+
+@kernel
+def lane_method(mp: cl.MethodParams, g) -> cl.MethodParams:
+    """A lane's method: the block's common method with the lane's gains (its column g, GUIDANCE_GAINS then
+    CONTROL_GAINS)."""
+    gp, cp = mp.guidance, mp.control
+    return cl.MethodParams(
+        GuidanceParams(gp.code, g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8]),
+        ControlParams(
+            cp.code, cp.observer, cp.sgn, g[9], g[10], g[11], g[12], g[13], g[14], g[15], g[16], g[17], g[18],
+            g[19], g[20], g[21], g[22], g[23], g[24],
+        ),
+        mp.actuators, mp.frame, mp.observer_input, mp.direct,
+    )  # fmt: skip
+
+
+def method_gains(mp: cl.MethodParams) -> list[float]:
+    """A method's gains in :func:`lane_method`'s order."""
+    return [float(getattr(mp.guidance, f)) for f in GUIDANCE_GAINS] + [
+        float(getattr(mp.control, f)) for f in CONTROL_GAINS
+    ]
+
+
+def method_shape(mp: cl.MethodParams) -> cl.MethodParams:
+    """What the lanes of a block share of their methods: everything but the gains (set to 0 here)."""
+    return mp._replace(
+        guidance=mp.guidance._replace(**dict.fromkeys(GUIDANCE_GAINS, 0.0)),
+        control=mp.control._replace(**dict.fromkeys(CONTROL_GAINS, 0.0)),
+    )
 
 
 class LaneTerms(NamedTuple):
@@ -148,7 +188,8 @@ OFF_E = OFF_X + N_STATES
 OFF_DX = OFF_E + env.N_CHANNELS
 OFF_SIG = OFF_DX + N_STATES
 OFF_P = OFF_SIG + N_SIGNALS
-ROWS = OFF_P + len(Vehicle._fields)
+OFF_G = OFF_P + len(Vehicle._fields)
+ROWS = OFF_G + len(GUIDANCE_GAINS) + len(CONTROL_GAINS)
 
 
 def closed_loop_lanes(W, pr, mp) -> None:
@@ -157,7 +198,7 @@ def closed_loop_lanes(W, pr, mp) -> None:
     for l in range(WIDTH):  # noqa: E741
         cl.closed_loop(
             lane(W, l, OFF_X, N_STATES), lane(W, l, OFF_E, env.N_CHANNELS), lane(W, l, OFF_DX, N_STATES),
-            lane(W, l, OFF_SIG, N_SIGNALS), lane_problem(pr, lane(W, l, OFF_P)), mp,
+            lane(W, l, OFF_SIG, N_SIGNALS), lane_problem(pr, lane(W, l, OFF_P)), lane_method(mp, lane(W, l, OFF_G)),
         )  # fmt: skip
 
 
@@ -192,11 +233,12 @@ def book_lanes(n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, st
 # ----------------------------------------------------------------------------------------- the loop
 
 
-def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, tab, terms, mp):
+def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
     """:func:`auvbench.engine.fixed_step_loop` on a block of WIDTH lanes (continuous control).
 
-    X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; tab the schedule table of the first lane (its
-    pieces and terms are every lane's) and terms the lanes' term values. Returns per lane the stored times
+    X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; G (25, WIDTH) their methods' gains; tab the
+    schedule table of the first lane (its pieces and terms are every lane's) and terms the lanes' term
+    values. Returns per lane the stored times
     (WIDTH, n_out), states (WIDTH, n_out, N_STATES), signals, accumulators (WIDTH, N_ACC), stored counts,
     failure codes and times. The failure checks and book-keeping are the scalar loop's, lane by lane
     (:func:`book_lanes`); the stages run in :func:`closed_loop_lanes`.
@@ -216,6 +258,7 @@ def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, tab, terms, mp):
     K = np.zeros((n_stages, n_all, L))
     W = np.zeros((ROWS, L))
     W[OFF_P : OFF_P + P.shape[0], :] = P
+    W[OFF_G : OFF_G + G.shape[0], :] = G
     Xs = W[OFF_X : OFF_X + n_all]
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     X = X0.copy()
@@ -321,11 +364,11 @@ STRUCTURE = ("piece_ptr", "piece_start", "term_ptr", "term_kind", "term_first") 
 
 
 def block_key(inp: EngineInputs) -> tuple:
-    """What the runs of one block share: everything but the initial state, the vehicle and the schedule
-    values (a hashable summary; :func:`simulate_lanes` checks the full equality)."""
+    """What the runs of one block share: everything but the initial state, the vehicle, the schedule values
+    and the gains (a hashable summary; :func:`simulate_lanes` checks the full equality)."""
     tab = inp.schedules
     shape = tuple(tuple(getattr(tab, f).tolist()) for f in STRUCTURE) + (tab.samples.shape,)
-    return (inp.dt, inp.n_steps, inp.every, inp.n_window, inp.X0.shape, repr(inp.method), shape)
+    return (inp.dt, inp.n_steps, inp.every, inp.n_window, inp.X0.shape, repr(method_shape(inp.method)), shape)
 
 
 def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
@@ -342,7 +385,7 @@ def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
         if block_key(inp) != block_key(first) or not _same(
             inp.problem._replace(plant=None), first.problem._replace(plant=None)
         ):
-            raise ValueError("simulate_lanes: the runs of a block must share method, step, horizon and problem")
+            raise ValueError("simulate_lanes: the runs of a block must share their laws, step, horizon and problem")
     out = []
     for start in range(0, len(inputs), WIDTH):
         block = inputs[start : start + WIDTH]
@@ -354,6 +397,7 @@ def _simulate_block(inputs: list[EngineInputs], loop) -> list[EngineOutput]:
     first = inputs[0]
     X0 = np.ascontiguousarray(np.stack([inp.X0 for inp in inputs], axis=1))
     P = np.ascontiguousarray(np.array([list(inp.problem.plant) for inp in inputs], dtype=float).T)
+    G = np.ascontiguousarray(np.array([method_gains(inp.method) for inp in inputs], dtype=float).T)
     terms = LaneTerms(
         *(np.ascontiguousarray(np.stack([getattr(i.schedules, f) for i in inputs], axis=1)) for f in
           ("term_a", "term_omega", "term_phi", "samples"))
@@ -361,8 +405,9 @@ def _simulate_block(inputs: list[EngineInputs], loop) -> list[EngineOutput]:
     # the path's parameters without the waypoint table (an array in the loop would be reference-counted there)
     pr = first.problem._replace(path_prm=tuple(first.problem.path_prm[: paths.N_PATH_PRM]))
     T, XS, SIG, ACC, stored, status, t_fail = loop(
-        X0, first.dt, first.n_steps, first.every, first.n_window, pr, P, first.schedules, terms, first.method
-    )
+        X0, first.dt, first.n_steps, first.every, first.n_window, pr, P, G, first.schedules, terms,
+        method_shape(first.method),
+    )  # fmt: skip
     return [
         EngineOutput(T[l], XS[l], SIG[l], ACC[l], int(stored[l]), int(status[l]), float(t_fail[l]))
         for l in range(len(inputs))  # noqa: E741

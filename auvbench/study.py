@@ -30,7 +30,7 @@ from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
 from auvbench.errors import ResultsError
 from auvbench.io import atomic_write_bytes, atomic_write_text, remove_stale_temporaries, write_json
 from auvbench.metrics import METRIC_KEYS
-from auvbench.runner import NonPhysicalPlant, outcome, prepare, simulate
+from auvbench.runner import NonPhysicalPlant, outcome, prepare, simulate, simulate_many
 
 #: The metrics a study summarises (peak inputs included: an unrealistic torque is part of the comparison).
 STUDY_METRICS = METRIC_KEYS
@@ -123,32 +123,29 @@ def simulate_run(study: Study, method, conditions: dict[str, float], sweep: dict
     return outcome(out, missing=float("nan"), inp=inp)
 
 
+def simulate_items(study: Study, items: list[tuple], engine: str, min_runs: int = 1) -> list[dict[str, Any]]:
+    """Several runs [(method, conditions, sweep point, run)] of a study: each one's result as
+    :func:`simulate_run` gives it, in order; on the engine ``engine`` says (see :func:`runner.simulate_many`:
+    blocks of fewer than ``min_runs`` runs go on the scalar engine)."""
+    prepared = [_prepare_run(study, method, c, sweep, run) for method, c, sweep, run in items]
+    ready = [k for k, (inp, _) in enumerate(prepared) if inp is not None]
+    vehicle = study.scenario.vehicle
+    outs = simulate_many([(items[k][0], prepared[k][0], vehicle) for k in ready], engine, min_runs)
+    results = [failed for _, failed in prepared]
+    for k, out in zip(ready, outs, strict=True):
+        results[k] = outcome(out, missing=float("nan"), inp=prepared[k][0])
+    return results
+
+
 def simulate_runs(study: Study, method, draws: dict[int, dict[str, float]], sweep: dict[str, float], engine: str):
     """One method on several runs ({run: conditions}): {run: result}, each as :func:`simulate_run` gives it.
 
     With ``engine`` 'lanes' every run the lanes engine supports goes on lanes (:mod:`auvbench.lanes`), the
     others on the scalar engine; 'auto' does so when at least lanes.MIN_RUNS runs can share lanes; 'scalar'
     never. Which engine ran a run depends only on the study, never on the machine or the executor."""
-    if engine == "scalar" or not lanes.method_supported(method):
-        return {run: simulate_run(study, method, c, sweep, run) for run, c in draws.items()}
-    results, groups = {}, {}
-    for run, conditions in draws.items():
-        inp, failed = _prepare_run(study, method, conditions, sweep, run)
-        if inp is None:
-            results[run] = failed
-        elif lanes.unsupported(inp):
-            results[run] = outcome(simulate(method, inp, study.scenario.vehicle)[0], missing=float("nan"), inp=inp)
-        else:
-            groups.setdefault(lanes.block_key(inp), []).append((run, inp))
-    for members in groups.values():
-        inputs = [inp for _, inp in members]
-        if engine == "auto" and len(inputs) < lanes.MIN_RUNS:
-            outs = [simulate(method, inp, study.scenario.vehicle)[0] for inp in inputs]
-        else:
-            outs = lanes.simulate_lanes(inputs)
-        for (run, inp), out in zip(members, outs, strict=True):
-            results[run] = outcome(out, missing=float("nan"), inp=inp)
-    return {run: results[run] for run in draws}
+    items = [(method, conditions, sweep, run) for run, conditions in draws.items()]
+    results = simulate_items(study, items, engine, lanes.MIN_RUNS if engine == "auto" else 1)
+    return dict(zip(draws, results, strict=True))
 
 
 def run_task(task: Task) -> list[dict[str, Any]]:

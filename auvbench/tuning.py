@@ -28,8 +28,8 @@ from auvbench import batch, paper
 from auvbench._version import __version__
 from auvbench.config import Method, Scenario, Study, config_hash, load_method, write_method_file
 from auvbench.io import atomic_write_text, write_json
-from auvbench.runner import outcome, prepare, simulate
-from auvbench.study import draw_conditions, simulate_run
+from auvbench.runner import outcome, prepare, simulate_many
+from auvbench.study import draw_conditions, simulate_items
 
 POPULATION = 16
 CALIBRATION_PENALTY = 25.0  # added to the calibration objective per failed case (a log-ratio of e^5)
@@ -57,12 +57,6 @@ def _record(result: dict[str, Any]) -> dict[str, Any]:
     return {"diverged": False, **{k: v for k, v in result.items() if k not in ("diverged", "t_diverged", "failure")}}
 
 
-def nominal_run(scenario: Scenario, method: Method) -> dict[str, Any]:
-    """One unperturbed run -> its metrics with 'diverged'."""
-    out, _ = simulate(method, prepare(scenario, method, store=False), scenario.vehicle)
-    return _record(outcome(out))
-
-
 def objective_value(records: list[dict[str, Any]], objective: dict[str, Any], limits: dict[str, float] | None):
     """Mean over draws of sum(objective metrics), plus penalties (see config.schema.ObjectiveSpec).
 
@@ -81,20 +75,34 @@ def objective_value(records: list[dict[str, Any]], objective: dict[str, Any], li
     return total / len(records)
 
 
+def search_engine(engine: str) -> str:
+    """The engine of a search: 'auto' is 'lanes', since a generation always holds at least POPULATION runs of
+    one method (see lanes.MIN_RUNS); so a value never depends on how a generation is split between workers."""
+    return "lanes" if engine == "auto" else engine
+
+
 @dataclass(frozen=True)
 class TuningObjective:
-    """f(x) for one method on the training draws of a study (picklable, for process pools)."""
+    """f(x) for one method on the training draws of a study (picklable, for process pools).
+
+    :meth:`many` evaluates several points at once (their runs together, so that the lanes engine fills its
+    blocks); each value is the one ``f(x)`` gives alone."""
 
     study: Study
     method: Method
+    engine: str = "scalar"  # lanes.ENGINES
 
     def __call__(self, x) -> float:
-        m = self.method.with_params(decode(self.method, x))
-        recs = [
-            _record(simulate_run(self.study, m, draw_conditions(self.study, i), {})) for i in range(self.study.runs)
-        ]
+        return self.many([x])[0]
+
+    def many(self, xs) -> list[float]:
+        draws = [(i, draw_conditions(self.study, i)) for i in range(self.study.runs)]
+        methods = [self.method.with_params(decode(self.method, x)) for x in xs]
+        items = [(m, conditions, {}, i) for m in methods for i, conditions in draws]
+        recs = [_record(r) for r in simulate_items(self.study, items, search_engine(self.engine))]
         limits = self.study.scenario.resolved["vehicle"].get("actuator_limits")
-        return objective_value(recs, self.study.objective, limits)
+        n = len(draws)
+        return [objective_value(recs[k * n : (k + 1) * n], self.study.objective, limits) for k in range(len(xs))]
 
 
 def log_ratio_loss(ours: dict[str, dict[str, float]], method: str) -> float:
@@ -109,18 +117,30 @@ def log_ratio_loss(ours: dict[str, dict[str, float]], method: str) -> float:
     return loss
 
 
+def nominal_runs(scenarios, methods: list[Method], engine: str = "scalar") -> list[dict[str, dict[str, Any]]]:
+    """Each method's unperturbed run on each scenario: per method {scenario: its metrics with 'diverged'}."""
+    runs = [(m, prepare(sc, m, store=False), sc.vehicle) for m in methods for sc in scenarios]
+    recs = [_record(outcome(out)) for out in simulate_many(runs, search_engine(engine))]
+    n = len(scenarios)
+    return [{sc.name: recs[k * n + j] for j, sc in enumerate(scenarios)} for k in range(len(methods))]
+
+
 @dataclass(frozen=True)
 class CalibrationObjective:
-    """f(x) for one method: how far its 8 metrics (cases 1 and 2) are from the paper's."""
+    """f(x) for one method: how far its 8 metrics (cases 1 and 2) are from the paper's (:meth:`many`: as
+    :class:`TuningObjective`)."""
 
     scenarios: tuple[Scenario, ...]
     method: Method
     paper_name: str
+    engine: str = "scalar"
 
     def __call__(self, x) -> float:
-        m = self.method.with_params(decode(self.method, x))
-        ours = {sc.name: nominal_run(sc, m) for sc in self.scenarios}
-        return log_ratio_loss(ours, self.paper_name)
+        return self.many([x])[0]
+
+    def many(self, xs) -> list[float]:
+        methods = [self.method.with_params(decode(self.method, x)) for x in xs]
+        return [log_ratio_loss(ours, self.paper_name) for ours in nominal_runs(self.scenarios, methods, self.engine)]
 
 
 class CachedMap:
@@ -147,7 +167,13 @@ class CachedMap:
         if missing:
             if self._pool is None and self.jobs > 1:
                 self._pool = batch.local_executor(self.jobs, self.processes)
-            values = batch.map_ordered(func, missing, self.jobs, self.processes, self._pool)
+            if getattr(func, "engine", "scalar") == "scalar":
+                values = batch.map_ordered(func, missing, self.jobs, self.processes, self._pool)
+            else:  # one share of the points per worker, each evaluated at once (lanes fill their blocks)
+                shares = [s for s in np.array_split(np.arange(len(missing)), self.jobs) if len(s)]
+                parts = [[missing[k] for k in share] for share in shares]
+                values = [v for part in batch.map_ordered(func.many, parts, self.jobs, self.processes, self._pool)
+                          for v in part]  # fmt: skip
             for x, v in zip(missing, values, strict=True):
                 self.cache[self.key(x)] = float(v)
             atomic_write_text(self.path, json.dumps(self.cache))
@@ -235,14 +261,22 @@ def _encode(method: Method) -> np.ndarray:
     return np.array(x)
 
 
-def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: int) -> dict[str, Any]:
+def _checkpoint(folder: Path, method: Method, engine: str, on, budget: int, seed: int) -> Path:
+    """A search's cache file: keyed by what it searches on, and by its engine when that is not the scalar one."""
+    engine = search_engine(engine)
+    key = config_hash(on, method.resolved, budget, seed, *(() if engine == "scalar" else (engine,)))[:12]
+    return folder / "checkpoints" / f"{method.name}-{key}.json"
+
+
+def tune(
+    study: Study, method: Method, budget: int, seed: int, out: Path, jobs: int, engine: str = "scalar"
+) -> dict[str, Any]:
     """Tune one method on the study's training draws; writes <out>/tuned/<method>.yaml."""
     if not method.search:
         raise ValueError(f"{method.name}: its method file declares no search space")
     folder = Path(out) / "tuned"
-    key = config_hash(study.resolved, method.resolved, budget, seed)[:12]
-    checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
-    func = TuningObjective(study, method)
+    checkpoint = _checkpoint(folder, method, engine, study.resolved, budget, seed)
+    func = TuningObjective(study, method, engine)
     found = run_search(func, method, budget, study.runs, seed, checkpoint, jobs, f"tune {method.name}")
     default = func(_encode(method))
     tuned = method.with_params(found["values"])
@@ -254,6 +288,7 @@ def tune(study: Study, method: Method, budget: int, seed: int, out: Path, jobs: 
         "training_draws": study.runs,
         "training_seed": study.seed,
         "search_seed": seed,
+        "engine": search_engine(engine),
         "budget": budget,
         "simulations": found["simulations"],
         "objective": study.objective,
@@ -275,19 +310,20 @@ def calibrate(
     out: Path,
     jobs: int,
     paper_name: str | None = None,
+    engine: str = "scalar",
 ) -> dict[str, Any]:
     """Gains bringing a method's 8 metrics closest to the paper's; writes <out>/calibrated/<method>.yaml."""
     paper_name = paper_name or method.name
     folder = Path(out) / "calibrated"
-    key = config_hash([s.resolved for s in scenarios], method.resolved, budget, seed)[:12]
-    checkpoint = folder / "checkpoints" / f"{method.name}-{key}.json"
-    func = CalibrationObjective(tuple(scenarios), method, paper_name)
+    checkpoint = _checkpoint(folder, method, engine, [s.resolved for s in scenarios], budget, seed)
+    func = CalibrationObjective(tuple(scenarios), method, paper_name, engine)
     found = run_search(func, method, budget, len(scenarios), seed, checkpoint, jobs, f"calibrate {method.name}")
     calibrated = method.with_params(found["values"])
-    cells = {sc.name: nominal_run(sc, calibrated) for sc in scenarios}
+    cells = nominal_runs(scenarios, [calibrated], engine)[0]
     provenance = {
         "made_by": "auvbench calibrate --to paper",
         "calibrated_from": method.name,
+        "engine": search_engine(engine),
         "budget": budget,
         "simulations": found["simulations"],
         "search_seed": seed,
@@ -329,8 +365,10 @@ def tune_all(
     jobs: int,
     heldout_runs: int,
     heldout_seed: int,
+    engine: str = "scalar",
 ) -> dict[str, Any]:
-    """Tune every method with the same budget, then judge default and tuned gains on held-out draws.
+    """Tune every method with the same budget, then judge default and tuned gains on held-out draws (the
+    searches and the held-out study on ``engine``).
 
     Writes <out>/tuned/summary.json; returns it, with the held-out StudyResult under "heldout_result".
     """
@@ -339,13 +377,15 @@ def tune_all(
     if heldout_runs > 0 and heldout_seed == study.seed:
         raise ValueError("the held-out seed must differ from the training seed")
     generations_of(budget, study.runs)
-    records = [tune(study, m, budget, seed, out, jobs) for m in methods]
-    summary: dict[str, Any] = {"study": study.name, "budget": budget, "seed": seed, "tuned": records}
+    records = [tune(study, m, budget, seed, out, jobs, engine) for m in methods]
+    summary: dict[str, Any] = {
+        "study": study.name, "budget": budget, "seed": seed, "engine": search_engine(engine), "tuned": records
+    }  # fmt: skip
     result = None
     if heldout_runs > 0:
         tuned = [load_method(r["file"]) for r in records]
         evaluation = heldout_study(study, methods, tuned, heldout_runs, heldout_seed)
-        result = run_study(evaluation, out, "heldout", {}, jobs)
+        result = run_study(evaluation, out, "heldout", {}, jobs, engine=engine)
         summary["heldout"] = heldout_table(result.runs, evaluation, [m.name for m in methods], [m.name for m in tuned])
         summary["heldout_folder"] = result.record["folder"]
     write_json(Path(out) / "tuned" / "summary.json", summary)
@@ -383,11 +423,17 @@ def heldout_table(df, study: Study, defaults: list[str], tuned: list[str]) -> di
 
 
 def calibrate_all(
-    methods: list[Method], scenarios: tuple[Scenario, ...], budget: int, seed: int, out: Path, jobs: int
+    methods: list[Method],
+    scenarios: tuple[Scenario, ...],
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    engine: str = "scalar",
 ) -> dict[str, Any]:
     """Calibrate each method to the paper; report cells, tolerances, orderings, bounds and peak torques."""
     generations_of(budget, len(scenarios))
-    records = [calibrate(m, scenarios, budget, seed, out, jobs) for m in methods]
+    records = [calibrate(m, scenarios, budget, seed, out, jobs, engine=engine) for m in methods]
     cells = []
     for r in records:
         for case, rec in r["cells"].items():
@@ -428,6 +474,7 @@ def calibrate_all(
     summary = {
         "budget": budget,
         "seed": seed,
+        "engine": search_engine(engine),
         "scenarios": [s.name for s in scenarios],
         "records": records,
         "cells": cells,

@@ -689,6 +689,12 @@ _OPTION_BAD = [
     ),
     ("sweep-engine-unknown", ["sweep", "sweep-current-case2", "--engine", "fast"], r"--engine: expected one of"),
     ("suite-engine-unknown", ["suite", "quick", "--engine", "LANES"], r"--engine: expected one of"),
+    (
+        "tune-engine-unknown",
+        ["tune", "ndo-absc", "--study", "tuning-case2", "--budget", "64", "--engine", "simd"],
+        r"--engine: expected one of auto, scalar, lanes, got 'simd'",
+    ),
+    ("calibrate-engine-unknown", ["calibrate", "ndo-absc", "--engine", "vector"], r"--engine: expected one of"),
     ("sweep-n-zero", ["sweep", "sweep-current-case2", "--n", "0"], r"--n: expected"),
     ("sweep-seed-negative", ["sweep", "sweep-current-case2", "--seed", "-2"], r"--seed: expected"),
     ("sweep-param-bad", ["sweep", "sweep-current-case2", "--param", "current.scale=1:2"], r"NAME=LO:HI:N"),

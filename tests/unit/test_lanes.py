@@ -143,3 +143,73 @@ def test_a_schedule_phase_beyond_the_sin_range_goes_to_the_scalar_engine():
     fast = inp._replace(schedules=tab._replace(term_omega=np.full_like(tab.term_omega, 1e9)))
     assert lanes.unsupported(inp) == ""
     assert "range" in lanes.unsupported(fast)
+
+
+def _gain_points(method, n: int, seed: int = 5):
+    """n points of the method's search space (uniform in its bounds, log10 for log-scaled gains)."""
+    from auvbench.tuning import search_bounds
+
+    rng = np.random.default_rng(seed)
+    return [np.array([rng.uniform(lo, hi) for lo, hi in search_bounds(method)]) for _ in range(n)]
+
+
+@pytest.mark.parametrize("name", PAPER_METHODS)
+def test_lanes_with_different_gains_match_the_scalar_engine(name):
+    """A block whose lanes differ in their gains (and draws): each lane as the scalar engine, and as alone."""
+    from auvbench.tuning import decode
+
+    st = _study(10, duration=40.0)
+    base = load_method(name)
+    methods = [base.with_params(decode(base, x)) for x in _gain_points(base, 10)]
+    inputs = [prepare(st.scenario, m, draw_conditions(st, r), {}, store=False) for r, m in enumerate(methods)]
+    assert len({lanes.block_key(i) for i in inputs}) == 1 and len({repr(i.method) for i in inputs}) == 10
+    together = lanes.simulate_lanes(inputs)
+    for k, inp in enumerate(inputs):
+        ref = engine.simulate(inp)
+        assert (together[k].status, together[k].t_fail) == (ref.status, ref.t_fail) or (
+            ref.status == together[k].status and math.isnan(ref.t_fail) and math.isnan(together[k].t_fail)
+        )
+        assert_same_outcome(outcome(ref, inp=inp), outcome(together[k], inp=inp), f"{name} gains {k}")
+    alone = lanes.simulate_lanes([inputs[3]])[0]
+    assert np.array_equal(alone.acc, together[3].acc)
+
+
+def test_a_block_shares_laws_not_gains():
+    a, b = load_method("ndo-absc"), load_method("ilos-ndobs")
+    sc = load_scenario("case2", {"duration": 1.0})
+    tuned = a.with_params({"k_alpha": 0.7})
+    assert lanes.block_key(prepare(sc, a)) == lanes.block_key(prepare(sc, tuned))
+    assert lanes.block_key(prepare(sc, a)) != lanes.block_key(prepare(sc, b))
+    with pytest.raises(ValueError, match="share their laws"):
+        lanes.simulate_lanes([prepare(sc, a), prepare(sc, b)])
+    assert lanes.method_gains(lanes.method_shape(prepare(sc, a).method)) == [0.0] * 25
+
+
+def test_search_objectives_on_lanes_match_the_scalar_engine():
+    """tune's and calibrate's objectives: a generation at once on lanes = each point alone = scalar (1e-9)."""
+    from auvbench.tuning import CalibrationObjective, TuningObjective
+
+    st = dataclasses.replace(_study(3, duration=30.0), objective=load_study("tuning-case2").objective)
+    m = load_method("ilos-ndobs")
+    xs = _gain_points(m, 6, seed=11)
+    tuned = TuningObjective(st, m, "lanes").many(xs)
+    assert tuned == [TuningObjective(st, m, "lanes")(x) for x in xs]  # bit for bit, whatever the share
+    np.testing.assert_allclose(tuned, [TuningObjective(st, m)(x) for x in xs], rtol=RTOL)
+    scenarios = tuple(load_scenario(c, {"duration": 30.0}) for c in PAPER_CASES)
+    cal = CalibrationObjective(scenarios, m, m.name, "auto").many(xs)
+    np.testing.assert_allclose(cal, [CalibrationObjective(scenarios, m, m.name)(x) for x in xs], rtol=RTOL)
+
+
+def test_tune_on_lanes_end_to_end_is_the_same_with_one_or_two_workers(tmp_path):
+    from auvbench.tuning import POPULATION, tune
+
+    st = dataclasses.replace(_study(2, duration=10.0), objective=load_study("tuning-case2").objective)
+    m = load_method("ndo-absc")
+    a = tune(st, m, 2 * POPULATION * st.runs, 3, tmp_path / "a", jobs=1, engine="lanes")
+    b = tune(st, m, 2 * POPULATION * st.runs, 3, tmp_path / "b", jobs=2, engine="lanes")
+    s = tune(st, m, 2 * POPULATION * st.runs, 3, tmp_path / "s", jobs=1)
+    assert (a["values"], a["objective"]) == (b["values"], b["objective"])
+    assert a["objective"] == pytest.approx(s["objective"], rel=RTOL)
+    assert a["provenance"]["engine"] == "lanes" and s["provenance"]["engine"] == "scalar"
+    names = {p.name for p in (tmp_path / "a" / "tuned" / "checkpoints").iterdir()}
+    assert names.isdisjoint(p.name for p in (tmp_path / "s" / "tuned" / "checkpoints").iterdir())
