@@ -25,6 +25,12 @@ def _number(value, fmt: str) -> str:
     return "-" if value is None else format(value, fmt)
 
 
+def _engine_note(summary: dict[str, Any]) -> str:
+    """', on the lanes engine' when a search ran there (nothing for the scalar engine, the reference)."""
+    engine = summary.get("engine", "scalar")
+    return "" if engine == "scalar" else f", on the {engine} engine"
+
+
 def tuning_markdown(summary: dict[str, Any]) -> str:
     """results/tuned/summary.md: budgets, objectives and gains, then the held-out evaluation."""
 
@@ -32,7 +38,7 @@ def tuning_markdown(summary: dict[str, Any]) -> str:
         f"# Equal-budget tuning on {summary['study']}",
         "",
         f"Budget: {summary['budget']} simulations per method (differential evolution, population "
-        f"{POPULATION}, seed {summary['seed']}).",
+        f"{POPULATION}, seed {summary['seed']}{_engine_note(summary)}).",
         "",
         "| method | simulations | objective default -> tuned | gains at a bound | tuned gains |",
         "|---|---|---|---|---|",
@@ -70,7 +76,8 @@ def calibration_markdown(s: dict[str, Any]) -> str:
     lines = [
         "# Calibration to the paper's Tables 2-3",
         "",
-        f"Per method, differential evolution ({s['budget']} simulations, seed {s['seed']}) minimising the sum of "
+        f"Per method, differential evolution ({s['budget']} simulations, seed {s['seed']}{_engine_note(s)}) "
+        "minimising the sum of "
         "squared log-ratios of its 8 cells to the paper's. Within 10 / 15 / 25 %: "
         f"{s['within']['10%']} / {s['within']['15%']} / {s['within']['25%']} of {s['n_cells']} cells.",
         "",
