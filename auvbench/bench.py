@@ -10,6 +10,7 @@ Every figure is the median of several repeats, with the min and max, on this mac
 - runs/s for a batch of perturbed case-2 runs on all cores, compiled and interpreted (AUVBENCH_JIT=0), and
   on the lanes engine (WIDTH runs side by side), with its us per step beside the scalar engine's, and what
   each half of it buys (our own math alone, the lanes layout alone, both);
+- simulations/s of one generation of `auvbench tune` on all cores, on the scalar engine and on lanes;
 - the worst error of our own elementary functions against libm, in ulp;
 - the start-up of `auvbench --help` and `auvbench list`, and the memory a 300 s run allocates.
 
@@ -36,7 +37,7 @@ import numpy as np
 from auvbench import engine, jit, vecmath
 from auvbench._version import __version__
 from auvbench.batch import default_jobs
-from auvbench.config import load_method, load_scenario
+from auvbench.config import load_method, load_scenario, load_study
 from auvbench.io import write_json
 from auvbench.layout import IPS, IX, IY, N_STATES, PLANT_STATES
 from auvbench.metrics import from_accumulators
@@ -254,6 +255,35 @@ def lanes_breakdown(repeats: int, duration: float = 300.0) -> dict[str, dict[str
     return out
 
 
+def search_generation(repeats: int, duration: float = 300.0) -> dict[str, dict[str, float]]:
+    """Simulations/s of one generation of ``auvbench tune`` (ndo-absc on tuning-case2: POPULATION points x
+    its training draws, on every core through the search's own map), on the scalar engine and on lanes."""
+    import dataclasses
+
+    from auvbench.tuning import POPULATION, CachedMap, TuningObjective, search_bounds
+
+    study = load_study("tuning-case2")
+    study = dataclasses.replace(study, scenario=load_scenario("case2", {"duration": duration}))
+    method = load_method("ndo-absc")
+    rng = np.random.default_rng(0)
+    xs = [np.array([rng.uniform(lo, hi) for lo, hi in search_bounds(method)]) for _ in range(POPULATION)]
+    sims = POPULATION * study.runs
+    out = {}
+    for engine_name in ("scalar", "lanes"):
+        func = TuningObjective(study, method, engine_name)
+        walls = []
+        for _ in range(repeats + 1):  # the first one warms every worker up, untimed
+            with tempfile.TemporaryDirectory() as tmp:
+                mapper = CachedMap(Path(tmp) / "checkpoint.json", default_jobs(), False)
+                t0 = time.perf_counter()
+                mapper(func, xs)
+                walls.append(time.perf_counter() - t0)
+                mapper.close()
+        out[engine_name] = {**stats([sims / w for w in walls[1:]]), "simulations": sims}
+    out["lanes"]["speedup"] = out["lanes"]["median"] / out["scalar"]["median"]
+    return out
+
+
 def _timed(fn, *args) -> float:
     t0 = time.perf_counter()
     fn(*args)
@@ -350,6 +380,12 @@ def main(argv=None) -> None:
         doc["lanes_breakdown_us_per_step"] = lanes_breakdown(reps, duration)
         parts = ", ".join(f"{k} {v['median']:.3f}" for k, v in doc["lanes_breakdown_us_per_step"].items())
         print(f"  what each half buys (us/step per run): {parts}")
+    doc["search_generation_sims_per_s"] = search_generation(reps, duration)
+    g = doc["search_generation_sims_per_s"]
+    print(
+        f"  a tune generation ({g['lanes']['simulations']} simulations): scalar {g['scalar']['median']:.1f}, "
+        f"lanes {g['lanes']['median']:.1f} simulations/s ({g['lanes']['speedup']:.2f}x)"
+    )
     doc["vecmath_worst_ulp"] = vecmath.accuracy()
     print("  own math, worst error against libm (ulp): " + str(doc["vecmath_worst_ulp"]))
     doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)

@@ -26,11 +26,15 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
         "lanes_us_per_step",
         "lanes_first_call",
         "batch_lanes",
+        "search_generation_sims_per_s",
         "vecmath_worst_ulp",
     ):
         assert key in doc
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
     assert set(doc["lanes_us_per_step"]) == set(doc["us_per_rk4_step"])
     assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp"].values())
+    search = doc["search_generation_sims_per_s"]
+    assert search["scalar"]["simulations"] == search["lanes"]["simulations"] == 16 * 4
+    assert search["lanes"]["median"] > 0 and search["scalar"]["median"] > 0
     assert doc["memory"]["stored_rows"] == 3001
     assert "us/RK4 step" in capsys.readouterr().out
