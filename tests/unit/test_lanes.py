@@ -3,6 +3,7 @@ failures; and each lane's independence of the block it runs in."""
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -213,3 +214,28 @@ def test_tune_on_lanes_end_to_end_is_the_same_with_one_or_two_workers(tmp_path):
     assert a["provenance"]["engine"] == "lanes" and s["provenance"]["engine"] == "scalar"
     names = {p.name for p in (tmp_path / "a" / "tuned" / "checkpoints").iterdir()}
     assert names.isdisjoint(p.name for p in (tmp_path / "s" / "tuned" / "checkpoints").iterdir())
+
+
+def test_calibrate_and_tune_on_lanes_from_the_cli(tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from auvbench.cli import app
+    from tests.tuning.test_tuning import _short
+
+    train = _short(tmp_path, duration=5.0)
+    out = tmp_path / "out"
+    cases = f"{tmp_path / 'case1.yaml'},{tmp_path / 'case2.yaml'}"
+    common = ["--budget", "32", "--out", str(out), "--jobs", "2", "--engine", "lanes"]
+    res = CliRunner().invoke(app, ["calibrate", "ndo-absc", "--cases", cases, *common])
+    assert res.exit_code == 0, res.output
+    assert json.loads((out / "calibration.json").read_text())["engine"] == "lanes"
+    assert "seed 0, on the lanes engine)" in (out / "calibration.md").read_text()
+    res = CliRunner().invoke(app, ["tune", "los-ndobs", "--study", str(train), "--heldout", "4", *common])
+    assert res.exit_code == 0, res.output
+    summary = json.loads((out / "tuned" / "summary.json").read_text())
+    assert summary["engine"] == "lanes" and summary["tuned"][0]["provenance"]["engine"] == "lanes"
+    assert "on the lanes engine)" in (out / "tuned" / "summary.md").read_text()
+    heldout = json.loads((Path(summary["heldout_folder"]) / "study.json").read_text())
+    assert heldout["engine"] == "lanes"
