@@ -238,7 +238,7 @@ def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
 
     X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; G (25, WIDTH) their methods' gains; tab the
     schedule table of the first lane (its pieces and terms are every lane's) and terms the lanes' term
-    values. Returns per lane the stored times
+    values; mp the method without its gains (:func:`method_shape`). Returns per lane the stored times
     (WIDTH, n_out), states (WIDTH, n_out, N_STATES), signals, accumulators (WIDTH, N_ACC), stored counts,
     failure codes and times. The failure checks and book-keeping are the scalar loop's, lane by lane
     (:func:`book_lanes`); the stages run in :func:`closed_loop_lanes`.

@@ -272,28 +272,23 @@ def simulate_many(runs: list[tuple[Method, engine.EngineInputs, Any]], engine_na
     """Several runs [(method, inputs, vehicle)] -> their outputs, in order, as :func:`simulate` gives them.
 
     With ``engine_name`` 'lanes' or 'auto', every run the lanes engine takes (:func:`auvbench.lanes.unsupported`,
-    a built-in controller) goes on lanes, in blocks of the runs that share :func:`auvbench.lanes.block_key`
-    (their gains, vehicles, start and schedule values may differ); a block of fewer than ``min_runs`` runs,
-    and every other run, goes on the scalar engine. 'scalar': every run on the scalar engine. A run's result
-    does not depend on the other runs: which engine runs it depends on the group it falls in, a lane's bits
-    on nothing else (see auvbench.lanes)."""
+    a built-in controller) goes on lanes, grouped by :func:`auvbench.lanes.block_key` (their gains, vehicles,
+    start and schedule values may differ); a group of fewer than ``min_runs`` runs, and every other run, goes
+    on the scalar engine. 'scalar': every run on the scalar engine. A run's result does not depend on the
+    other runs: which engine runs it depends on the group it falls in, a lane's bits on nothing else (see
+    auvbench.lanes)."""
     from auvbench import lanes
 
-    outs: list[engine.EngineOutput | None] = [None] * len(runs)
     groups: dict[tuple, list[int]] = {}
-    for k, (method, inp, vehicle) in enumerate(runs):
-        if engine_name == "scalar" or not lanes.method_supported(method) or lanes.unsupported(inp):
-            outs[k] = simulate(method, inp, vehicle)[0]
-        else:
-            groups.setdefault(lanes.block_key(inp), []).append(k)
+    if engine_name != "scalar":
+        for k, (method, inp, _) in enumerate(runs):
+            if lanes.method_supported(method) and not lanes.unsupported(inp):
+                groups.setdefault(lanes.block_key(inp), []).append(k)
+    on_lanes = {}
     for members in groups.values():
-        if len(members) < min_runs:
-            for k in members:
-                outs[k] = simulate(runs[k][0], runs[k][1], runs[k][2])[0]
-        else:
-            for k, out in zip(members, lanes.simulate_lanes([runs[k][1] for k in members]), strict=True):
-                outs[k] = out
-    return outs
+        if len(members) >= min_runs:
+            on_lanes.update(zip(members, lanes.simulate_lanes([runs[k][1] for k in members]), strict=True))
+    return [on_lanes[k] if k in on_lanes else simulate(*runs[k])[0] for k in range(len(runs))]
 
 
 def outcome(out: engine.EngineOutput, missing=None, inp: engine.EngineInputs | None = None) -> dict[str, Any]:
