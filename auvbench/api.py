@@ -92,7 +92,7 @@ def warm_up(notify=None) -> bool:
     if jit.engine_is_compiled():
         return False
     if notify is not None:
-        notify("compiling the engine, once per install or upgrade (about 15-40 s on two cores) ...")
+        notify("compiling the engine, once per install or upgrade (about a minute on two cores) ...")
     from auvbench.runner import run as run_one
 
     short = {"duration": 0.01, "output_interval": 0.01}
@@ -110,7 +110,7 @@ def warm_up_lanes(notify=None) -> bool:
     if lanes.is_compiled():
         return False
     if notify is not None:
-        notify("compiling the lanes engine, once per install or upgrade (about 4-5 min on two cores) ...")
+        notify("compiling the lanes engine, once per install or upgrade (about 1.5 min on two cores) ...")
     lanes.simulate_lanes([prepare(load_scenario("case2", {"duration": 0.01}), load_method("ndo-absc"))])
     return True
 

@@ -50,6 +50,10 @@ if ENABLED:
         os.environ["NUMBA_CACHE_DIR"] = str(cache_dir())
     import numba
 
+    from auvbench import jit_inline
+
+    jit_inline.install()  # numba's inliner copies IR in time linear in its size (see auvbench.jit_inline)
+
     def kernel(fn):
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
         return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)

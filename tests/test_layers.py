@@ -18,7 +18,20 @@ PACKAGE = Path(__file__).resolve().parents[1] / "auvbench"
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
     (
         "ground",
-        ("_version", "errors", "limits", "io", "angles", "jit", "vecmath", "soa", "metrics", "layout", "scenarios"),
+        (
+            "_version",
+            "errors",
+            "limits",
+            "io",
+            "angles",
+            "jit_inline",
+            "jit",
+            "vecmath",
+            "soa",
+            "metrics",
+            "layout",
+            "scenarios",
+        ),
     ),
     (
         "model",
