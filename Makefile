@@ -45,7 +45,7 @@ suite: install
 	auvbench report
 
 test: install
-	$(PYTHON) -m pytest -q
+	$(PYTHON) -m pytest -q -n auto --maxprocesses 4
 
 # Rewrite tests/regression/golden_metrics.json from the code; explain every change in its commit.
 regen: install

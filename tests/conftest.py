@@ -1,8 +1,17 @@
+import contextlib
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
 
 import pytest  # noqa: E402
+from hypothesis import settings  # noqa: E402
+
+# No deadline on any property test: speed is measured by `make bench`, never asserted in a test, and the first
+# example of a compiled kernel pays its load from the cache (0.4-0.5 s beside another worker).
+settings.register_profile("auvbench", deadline=None)
+settings.load_profile("auvbench")
 
 from auvbench.config import load_method, load_scenario  # noqa: E402
 from auvbench.paper import PAPER_METHODS  # noqa: E402
@@ -29,8 +38,44 @@ def pytest_collection_modifyitems(items):
     items.sort(key=lambda item: "lanes_compiled" in getattr(item, "fixturenames", ()))
 
 
+@contextlib.contextmanager
+def compile_lock(name: str):
+    """An exclusive lock on a file beside the compile cache: of the test processes (pytest-xdist's workers,
+    the background compile) one compiles, the others wait for it and then load its cache instead of compiling
+    the same code again on the same two cores. No lock where fcntl is missing (each process compiles)."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX
+        yield
+        return
+    from auvbench import jit
+
+    jit.cache_dir().parent.mkdir(parents=True, exist_ok=True)
+    with open(jit.cache_dir().parent / f"{jit.cache_dir().name}.{name}.lock", "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        yield
+
+
+@pytest.fixture(scope="session", autouse=True)
+def engine_compiled(lanes_warm_up):
+    """The scalar engine compiled (or loaded from the cache) once, by one process at a time (after the lanes
+    engine's background compile has started: it waits for this one, then compiles beside the tests)."""
+    from auvbench import api
+
+    with compile_lock("engine"):
+        api.warm_up()
+
+
 class _Warmer:
-    """A background compile of the lanes engine (or nothing, when its cache is there)."""
+    """A background compile of the lanes engine (or nothing, when its cache is there). It waits for the
+    scalar engine's compile (which it uses) and holds the lanes lock while it compiles, so that under
+    pytest-xdist one worker's warmer compiles and the other's then finds the cache."""
+
+    CODE = (
+        "from tests.conftest import compile_lock\n"
+        "with compile_lock('engine'):\n    from auvbench import api\n    api.warm_up()\n"
+        "with compile_lock('lanes'):\n    api.warm_up_lanes()\n"
+    )
 
     def __init__(self):
         import subprocess
@@ -41,8 +86,10 @@ class _Warmer:
 
         self.proc, self.log = None, tempfile.TemporaryFile()  # a file, not a pipe: a full pipe would block it
         if jit.ENABLED and not lanes.is_compiled():
-            code = "from auvbench import api; api.warm_up_lanes()"
-            self.proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.DEVNULL, stderr=self.log)
+            root = str(Path(__file__).resolve().parents[1])
+            self.proc = subprocess.Popen(
+                [sys.executable, "-c", self.CODE], stdout=subprocess.DEVNULL, stderr=self.log, cwd=root
+            )
 
     def wait(self) -> None:
         if self.proc is not None and self.proc.wait() != 0:
@@ -52,8 +99,8 @@ class _Warmer:
 
 @pytest.fixture(scope="session", autouse=True)
 def lanes_warm_up():
-    """Compile the lanes engine in a process of its own while the tests run (minutes on a fresh machine, on
-    the second core); its tests wait for it (:func:`lanes_compiled`)."""
+    """Compile the lanes engine in a process of its own while the tests run (a minute or two on a fresh
+    machine, on the second core); its tests wait for it (:func:`lanes_compiled`)."""
     warmer = _Warmer()
     yield warmer
     if warmer.proc is not None and warmer.proc.poll() is None:
