@@ -133,14 +133,21 @@ _ONE_RUN = (
 )
 
 
-def cold_compile(repeats: int) -> dict[str, float]:
-    """Time of a 1 s run in a new process with an empty cache, minus the same with a warm cache."""
+_ENGINE_WARM_UP = "from auvbench import api; api.warm_up()"
+_LANES_WARM_UP = "from auvbench import api; api.warm_up_lanes()"
+
+
+def cold_compile(repeats: int, code: str = _ONE_RUN, before: str = "") -> dict[str, float]:
+    """Time of ``code`` (a 1 s run) in a new process with an empty cache — into which ``before`` has run, if
+    given (the scalar engine, for the lanes engine's compile) — minus the same with a warm cache."""
     cold, warm = [], []
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as tmp:
             env = {**os.environ, "AUVBENCH_CACHE_DIR": tmp}
-            cold.append(_wall([sys.executable, "-c", _ONE_RUN], env))
-            warm.append(_wall([sys.executable, "-c", _ONE_RUN], env))
+            if before:
+                _wall([sys.executable, "-c", before], env)
+            cold.append(_wall([sys.executable, "-c", code], env))
+            warm.append(_wall([sys.executable, "-c", code], env))
     out = stats(np.array(cold) - np.median(warm))
     out["warm_process_median"] = float(np.median(warm))
     return out
@@ -363,6 +370,8 @@ def main(argv=None) -> None:
     if not args.quick:
         doc["cold_compile_s"] = cold_compile(reps)
         print(f"  cold compile: {doc['cold_compile_s']['median']:.1f} s")
+        doc["cold_compile_lanes_s"] = cold_compile(reps, _LANES_WARM_UP, _ENGINE_WARM_UP)
+        print(f"  cold compile of the lanes engine: {doc['cold_compile_lanes_s']['median']:.1f} s")
     doc["batch_compiled"] = batch_rate(args.batch, jobs, reps, duration)
     print(f"  batch of {args.batch} perturbed case-2 runs: {doc['batch_compiled']['median']:.1f} runs/s")
     doc["lanes_us_per_step"] = lanes_per_step(reps, duration)

@@ -2,11 +2,19 @@
 
 import json
 
-from auvbench.bench import main, stats
+from auvbench.bench import cold_compile, main, stats
 
 
 def test_stats_median_min_max():
     assert stats([3.0, 1.0, 2.0]) == {"median": 2.0, "min": 1.0, "max": 3.0, "n": 3}
+
+
+def test_cold_compile_runs_its_setup_in_the_same_empty_cache(tmp_path):
+    """``before`` runs in the cold cache folder first: here it leaves a file that ``code`` requires."""
+    before = "import os, pathlib; pathlib.Path(os.environ['AUVBENCH_CACHE_DIR'], 'mark').touch()"
+    code = "import os, pathlib; assert pathlib.Path(os.environ['AUVBENCH_CACHE_DIR'], 'mark').is_file()"
+    out = cold_compile(2, code, before)
+    assert out["n"] == 2 and out["warm_process_median"] > 0.0
 
 
 def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
