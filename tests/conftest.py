@@ -56,14 +56,23 @@ def compile_lock(name: str):
         yield
 
 
-@pytest.fixture(scope="session", autouse=True)
-def engine_compiled(lanes_warm_up):
-    """The scalar engine compiled (or loaded from the cache) once, by one process at a time (after the lanes
-    engine's background compile has started: it waits for this one, then compiles beside the tests)."""
+def warm_up(lanes: bool = False) -> None:
+    """Compile the scalar engine (then, with ``lanes``, the lanes engine, which uses it) or load it from the
+    cache, each under its lock: the one warm-up of the main process and of the background compile."""
     from auvbench import api
 
     with compile_lock("engine"):
         api.warm_up()
+    if lanes:
+        with compile_lock("lanes"):
+            api.warm_up_lanes()
+
+
+@pytest.fixture(scope="session", autouse=True)
+def engine_compiled(lanes_warm_up):
+    """The scalar engine compiled (or loaded from the cache) once, by one process at a time (after the lanes
+    engine's background compile has started: it waits for this one, then compiles beside the tests)."""
+    warm_up()
 
 
 class _Warmer:
@@ -71,11 +80,7 @@ class _Warmer:
     scalar engine's compile (which it uses) and holds the lanes lock while it compiles, so that under
     pytest-xdist one worker's warmer compiles and the other's then finds the cache."""
 
-    CODE = (
-        "from tests.conftest import compile_lock\n"
-        "with compile_lock('engine'):\n    from auvbench import api\n    api.warm_up()\n"
-        "with compile_lock('lanes'):\n    api.warm_up_lanes()\n"
-    )
+    CODE = "from tests.conftest import warm_up; warm_up(lanes=True)"
 
     def __init__(self):
         import subprocess

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from auvbench.actuators import fins_model
@@ -44,7 +44,6 @@ def test_the_drag_at_the_design_speed_needs_1180_rpm(fins):
     assert propeller_rpm_for(fins, drag, 1.8) == pytest.approx(1179.0, abs=1.0)
 
 
-@settings(deadline=None)
 @given(st.floats(-1525.0, 1525.0), st.floats(0.0, 2.5))
 def test_the_propeller_inverse_inverts(n, u):
     a = FINS
@@ -73,7 +72,6 @@ def test_stall_holds_the_lift(fins):
     )
 
 
-@settings(deadline=None)
 @given(st.floats(-10.0, 10.0), st.floats(-10.0, 10.0), st.floats(5.0, 45.0), st.floats(0.6, 2.4))
 def test_the_allocation_inverts_the_maps_inside_the_limits(M, N, X, u):
     a = FINS

@@ -38,7 +38,7 @@ def test_wins_and_probability_of_improvement_by_hand():
     assert probability_of_improvement([1.0, math.inf], [math.inf, 1.0]) == pytest.approx(0.5)
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(st.lists(st.tuples(st.floats(0, 10), st.floats(0, 10)), min_size=1, max_size=30))
 def test_probability_of_improvement_is_complementary(pairs):
     a, b = np.array(pairs).T
@@ -56,7 +56,7 @@ def test_performance_profile_by_hand():
     assert performance_profile(np.array([[0.0, 1.0]]), taus=[10.0]).tolist() == [[1.0], [0.0]]
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(st.lists(st.lists(st.floats(0.01, 10), min_size=3, max_size=3), min_size=1, max_size=20))
 def test_profiles_are_monotone_and_some_method_is_best_on_each_draw(rows):
     prof = performance_profile(np.array(rows))
@@ -112,7 +112,7 @@ def test_reached_fraction_by_hand():
     assert np.isnan(reached_fraction([], [1.0])).all()
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=50)
 @given(st.lists(st.one_of(st.floats(0, 300), st.just(math.inf)), min_size=1, max_size=40))
 def test_reached_fraction_is_a_monotone_ecdf(times):
     grid = np.linspace(0.0, 300.0, 31)
