@@ -13,6 +13,7 @@ import os
 import re
 import secrets
 import shutil
+import stat
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -35,6 +36,7 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
     The temporary file is created with the default permissions (the umask applies), unlike mkstemp's 0600.
     """
     path = Path(path)
+    check_confined(path)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -133,19 +135,62 @@ def _yaml_error(name: str, exc: yaml.YAMLError) -> ConfigError:
     return ConfigError(f"{name}: not valid YAML{where}: {problem}")
 
 
-def read_text(path: Path) -> str:
-    """An input file's text: at most the size limit, UTF-8 (the first bad byte is named with its offset)."""
+def _kind(mode: int) -> str:
+    """What a file that is not a regular file is, as a message says it."""
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISFIFO(mode):
+        return "a named pipe (FIFO)"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def read_bytes(path: Path, limit_mb: float | None = None, error: type[AuvbenchError] = ConfigError) -> bytes:
+    """An input file's bytes, read within bounds: a regular file only (never a FIFO, device or folder, which
+    could block or never end), and at most ``limit_mb`` (default: the FILE_MB limit) counted while reading,
+    not taken from st_size (which a device or a growing file does not tell truly).
+
+    Every problem is one line of ``error`` naming the file.
+    """
     path = Path(path)
+    limit = limits.value("FILE_MB") if limit_mb is None else limit_mb
+    cap = int(min(limit * 1e6, 2**62)) + 1
     try:
-        size = path.stat().st_size
-        limits.check("FILE_MB", size / 1e6, path.name)
-        raw = path.read_bytes()
+        mode = os.stat(path).st_mode
+        if not stat.S_ISREG(mode):
+            raise error(f"{path}: expected a regular file, got {_kind(mode)}")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):  # replaced between the two looks
+                raise error(f"{path}: expected a regular file, got {_kind(os.fstat(fd).st_mode)}")
+            with os.fdopen(fd, "rb", closefd=False) as fh:
+                raw = fh.read(cap)
+        finally:
+            os.close(fd)
+    except FileNotFoundError:
+        raise error(f"{path}: cannot read: no such file") from None
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot read: {exc.strerror}") from None
+        raise error(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if len(raw) >= cap:
+        name = "FILE_MB" if limit_mb is None else "RESULT_MB"
+        where = limits.LIMITS[name].what.removeprefix("MB ")
+        raise limits.LimitError(
+            f"{path}: more than {limit:.4g} MB ({where}), the limit; set AUVBENCH_MAX_{name} to lift it"
+        )
+    return raw
+
+
+def read_text(path: Path, limit_mb: float | None = None, error: type[AuvbenchError] = ConfigError) -> str:
+    """An input file's text: a regular file within the size limit, UTF-8 (the first bad byte is named with
+    its offset)."""
+    raw = read_bytes(path, limit_mb, error)
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ConfigError(f"{path.name}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start})") from None
+        raise error(f"{Path(path)}: not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset {exc.start})") from None
 
 
 def read_yaml(path: Path) -> Any:
@@ -187,12 +232,22 @@ def canonical_hash(*objs: Any) -> str:
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]*")
 
 
+#: The longest name that becomes a path component (a folder holds '<name>.<suffix>' files and temporaries
+#: beside them within the file system's 255 bytes).
+MAX_NAME = 128
+
+
 def is_identifier(name: object) -> bool:
-    """Whether a name may become a path component (NAME_PATTERN, and not '.' or '..')."""
-    return isinstance(name, str) and bool(NAME_PATTERN.fullmatch(name)) and name not in (".", "..")
+    """Whether a name may become a path component (NAME_PATTERN, at most MAX_NAME characters, not '.' or '..')."""
+    return (
+        isinstance(name, str)
+        and len(name) <= MAX_NAME
+        and bool(NAME_PATTERN.fullmatch(name))
+        and name not in (".", "..")
+    )
 
 
-IDENTIFIER = "an identifier ([A-Za-z0-9][A-Za-z0-9._-]*, not '.' or '..')"
+IDENTIFIER = f"an identifier ([A-Za-z0-9][A-Za-z0-9._-]*, at most {MAX_NAME} characters, not '.' or '..')"
 
 
 def inside(root: Path, *parts: str) -> Path:
@@ -204,12 +259,70 @@ def inside(root: Path, *parts: str) -> Path:
     return path
 
 
-def check_destination(out: Path, option: str = "--out") -> None:
-    """A folder results can be written to, checked before any work: not a file or device, and writable.
+#: The folder every write of the running command must stay in (set by confine(), None outside a command).
+_CONFINED: Path | None = None
+
+
+def confine(out: Path | None) -> None:
+    """From now on (until confine(None)), refuse any write whose path leads outside ``out`` once links are
+    resolved: the last guard behind the checks a command makes before any work (check_destination)."""
+    global _CONFINED
+    _CONFINED = None if out is None else Path(out).resolve()
+
+
+def check_confined(path: Path) -> None:
+    """Refuse a write to ``path`` outside the confined folder (a link inside --out leading elsewhere)."""
+    if _CONFINED is not None and not Path(path).resolve().is_relative_to(_CONFINED):
+        raise WriteError(f"{path}: refusing to write outside {_CONFINED} (a link leads elsewhere)")
+
+
+def name_length_problem(path: Path) -> str | None:
+    """Why the file system cannot hold ``path`` (a component past MAX_COMPONENT bytes, the whole past
+    MAX_PATH), or None."""
+    raw = os.fsencode(os.path.abspath(path))
+    for part in raw.split(b"/"):
+        if len(part) > MAX_COMPONENT:
+            return f"a name of {len(part)} bytes, longer than the {MAX_COMPONENT} a result file may have"
+    if len(raw) > MAX_PATH:
+        return f"a path of {len(raw)} bytes, longer than the {MAX_PATH} allowed"
+    return None
+
+
+def check_name_length(path: Path, option: str = "--out") -> None:
+    """A path the file system can hold (name_length_problem), checked before any work; a UsageError if not."""
+    problem = name_length_problem(path)
+    if problem:
+        shown = str(path) if len(str(path)) <= 100 else f"{str(path)[:80]}..."
+        raise UsageError(f"{option} {shown}: {problem}")
+
+
+#: A file name's bytes at most (255 on every common file system, less what a temporary adds: '.', '.<pid>.<hex>.tmp').
+MAX_COMPONENT = 255 - 32
+MAX_PATH = 4000
+
+
+def check_writes(out: Path, writes: tuple[str, ...] = (), option: str = "--out") -> None:
+    """Every place a command will write under ``out`` (relative paths), checked before any work: each
+    component that exists is not a link leading outside ``out``, and the names fit the file system."""
+    out = Path(out)
+    base = out.resolve()
+    for rel in writes:
+        path = out / rel
+        check_name_length(path, option)
+        if not path.resolve().is_relative_to(base):
+            raise UsageError(f"{option} {out}: {rel} leads outside it (a link to {path.resolve()}); refusing to write")
+
+
+def check_destination(out: Path, option: str = "--out", writes: tuple[str, ...] = ()) -> None:
+    """A folder results can be written to, checked before any work: not a file or device, writable, every
+    place the command writes (``writes``, relative to it) inside it and with names the file system can hold.
+    Then every write of the command is confined to it (confine).
 
     Nothing is left behind: the probe is a temporary folder, removed at once, in the nearest existing folder.
     """
     out = Path(out)
+    check_name_length(out, option)
+    check_writes(out, writes, option)
     if out.exists() and not out.is_dir():
         kind = "a file" if out.is_file() else "not a folder (a device or special file)"
         raise UsageError(f"{option} {out}: expected a folder, got {kind}")
@@ -223,6 +336,7 @@ def check_destination(out: Path, option: str = "--out") -> None:
         probe.rmdir()
     except OSError as exc:
         raise UsageError(f"{option} {out}: cannot write there ({exc.strerror or exc})") from None
+    confine(out)
 
 
 def _exchange(a: Path, b: Path) -> bool:
@@ -252,6 +366,7 @@ def replace_folder(new: Path, target: Path) -> None:
     (else renamed aside first, a window in which neither is there, never a mix of the two).
     """
     new, target = Path(new), Path(target)
+    check_confined(target)
     try:
         if not target.exists():
             os.rename(new, target)
@@ -271,9 +386,12 @@ _TEMPORARY = re.compile(r"^\..+\.(?:tmp|old)-(\d+)-[0-9a-f]+$|^\..+\.(\d+)\.[0-9
 
 
 def _alive(pid: int) -> bool:
+    """Whether a process of that id runs (a pid past what the system can number is none)."""
+    if not 0 < pid < 2**31:
+        return False
     try:
         os.kill(pid, 0)
-    except ProcessLookupError:
+    except (ProcessLookupError, OverflowError):
         return False
     except PermissionError:
         return True

@@ -14,15 +14,14 @@ A view must not outlive its block (the engine makes them inside its loops only).
 from __future__ import annotations
 
 import operator
-import os
 
-from auvbench import jit
+from auvbench import jit, limits
 
 #: Lanes per block: every block the lanes engine makes has this many columns, and a view's row stride is this
 #: constant, so the compiler knows where each lane's values are (with a stride known only at run time, every
 #: access needs its own run-time overlap check, and the loop over lanes is not vectorised).
 #: AUVBENCH_LANES sets it (the compiled code is cached per width).
-WIDTH = int(os.environ.get("AUVBENCH_LANES", "8"))
+WIDTH = limits.lanes_width()
 
 
 class LaneView:

@@ -23,6 +23,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
             "errors",
             "limits",
             "io",
+            "jsonfile",
             "angles",
             "jit_inline",
             "jit",
