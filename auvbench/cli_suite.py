@@ -73,7 +73,7 @@ def suite(
         from auvbench.batch import probe_scheduler
 
         probe_scheduler(scheduler, timeout)
-    _destination(out, engine=engine)
+    _destination(out, [f"suites/{chosen.name}"], engine=engine)
     result = api.suite(chosen, out, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
     rec = result.record
     echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")
@@ -88,7 +88,6 @@ def suite(
 
 def _compare(a: Path, b: Path, show_all: bool) -> None:
     from auvbench.report.suite import comparison_text
-    from auvbench.scoreboard import compare
-    from auvbench.suite import read_scoreboard
+    from auvbench.scoreboard import compare, read_scoreboard
 
     typer.echo(comparison_text(compare(read_scoreboard(a), read_scoreboard(b)), show_all))

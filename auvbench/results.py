@@ -26,7 +26,6 @@ config_hash        sha256 of the resolved scenario and method configuration (see
 from __future__ import annotations
 
 import io
-import json
 import os
 import secrets
 import shutil
@@ -36,8 +35,18 @@ from typing import Any
 
 import numpy as np
 
+from auvbench import limits
 from auvbench.errors import ResultsError
-from auvbench.io import WriteError, atomic_write_text, inside, remove_stale_temporaries, replace_folder, write_json
+from auvbench.io import (
+    WriteError,
+    atomic_write_text,
+    inside,
+    read_bytes,
+    remove_stale_temporaries,
+    replace_folder,
+    write_json,
+)
+from auvbench.jsonfile import read_json
 from auvbench.metrics import METRIC_KEYS
 
 __all__ = ["ResultsError", "RunResult", "read_manifest", "read_metrics", "read_run", "read_trajectory", "write_run"]
@@ -112,50 +121,68 @@ def write_run(out: Path, result: RunResult) -> Path:
     parent = folder.parent
     remove_stale_temporaries(parent)
     tmp = parent / f".{folder.name}.tmp-{os.getpid()}-{secrets.token_hex(4)}"
+    made = [d for d in (parent, *parent.parents) if not d.exists()]  # folders this write creates, deepest first
     try:
-        tmp.mkdir(parents=True)
-    except OSError as exc:
-        raise WriteError(f"cannot write {tmp}: {exc.strerror or exc}") from None
-    try:
+        try:
+            tmp.mkdir(parents=True)
+        except OSError as exc:
+            raise WriteError(f"cannot write {tmp}: {exc.strerror or exc}") from None
         atomic_write_text(tmp / "trajectory.csv", trajectory_csv(result))
         write_json(tmp / "metrics.json", result.metrics)
         write_json(
             tmp / "manifest.json", {**result.manifest, "rows": int(result.t.shape[0]), "columns": result.columns}
         )
         replace_folder(tmp, folder)
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        for d in made:  # a failed first write leaves no empty case folder behind
+            try:
+                d.rmdir()
+            except OSError:
+                break
+        raise
     return folder
 
 
 # ------------------------------------------------------------------------------------ reading, checked
 
-#: What a metrics.json holds: key -> accepted types (None: may be null).
-_METRICS_TYPES: dict[str, tuple] = {
-    "scenario": (str,),
-    "method": (str,),
-    **{k: (int, float, type(None)) for k in METRIC_KEYS},
-    "diverged": (bool,),
-    "t_diverged": (int, float, type(None)),
-    "failure": (str, type(None)),
-    "window_start": (int, float),
-    "window_end": (int, float),
-    "n_samples": (int,),
-    "dt": (int, float),
-    "frame": (str,),
-    "sgn": (str,),
-    "config_hash": (str,),
-}
-_MANIFEST_TYPES: dict[str, tuple] = {
-    "scenario": (str,),
-    "method": (str,),
-    "config_hash": (str,),
-    "scenario_config": (dict,),
-    "method_config": (dict,),
-    "rows": (int,),
-    "columns": (list,),
-}
+
+def _record_schema(types: dict[str, Any]) -> dict[str, Any]:
+    return {"type": "object", "required": list(types), "properties": {k: {"type": t} for k, t in types.items()}}
+
+
+_NUMBER = ["number", "null"]
+#: What a metrics.json holds: every key, each with its JSON types (null: undefined).
+METRICS_SCHEMA = _record_schema(
+    {
+        "scenario": "string",
+        "method": "string",
+        **{k: _NUMBER for k in METRIC_KEYS},
+        "diverged": "boolean",
+        "t_diverged": _NUMBER,
+        "failure": ["string", "null"],
+        "window_start": "number",
+        "window_end": "number",
+        "n_samples": "integer",
+        "dt": "number",
+        "frame": "string",
+        "sgn": "string",
+        "config_hash": "string",
+    }
+)
+#: What a manifest.json holds (the configurations are the resolved files, compared whole).
+MANIFEST_SCHEMA = _record_schema(
+    {
+        "scenario": "string",
+        "method": "string",
+        "config_hash": "string",
+        "scenario_config": "object",
+        "method_config": "object",
+        "rows": "integer",
+        "columns": "array",
+    }
+)
+MANIFEST_SCHEMA["properties"]["columns"]["items"] = {"type": "string", "pattern": "^[A-Za-z0-9_.]+$"}
 
 
 def _regenerate(folder: Path) -> str:
@@ -166,22 +193,14 @@ def _damaged(path: Path, why: str) -> ResultsError:
     return ResultsError(f"{path}: {why}; {_regenerate(path.parent)}")
 
 
-def _read_record(path: Path, kind: str, types: dict[str, tuple]) -> dict[str, Any]:
-    """A JSON object with the keys and types a run folder's file must have."""
+def _read_record(path: Path, kind: str, schema: dict[str, Any]) -> dict[str, Any]:
+    """A JSON object with the keys and types a run folder's file must have (its schema)."""
+    if not path.exists() and not path.is_symlink():
+        raise _damaged(path, f"missing (the folder has no {kind})")
     try:
-        rec = json.loads(path.read_bytes().decode("utf-8"))
-    except FileNotFoundError:
-        raise _damaged(path, f"missing (the folder has no {kind})") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise _damaged(path, f"not a readable {kind} ({type(exc).__name__})") from None
-    if not isinstance(rec, dict):
-        raise _damaged(path, f"not a {kind} (expected a JSON object, got {type(rec).__name__})")
-    for key, accepted in types.items():
-        if key not in rec:
-            raise _damaged(path, f"not a {kind} (no {key!r})")
-        if not isinstance(rec[key], accepted) or (isinstance(rec[key], bool) and bool not in accepted):
-            raise _damaged(path, f"not a {kind} ({key!r} has the wrong type)")
-    return rec
+        return read_json(path, schema, kind)
+    except ResultsError as exc:
+        raise _damaged(path, str(exc).removeprefix(f"{path}: ")) from None
 
 
 def read_run(folder: Path, trajectory: bool = True) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -191,8 +210,8 @@ def read_run(folder: Path, trajectory: bool = True) -> tuple[dict[str, Any], dic
     the folder, and (with ``trajectory``) trajectory.csv's header and row count against the manifest.
     """
     folder = Path(folder)
-    metrics = _read_record(folder / "metrics.json", "metrics record", _METRICS_TYPES)
-    manifest = _read_record(folder / "manifest.json", "run manifest", _MANIFEST_TYPES)
+    metrics = _read_record(folder / "metrics.json", "metrics record", METRICS_SCHEMA)
+    manifest = _read_record(folder / "manifest.json", "run manifest", MANIFEST_SCHEMA)
     if metrics["config_hash"] != manifest["config_hash"]:
         raise _damaged(folder / "metrics.json", "its config hash differs from manifest.json's (a foreign file)")
     for rec, name in ((metrics, "metrics.json"), (manifest, "manifest.json")):
@@ -205,9 +224,9 @@ def read_run(folder: Path, trajectory: bool = True) -> tuple[dict[str, Any], dic
 
 def _check_trajectory(path: Path, manifest: dict[str, Any]) -> None:
     try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise _damaged(path, f"not readable ({exc.strerror or exc})") from None
+        raw = read_bytes(path, limits.value("RESULT_MB"), ResultsError)
+    except ResultsError as exc:
+        raise _damaged(path, str(exc).removeprefix(f"{path}: ")) from None
     header = ",".join(manifest["columns"]).encode()
     if not raw.startswith(header + b"\n"):
         raise _damaged(path, "its header is not the manifest's columns (empty, damaged or foreign)")

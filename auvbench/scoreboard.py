@@ -32,6 +32,8 @@ from auvbench.metrics import TARGET_KEYS, TARGETS
 from auvbench.stats import cvar, wilson
 
 SCHEMA_ID = "auvbench-scoreboard/1"
+SCORED = ("failure_rate", "score_iqm", "score_mean")  # the statistics every row has, each with its interval
+ENDS = ("", "_low", "_high")
 REPS = 2000  # bootstrap resamples
 ERROR_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "path_rmse")
 PEAKS = ("peak_X", "peak_M", "peak_N")
@@ -218,10 +220,11 @@ def rows_frame(board: dict[str, Any]):
 def json_schema() -> dict[str, Any]:
     """The JSON Schema of scoreboard.json."""
     num = {"type": ["number", "null"]}
+    names = {"type": "array", "items": {"type": "string"}}
     ci = {"type": "array", "items": num, "minItems": 3, "maxItems": 3}  # [point, low, high]
     row = {
         "type": "object",
-        "required": ["family", "group", "method", "n", "failures", "failure_rate"],
+        "required": ["family", "group", "method", "n", "failures", *(f"{k}{e}" for k in SCORED for e in ENDS)],
         "properties": {"family": {"type": "string"}, "group": {"type": "string"}, "method": {"type": "string"}},
         "additionalProperties": {"type": ["number", "integer", "null"]},
     }
@@ -249,11 +252,13 @@ def json_schema() -> dict[str, Any]:
             "schema",
             "auvbench_version",
             "suite",
+            "description",
             "suite_hash",
             "draws_hash",
             "seed",
             "baselines",
             "methods",
+            "targets_m",
             "families",
             "rows",
             "common_families",
@@ -265,25 +270,31 @@ def json_schema() -> dict[str, Any]:
             "schema": {"const": SCHEMA_ID},
             "auvbench_version": {"type": "string"},
             "suite": {"type": "string"},
+            "description": {"type": "string"},
             "suite_hash": {"type": "string", "pattern": "^[0-9a-f]{64}$"},
             "draws_hash": {"type": "string", "pattern": "^[0-9a-f]{64}$"},
             "seed": {"type": "integer"},
-            "baselines": {"type": "array", "items": {"type": "string"}},
-            "methods": {"type": "array", "items": {"type": "string"}},
+            "baselines": names,
+            "methods": names | {"minItems": 1},
             "targets_m": {"type": "array", "items": {"type": "number"}},
-            "families": {"type": "array", "items": family},
+            "families": {"type": "array", "items": family, "minItems": 1},
             "rows": {"type": "array", "items": row},
-            "common_families": {"type": "array", "items": {"type": "string"}},
-            "aggregate": {"type": "array", "items": row | {"required": ["method", "n", "failures"]}},
+            "common_families": names,
+            "aggregate": {
+                "type": "array",
+                "items": row | {"required": ["method", "n", "failures", *(f"{k}{e}" for k in SCORED for e in ENDS)]},
+            },
             "poi": {
                 "type": "array",
                 "items": {
                     "type": "object",
+                    "required": ["method", "over"],
                     "properties": {"method": {"type": "string"}, "over": {"type": "array", "items": ci}},
                 },
             },
             "profiles": {
                 "type": "object",
+                "required": ["taus", "curves"],
                 "properties": {
                     "taus": {"type": "array", "items": {"type": "number"}},
                     "curves": {"type": "object", "additionalProperties": {"type": "array", "items": num}},
@@ -291,6 +302,44 @@ def json_schema() -> dict[str, Any]:
             },
         },
     }
+
+
+def read_scoreboard(path) -> dict[str, Any]:
+    """A scoreboard.json (its path, or the folder holding it), checked against json_schema() and for the
+    agreements a schema cannot state (every row's family and method declared, one probability of
+    improvement per method pair, one profile per method); a one-line ResultsError naming the field if not."""
+    from pathlib import Path
+
+    from auvbench.errors import ResultsError
+    from auvbench.jsonfile import read_json
+
+    path = Path(path)
+    if path.is_dir():
+        path = path / "scoreboard.json"
+    board = read_json(path, json_schema(), "scoreboard")
+    problem = _disagreement(board)
+    if problem:
+        raise ResultsError(f"{path}: not a scoreboard: {problem}")
+    return board
+
+
+def _disagreement(board: dict[str, Any]) -> str | None:
+    methods, families = board["methods"], {f["name"] for f in board["families"]}
+    for key in ("rows", "aggregate"):
+        for i, r in enumerate(board[key]):
+            if r["method"] not in methods:
+                return f"{key}[{i}].method: {r['method']!r} is not one of the scoreboard's methods"
+            if key == "rows" and r["family"] not in families:
+                return f"rows[{i}].family: {r['family']!r} is not one of the scoreboard's families"
+    for i, r in enumerate(board["poi"]):
+        if r["method"] not in methods or len(r["over"]) != len(methods):
+            return f"poi[{i}]: expected one interval per method for one of the methods"
+    for m in board["profiles"]["curves"]:
+        if m not in methods:
+            return f"profiles.curves.{m}: not one of the scoreboard's methods"
+    if len(set(methods)) != len(methods):
+        return "methods: a method is listed twice"
+    return None
 
 
 # --------------------------------------------------------------------------------------- comparing

@@ -25,10 +25,10 @@ from typing import Any
 
 import numpy as np
 
-from auvbench import batch, lanes
+from auvbench import batch, lanes, limits
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
 from auvbench.errors import ResultsError
-from auvbench.io import atomic_write_bytes, atomic_write_text, remove_stale_temporaries, write_json
+from auvbench.io import atomic_write_bytes, atomic_write_text, read_text, remove_stale_temporaries, write_json
 from auvbench.metrics import METRIC_KEYS
 from auvbench.runner import NonPhysicalPlant, outcome, prepare, simulate, simulate_many
 
@@ -213,12 +213,12 @@ def _write_chunk(folder: Path, task: Task, rows: list[dict[str, Any]]) -> None:
 
 def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
     """The CSV text of a finished chunk, or None and why it cannot be used (missing or damaged)."""
-    try:
-        text = path.read_bytes().decode("utf-8")
-    except FileNotFoundError:
+    if not path.exists():
         return None, "missing"
-    except (OSError, UnicodeDecodeError):
-        return None, "not readable text"
+    try:
+        text = read_text(path, limits.value("RESULT_MB"), ResultsError)
+    except ResultsError as exc:
+        return None, str(exc).removeprefix(f"{path}: ")
     head, _, body = text.partition("\n")
     m = re.fullmatch(r"#auvbench-chunk (?:format=(\d+) )?rows=(\d+) sha256=([0-9a-f]{64})", head)
     if not m:
@@ -244,6 +244,11 @@ def run_chunks(
         remove_stale_temporaries(f / "chunks")
     damaged = []
     todo = []
+    for t in tasks:
+        path = _chunk_path(folder_of(t), t)
+        if path.is_symlink() or path.exists() and not path.is_file():
+            kind = "a link" if path.is_symlink() else "a folder" if path.is_dir() else "not a regular file"
+            raise ResultsError(f"{path}: expected a chunk file, got {kind}; remove it to recompute the chunk")
     for t in tasks:
         path = _chunk_path(folder_of(t), t)
         if not path.exists():

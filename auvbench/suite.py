@@ -9,7 +9,6 @@ The report layer writes scoreboard.md and the figures from scoreboard.json.
 
 from __future__ import annotations
 
-import json
 import os
 import time
 from dataclasses import dataclass
@@ -18,8 +17,7 @@ from typing import Any
 
 from auvbench import scoreboard
 from auvbench.config import Suite
-from auvbench.errors import ResultsError
-from auvbench.io import atomic_write_text, read_text, write_json
+from auvbench.io import atomic_write_text, write_json
 from auvbench.study import collect_study, plan, run_chunks, study_folder
 
 KIND = "suite"  # the kind of the families' study folders
@@ -85,20 +83,3 @@ def run_suite(
     }
     write_json(folder / "suite.json", record)
     return SuiteResult(board, record, folder)
-
-
-def read_scoreboard(path: Path) -> dict[str, Any]:
-    """A scoreboard.json (its path, or the folder holding it), checked to be one; a ResultsError if not."""
-    path = Path(path)
-    if path.is_dir():
-        path = path / "scoreboard.json"
-    try:
-        data = json.loads(read_text(path))
-    except json.JSONDecodeError as exc:
-        raise ResultsError(f"{path}: not a scoreboard (not JSON: {exc})") from None
-    if not isinstance(data, dict) or data.get("schema") != scoreboard.SCHEMA_ID:
-        raise ResultsError(f'{path}: not a scoreboard (expected "schema": "{scoreboard.SCHEMA_ID}")')
-    for key in ("rows", "aggregate", "families"):
-        if not isinstance(data.get(key), list):
-            raise ResultsError(f"{path}: {key}: expected a list, the scoreboard is damaged")
-    return data

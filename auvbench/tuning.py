@@ -28,10 +28,13 @@ from auvbench import batch, paper
 from auvbench._version import __version__
 from auvbench.config import Method, Scenario, Study, config_hash, load_method, write_method_file
 from auvbench.io import atomic_write_text, write_json
+from auvbench.jsonfile import read_json
 from auvbench.runner import outcome, prepare, simulate_many
 from auvbench.study import draw_conditions, simulate_items
 
 POPULATION = 16
+#: The tuning cache: the point's exact hex floats -> its objective (inf when it failed).
+CACHE_SCHEMA = {"type": "object", "additionalProperties": {"type": "number"}}
 CALIBRATION_PENALTY = 25.0  # added to the calibration objective per failed case (a log-ratio of e^5)
 
 
@@ -152,7 +155,9 @@ class CachedMap:
 
     def __init__(self, path: Path, jobs: int, processes: bool, bar=None, sims_per_eval: int = 1):
         self.path, self.jobs, self.processes, self.bar, self.sims_per_eval = path, jobs, processes, bar, sims_per_eval
-        self.cache: dict[str, float] = json.loads(path.read_text()) if path.is_file() else {}
+        self.cache: dict[str, float] = {}
+        if path.exists():
+            self.cache = read_json(path, CACHE_SCHEMA, "tuning cache", allow_nan=True)
         self.evaluations = 0
         self.best = math.inf
         self._pool = None

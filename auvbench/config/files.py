@@ -37,10 +37,18 @@ def _looks_like_path(ref: str) -> bool:
 
 def locate(ref: str, folder: str, what: str) -> Path:
     """The file a name or path refers to; an unknown name fails with the known ones and a hint."""
+    from auvbench.io import name_length_problem, read_bytes
+
+    shown = ref if len(ref) <= 80 else f"{ref[:60]}... ({len(ref)} characters)"
+    problem = name_length_problem(Path(ref)) or name_length_problem(Path(f"{ref}.yaml"))
+    if problem:
+        raise ConfigError(f"{shown}: not a {what} name or file: {problem}")
     if _looks_like_path(ref):
         path = Path(ref)
+        if path.exists() and not path.is_file():
+            read_bytes(path)  # says what it is instead (a folder, a named pipe, a device)
         if not path.is_file():
-            raise ConfigError(f"{ref}: no such {what} file")
+            raise ConfigError(f"{shown}: no such {what} file")
         return path
     path = _bundled(folder) / f"{ref}.yaml"
     if path.is_file():
@@ -53,7 +61,7 @@ def locate(ref: str, folder: str, what: str) -> Path:
             raise ConfigError(f"method '{ref}' (entry point auvbench.methods): {type(exc).__name__}: {exc}") from None
     known = bundled_names(folder) + sorted(registered)
     raise ConfigError(
-        f"unknown {what} '{ref}'{did_you_mean(ref, known)}; known: {', '.join(known)}, or a path to a .yaml file"
+        f"unknown {what} '{shown}'{did_you_mean(ref, known)}; known: {', '.join(known)}, or a path to a .yaml file"
     )
 
 

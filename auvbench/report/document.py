@@ -208,7 +208,11 @@ def _screen_png(path: Path, factor: int = 2) -> bytes:
 
     from PIL import Image  # a dependency of matplotlib
 
-    with Image.open(path) as img:
+    from auvbench import limits
+    from auvbench.errors import ResultsError
+    from auvbench.io import read_bytes
+
+    with Image.open(io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))) as img:
         buf = io.BytesIO()
         img.reduce(factor).save(buf, format="PNG", optimize=True)
     return buf.getvalue()
@@ -218,12 +222,12 @@ def write_report(out: Path) -> list[Path]:
     """results/report.md (text) and results/report.html (figures embedded), drawing missing PNGs first."""
     from auvbench.report.figures import FIGURES
 
+    blocks = report_blocks(out)  # every stored record read and checked before anything is drawn or written
     cases, _, _ = stored_metrics(out)
     missing = [c for c in cases if not all((Path(out) / c / "figures" / f"{n}.png").is_file() for n in FIGURES)]
     if missing:
         plot_cases(out, missing)
     draw_missing_suite_figures(out)
-    blocks = report_blocks(out)
     md, html_path = Path(out) / "report.md", Path(out) / "report.html"
     atomic_write_text(md, to_markdown(blocks))
     atomic_write_text(html_path, to_html(blocks, Path(out)))

@@ -13,12 +13,12 @@ better or that they are tied, and why:
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from auvbench.errors import AuvbenchError
+from auvbench.jsonfile import read_json
 from auvbench.paper import PAPER_CASES, PAPER_METHODS, numeral
 from auvbench.results import read_manifest
 from auvbench.stats import wilson
@@ -46,21 +46,34 @@ class Study:
         return (self.folder / "summary.md").as_posix()
 
 
-def _read_runs(folder: Path, record: dict):
+def _read_table(path: Path):
+    """A stored table (CSV or Parquet) through the checked reader (a regular file within the size limit)."""
+    import io
+
     import pandas as pd
 
-    path = folder / record["runs_table"]
-    return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    from auvbench import limits
+    from auvbench.errors import ResultsError
+    from auvbench.io import read_bytes
+
+    raw = io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))
+    return pd.read_parquet(raw) if path.suffix == ".parquet" else pd.read_csv(raw)
+
+
+def _read_runs(folder: Path, record: dict):
+    name = record["runs_table"]
+    if not isinstance(name, str) or Path(name).name != name or name in ("", ".", ".."):
+        raise ValueError(f"runs_table: expected a file name in the study's folder, got {name!r}")
+    return _read_table(folder / name)
 
 
 def read_study(out: Path, path: Path) -> Study | None:
     """The finished study whose study.json is at path (under out), or None if it is not one of ours."""
-    import pandas as pd
 
     try:
-        record = json.loads(Path(path).read_text(encoding="utf-8"))
+        record = read_json(path, {"type": "object"}, "study record")
         folder = Path(path).parent
-        summary = pd.read_csv(folder / "summary.csv") if (folder / "summary.csv").is_file() else None
+        summary = _read_table(folder / "summary.csv") if (folder / "summary.csv").exists() else None
         return Study(
             record["study"],
             folder.relative_to(out),

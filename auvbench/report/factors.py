@@ -3,11 +3,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
+from auvbench.errors import AuvbenchError
 from auvbench.factors import factors_table
+from auvbench.jsonfile import read_json
 from auvbench.paper import numeral
 
 
@@ -15,9 +16,9 @@ def read_factors(out: Path, case: str) -> list[dict[str, Any]] | None:
     """The stored rows of a case's attribution, or None when there is none (or it is not ours)."""
     path = Path(out) / "factors" / case / "factors.json"
     try:
-        rows = json.loads(path.read_text(encoding="utf-8"))["rows"]
+        rows = read_json(path, kind="factors table")["rows"]
         return rows if rows and all({"configuration", "method", "failed"} <= set(r) for r in rows) else None
-    except (OSError, ValueError, KeyError, TypeError):
+    except (AuvbenchError, ValueError, KeyError, TypeError):
         return None
 
 

@@ -4,10 +4,10 @@ finding whose evidence is missing is left out."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
+from auvbench.jsonfile import read_json, reading, reads
 from auvbench.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.evidence import Cell, paper_studies
@@ -63,12 +63,13 @@ def _torque(out: Path, by_key) -> str | None:
         text += f", {low:.0f}-{high:.0f}x the {limits['N']:g} N m the vehicle file allows"
     cal = Path(out) / "calibration.json"
     if cal.is_file():
-        records = {r["paper_name"]: r for r in json.loads(cal.read_text())["records"]}
-        if PROPOSED in records:
-            n = [c["peak_N"] for c in records[PROPOSED]["cells"].values() if not c["diverged"]]
-            if n:
-                where = " ([calibration](calibration.md))" if (Path(out) / "calibration.md").is_file() else ""
-                text += f"; calibrated to reproduce Tables 2-3, IV needs {max(n):,.0f} N m{where}"
+        with reading(cal, "calibration record"):
+            records = {r["paper_name"]: r for r in read_json(cal, kind="calibration record")["records"]}
+            cells = records[PROPOSED]["cells"].values() if PROPOSED in records else []
+            n = [float(c["peak_N"]) for c in cells if not c["diverged"]]
+        if n:
+            where = " ([calibration](calibration.md))" if (Path(out) / "calibration.md").is_file() else ""
+            text += f"; calibrated to reproduce Tables 2-3, IV needs {max(n):,.0f} N m{where}"
     return text + "."
 
 
@@ -77,11 +78,12 @@ def _numeral(name: str) -> str:
     return numeral(name[: -len("-tuned")] if name.endswith("-tuned") else name)
 
 
+@reads("tuning summary", "tuned/summary.json")
 def _tuning(out: Path) -> str | None:
     path = Path(out) / "tuned" / "summary.json"
     if not path.is_file():
         return None
-    h = json.loads(path.read_text()).get("heldout")
+    h = read_json(path, {"type": "object"}, "tuning summary").get("heldout")
     if not h:
         return None
     stats, rk = h["stats"], h["rankings"]

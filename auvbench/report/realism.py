@@ -20,6 +20,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+from auvbench.jsonfile import read_json, reads
 from auvbench.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
 from auvbench.report.antiwindup import remedy_sentence
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
@@ -229,6 +230,7 @@ def judged_claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]
     return rows
 
 
+@reads("tuning summary", "realism/tuned/summary.json", "remus/tuned/summary.json")
 def tuned_blocks(out: Path, where: Path = TUNED, title: str = "Gains tuned under realism") -> list[tuple[str, Any]]:
     """The held-out table and rankings of an equal-budget tuning stored at <out>/<where> (summary.json)."""
     import pandas as pd
@@ -236,7 +238,7 @@ def tuned_blocks(out: Path, where: Path = TUNED, title: str = "Gains tuned under
     path = Path(out) / where
     if not path.is_file():
         return []
-    t = json.loads(path.read_text(encoding="utf-8"))
+    t = read_json(path, {"type": "object"}, "tuning summary")
     h = t.get("heldout")
     if not h:
         return []

@@ -9,6 +9,7 @@ from typing import Any
 
 from auvbench.io import atomic_write_text
 from auvbench.paper import method_label
+from auvbench.scoreboard import read_scoreboard
 
 FIGURES = ("profiles", "ecdf", "poi")
 
@@ -235,23 +236,21 @@ REPORTED_SUITE = "standard"
 def draw_missing_suite_figures(out: Path) -> None:
     """The reported suite's figures, drawn from its stored scoreboard.json when a PNG is missing (the
     repository keeps the scoreboard's text, not its pictures)."""
-    import json
 
     folder = Path(out) / "suites" / REPORTED_SUITE
     if (folder / "scoreboard.json").is_file() and not all((folder / f"{n}.png").is_file() for n in FIGURES):
-        suite_figures(folder, json.loads((folder / "scoreboard.json").read_text(encoding="utf-8")))
+        suite_figures(folder, read_scoreboard(folder / "scoreboard.json"))
 
 
 def suite_blocks(out: Path) -> list[tuple[str, Any]]:
     """The report's section on the stored scoreboard of the standard suite (`make suite`), or nothing."""
-    import json
 
     import pandas as pd
 
     path = Path(out) / "suites" / REPORTED_SUITE / "scoreboard.json"
     if not path.is_file():
         return []
-    board = json.loads(path.read_text(encoding="utf-8"))
+    board = read_scoreboard(path)
     methods = board["methods"]
     head = pd.DataFrame(
         [
@@ -317,12 +316,11 @@ def suite_blocks(out: Path) -> list[tuple[str, Any]]:
 
 def suite_finding(out: Path) -> str | None:
     """The report's finding on the stored standard scoreboard: who leads by IQM score, and who fails often."""
-    import json
 
     path = Path(out) / "suites" / REPORTED_SUITE / "scoreboard.json"
     if not path.is_file():
         return None
-    board = json.loads(path.read_text(encoding="utf-8"))
+    board = read_scoreboard(path)
     rows = [r for r in ranked(board) if r["score_iqm"] is not None]
     if not rows:
         return None

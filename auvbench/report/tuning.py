@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
+from auvbench.jsonfile import read_json, reads
 from auvbench.paper import INDICATORS, PAPER_CASES, numeral, paper_ranking, rank
 from auvbench.report.claims import cell_values
 from auvbench.report.tables import stored_metrics
@@ -144,6 +144,7 @@ def _objective_text(t: dict[str, Any], limits: dict[str, float] | None) -> str:
     )
 
 
+@reads("tuning record", "calibration.json", "tuned/summary.json")
 def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
     """'How the ranking depends on tuning': default, calibrated and equal-budget-tuned rankings side by side,
     the tuning objective and its penalty, and the peak torques beside the errors."""
@@ -154,8 +155,8 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
         return []
     blocks: list[tuple[str, Any]] = [("h2", "How the ranking depends on tuning")]
     _, _, by_key = stored_metrics(out)
-    cal = json.loads(cal_path.read_text()) if cal_path.is_file() else None
-    tuned = json.loads(tuned_path.read_text()) if tuned_path.is_file() else None
+    cal = read_json(cal_path, {"type": "object"}, "calibration record") if cal_path.is_file() else None
+    tuned = read_json(tuned_path, {"type": "object"}, "tuning summary") if tuned_path.is_file() else None
     heldout = (tuned or {}).get("heldout")
     rows = []
     for case in PAPER_CASES:
