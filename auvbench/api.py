@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.config import Method, Scenario, Study, Suite, load_method, load_scenario, load_study
-from auvbench.errors import UsageError
+from auvbench.errors import ConfigError, UsageError
 from auvbench.paper import PAPER_CASES, PAPER_METHODS
 from auvbench.results import RunResult
 
@@ -111,7 +111,9 @@ def warm_up_lanes(notify=None) -> bool:
         return False
     if notify is not None:
         notify("compiling the lanes engine, once per install or upgrade (about 1.5 min on two cores) ...")
-    lanes.simulate_lanes([prepare(load_scenario("case2", {"duration": 0.01}), load_method("ndo-absc"))])
+    lanes.simulate_lanes(
+        [prepare(load_scenario("case2", {"duration": 0.01, "output_interval": 0.01}), load_method("ndo-absc"))]
+    )
     return True
 
 
@@ -159,7 +161,13 @@ def resolve_runs(cases: list[str], methods: list[str], sets: list[str]):
     overrides = parse_sets(sets, [Path(r).stem for r in case_refs + method_refs])
     scenarios = [load_scenario(r, overrides.get(Path(r).stem)) for r in case_refs]
     meths = [load_method(r, overrides.get(Path(r).stem)) for r in method_refs]
+    from auvbench.config.method import incompatibility
+
     for sc in scenarios:
+        for m in meths:
+            why = incompatibility(sc, m)
+            if why:
+                raise ConfigError(why)
         check_methods(meths, sc.vehicle)
     return scenarios, meths, overrides
 

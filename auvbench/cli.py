@@ -32,6 +32,7 @@ from auvbench.cli_base import (
     _engine,
     _jobs,
     _positive,
+    _reading,
     app,
     echo_pool,
 )
@@ -54,7 +55,7 @@ def run(
 
     n_jobs = _jobs(jobs)
     scenarios, methods, overrides = api.resolve_runs(cases, method, set_)  # everything validated: nothing written
-    _destination(out)
+    _destination(out, [f"{sc.name}/{m.name}" for sc in scenarios for m in methods])
 
     from tqdm import tqdm
 
@@ -106,6 +107,7 @@ def table(
 
     if format not in FORMATS:
         raise UsageError(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
+    _reading(out, [f"table.{ext}" for ext in ("md", "csv", "tex")])
     df = metrics_table(out, paper=paper, paper_cases=paper)
     typer.echo(render(df, format, window_note(out, set(df["case"]))), nl=False)
     written = write_tables(out, paper=paper)
@@ -145,6 +147,7 @@ def plot(
     if bad:
         raise UsageError(f"--format: expected png, pdf or svg, got {bad[0]!r}")
     chosen, wanted = api.select_stored(out, cases, method)
+    _reading(out, [f"{case}/figures" for case in chosen])
     from auvbench.report.cases import plot_cases
 
     for path in plot_cases(out, chosen, wanted, formats):
@@ -156,6 +159,7 @@ def report(out: OutOption = Path("results")) -> None:
     """Write results/report.md and a self-contained results/report.html from the stored results."""
     from auvbench.report.document import write_report
 
+    _reading(out, ["report.md", "report.html"])
     for path in write_report(out):
         typer.echo(f"wrote {path}")
 
@@ -172,7 +176,7 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
         from auvbench.batch import probe_scheduler
 
         probe_scheduler(scheduler, timeout)  # a wrong address is told before the engine compiles
-    _destination(out, engine=engine)
+    _destination(out, [f"studies/{study.name}"], engine=engine)
     result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
@@ -255,6 +259,8 @@ def tune(
     _at_least(seed, 0, "--seed")
     _at_least(train, 1, "--train")
     _at_least(heldout, 0, "--heldout")
+    if heldout == 1:
+        raise UsageError("--heldout: expected 0 or at least 2 (the held-out intervals need two draws), got 1")
     _at_least(heldout_seed, 0, "--heldout-seed")
     n_jobs = _jobs(jobs)
     engine = _engine(engine)
@@ -265,7 +271,7 @@ def tune(
     _searchable(meths)
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
-    _destination(out, engine=engine)
+    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine)
     try:
         summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:
@@ -313,7 +319,7 @@ def calibrate(
     if sorted(sc.name for sc in scenarios) != sorted(PAPER_CASES):
         names = ", ".join(sc.name for sc in scenarios) or "none"
         raise UsageError(f"--cases: expected the paper's two cases (scenarios named case1 and case2), got {names}")
-    _destination(out, engine=engine)
+    _destination(out, ["calibrated", "calibration.json", "calibration.md"], engine=engine)
     try:
         s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs, engine)
     except ValueError as exc:

@@ -22,10 +22,17 @@ class _Commands(TyperGroup):
 
     def invoke(self, ctx):
         try:
+            from auvbench.limits import check_environment
+
+            check_environment()
             return super().invoke(ctx)
         except AuvbenchError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(exc.exit_code) from None
+        finally:
+            from auvbench.io import confine
+
+            confine(None)
 
     def main(self, *args, standalone_mode: bool = True, **kwargs):
         if not standalone_mode:
@@ -115,6 +122,15 @@ def _main(
     pass
 
 
+def _reading(out: Path, writes=()) -> None:
+    """For a command that reads --out and writes beside what it reads (table, plot, report): the places it
+    writes checked before any work, and every write confined to --out."""
+    from auvbench.io import check_writes, confine
+
+    check_writes(out, tuple(writes))
+    confine(out)
+
+
 def _engine(engine: str) -> str:
     """The --engine value, checked (the names are :data:`auvbench.lanes.ENGINES`, kept here without importing
     the engine, so that a wrong name is told at once)."""
@@ -145,13 +161,14 @@ def echo_pool(record: dict, simulations: str) -> None:
     )
 
 
-def _destination(out: Path, warm: bool = True, engine: str = "scalar") -> None:
-    """--out checked before any work; then the engine (and the lanes engine if a study uses it) compiled, once
-    per install, before any timed run."""
+def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar") -> None:
+    """--out checked before any work (with every place under it the command writes: ``writes``, relative
+    paths), every write then confined to it; then the engine (and the lanes engine if a study uses it)
+    compiled, once per install, before any timed run."""
     from auvbench import api
     from auvbench.io import check_destination
 
-    check_destination(out)
+    check_destination(out, writes=tuple(writes))
     if warm:
         api.warm_up(lambda text: typer.echo(text, err=True))
         if engine != "scalar":

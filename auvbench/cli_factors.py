@@ -26,7 +26,7 @@ def factors(
 
     n_jobs = _jobs(jobs)
     plan = api.factors_plan(cases, method)  # everything validated: nothing written
-    _destination(out)
+    _destination(out, [f"factors/{sc.name}" for sc, _ in plan])
     total = sum(len(configurations(sc)) * len(meths) for sc, meths in plan)
     with tqdm(total=total, desc="factors", unit="run", disable=None) as bar:
         folders = api.factors(plan, out, n_jobs, bar.update)
