@@ -13,6 +13,7 @@ tableau; metrics, failure checks and storage are the engine's.
 
 from __future__ import annotations
 
+import math
 import types
 from typing import Any, NamedTuple
 
@@ -57,18 +58,25 @@ def python_law_stage(t, X, E, dX, sig, pr, ctx: PythonLaw) -> None:
     engine.closed_loop(x, Eu, dX[:n], sig, pr, ctx.method)
     try:
         dz = np.asarray(dz, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise PluginError(f"the law returned a non-number among its state derivatives (at t = {t:.3f} s)") from None
     if dz.shape[0] != ctx.n_law:
         raise PluginError(f"the law returned {dz.shape[0]} state derivatives for {ctx.n_law} states")
+    if not np.all(np.isfinite(dz)):
+        raise PluginError(f"the law returned a non-finite state derivative: {dz.tolist()} (at t = {t:.3f} s)")
     dX[n:] = dz
 
 
 def _number(value, name: str, t: float) -> float:
     try:
-        return float(value)
+        v = float(value)
+    except OverflowError:
+        raise PluginError(f"the law returned {name} too large for a float (at t = {t:.3f} s)") from None
     except (TypeError, ValueError):
-        raise PluginError(f"the law returned a non-number for {name}: {value!r} (at t = {t:.3f} s)") from None
+        raise PluginError(f"the law returned a non-number for {name}: {str(value)[:60]!r} (at t = {t:.3f} s)") from None
+    if not math.isfinite(v):
+        raise PluginError(f"the law returned a non-finite {name}: {v} (at t = {t:.3f} s)")
+    return v
 
 
 _python_loop = engine.specialise(python_law_stage, "simulate_python_law", compiled=False)

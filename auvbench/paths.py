@@ -79,7 +79,22 @@ def _check_waypoints(params: dict) -> str | None:
         return f"path.points: expected at least 3 waypoints [x, y, z] of finite numbers, got {shown}"
     if any(a == b for a, b in zip(points, points[1:], strict=False)):
         return "path.points: two consecutive waypoints are the same"
+    gaps = np.array([math.dist(a, b) for a, b in zip(points, points[1:], strict=False)])  # no underflow
+    with np.errstate(over="ignore", invalid="ignore"):
+        s = np.concatenate([[0.0], np.cumsum(gaps)])
+    if not np.all(np.isfinite(s)):
+        return "path.points: the waypoints are too far apart for the path's length to be a finite number"
+    i = int(np.argmin(gaps))
+    if gaps[i] < MIN_WAYPOINT_GAP or not np.all(np.diff(s) > 0.0):
+        return (
+            f"path.points: waypoints {i} and {i + 1} are {gaps[i]:.3g} m apart; expected at least "
+            f"{MIN_WAYPOINT_GAP:g} m between consecutive waypoints"
+        )
     return None
+
+
+#: The closest two consecutive waypoints may be (m): closer, the spline's chord parameter is not resolved.
+MIN_WAYPOINT_GAP = 1e-3
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,8 @@ import sys
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from auvbench.errors import PluginError
 
 __all__ = ["CompiledLaw", "PluginError", "check_methods", "entry_point_methods", "load_law", "resolve_entry"]
@@ -77,14 +79,31 @@ def load_law(entry: str, params: dict[str, Any], vehicle, folder: str | None = N
     except (Exception, SystemExit) as exc:  # noqa: BLE001
         raise PluginError(f"{entry}: the factory failed: {type(exc).__name__}: {exc}") from None
     if isinstance(law, CompiledLaw):
-        if len(tuple(law.initial_state)) != len(law.state_names):
-            raise PluginError(f"{entry}: CompiledLaw.initial_state must have one value per state name")
-        return law
+        return _checked_compiled(entry, law)
     if not callable(law):
         raise PluginError(f"{entry}: the factory must return a callable law(t, x, signals, z) or a CompiledLaw")
     names = tuple(getattr(law, "state_names", ()))
     if not all(isinstance(n, str) for n in names):
         raise PluginError(f"{entry}: law.state_names must be a tuple of strings")
+    return law
+
+
+def _checked_compiled(entry: str, law: CompiledLaw) -> CompiledLaw:
+    """A CompiledLaw whose function is compiled and whose numbers are finite floats, else one line."""
+    if not hasattr(law.fn, "py_func") or not hasattr(law.fn, "signatures"):
+        raise PluginError(
+            f"{entry}: CompiledLaw.fn must be a numba.njit function (got {type(law.fn).__name__}); a plain Python "
+            "law is returned as a callable law(t, x, signals, z) instead"
+        )
+    if len(tuple(law.initial_state)) != len(law.state_names):
+        raise PluginError(f"{entry}: CompiledLaw.initial_state must have one value per state name")
+    for what in ("params", "initial_state"):
+        try:
+            values = np.asarray(getattr(law, what), dtype=float).reshape(-1)
+        except (TypeError, ValueError, OverflowError):
+            raise PluginError(f"{entry}: CompiledLaw.{what} must be a sequence of numbers") from None
+        if not np.all(np.isfinite(values)):
+            raise PluginError(f"{entry}: CompiledLaw.{what} must be finite, got {values.tolist()[:6]}")
     return law
 
 

@@ -253,4 +253,19 @@ def incompatibility(scenario, method: Method) -> str:
             f"{method.name}: controller.commands: rpm and fin commands need a scenario with `actuators: vehicle`; "
             f"{scenario.name} has ideal actuators (give `thrust:` forces instead)"
         )
+    from auvbench.config.scenario import is_multiple
+
+    key = "commands" if method.direct else "thrust"
+    for channel, sched in method.thrust.items():
+        for i, piece in enumerate(sched):
+            if piece.start > 0.0 and not is_multiple(piece.start, scenario.dt):
+                name = (
+                    next((k for k, (ch, _) in COMMAND_CHANNELS.items() if ch == channel), channel)
+                    if method.direct
+                    else channel
+                )
+                return (
+                    f"{method.name}: controller.{key}.{name.removeprefix('thrust.')}[{i}].start = {piece.start}: "
+                    f"expected a multiple of {scenario.name}'s dt = {scenario.dt} (every switch time is one)"
+                )
     return ""

@@ -87,12 +87,18 @@ def _load_remus(data: dict[str, Any], path: Path) -> tuple[Vehicle, dict[str, An
     from auvbench.actuators import RHO
     from auvbench.plants import GRAVITY
     from auvbench.plants.nominal import nominal_table1
-    from auvbench.plants.remus100 import remus_model
+    from auvbench.plants.remus100 import hull_problem, remus_model
     from auvbench.vehicle import make_vehicle
 
     spec = validate(RemusVehicleFile, data, path.name)
     hull = spec.hull.model_dump()
+    problem = hull_problem(hull, RHO, GRAVITY)
+    if problem:
+        raise ConfigError(f"{path.name}: {problem}")
     table = nominal_table1(remus_model(hull, RHO, GRAVITY), spec.nominal.speed)
+    bad = next((k for k, v in table.items() if not math.isfinite(v)), None)
+    if bad is not None:
+        raise ConfigError(f"{path.name}: nominal: the controllers' model entry {bad} is {table[bad]} (not finite)")
     limits = spec.actuator_limits.model_dump() if spec.actuator_limits else None
     resolved = {
         "name": path.stem,
@@ -234,6 +240,8 @@ def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
     out_dt = spec.output_interval if spec.output_interval is not None else default_output_interval(spec)
     if not is_multiple(out_dt, dt):
         raise ConfigError(f"{source}: output_interval: expected a multiple of dt = {dt}, got {out_dt}")
+    if out_dt > spec.duration:
+        raise ConfigError(f"{source}: output_interval: expected at most the duration ({spec.duration}), got {out_dt}")
     _check_work(spec, schedules, out_dt, source)
     start = spec.metrics.window_start
     if start >= spec.duration:

@@ -170,13 +170,15 @@ def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: s
                 f"{where}: actuators.scale: the study's scenario has ideal actuators (set `actuators: "
                 "vehicle` to sweep the fins' authority)"
             )
-        if not grid["actuators.scale"][0] > 0.0:
-            raise ConfigError(f"{where}: actuators.scale: expected factors > 0, got {grid['actuators.scale'][0]:g}")
+        lo, hi, _ = grid["actuators.scale"]
+        if not min(lo, hi) > 0.0:
+            raise ConfigError(f"{where}: actuators.scale: expected factors > 0, got {lo:g} to {hi:g}")
     if "sensors.scale" in grid:
         if not study.scenario.sensors:
             raise ConfigError(f"{where}: sensors.scale: the study's scenario has no `sensors:` to scale")
-        if not grid["sensors.scale"][0] >= 0.0:
-            raise ConfigError(f"{where}: sensors.scale: expected factors >= 0, got {grid['sensors.scale'][0]:g}")
+        lo, hi, _ = grid["sensors.scale"]
+        if not min(lo, hi) >= 0.0:
+            raise ConfigError(f"{where}: sensors.scale: expected factors >= 0, got {lo:g} to {hi:g}")
     if "guidance.adaptation_scale" in grid:
         lo, hi, _ = grid["guidance.adaptation_scale"]
         if not min(lo, hi) > 0.0:
@@ -207,6 +209,12 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
         methods = tuple(load_method(m) for m in spec.methods)
     except ConfigError as exc:
         raise ConfigError(f"{source}: {exc}") from None
+    from auvbench.config.method import incompatibility
+
+    for m in methods:
+        why = incompatibility(scenario, m)
+        if why:
+            raise ConfigError(f"{source}: {why}")
     names = [m.name for m in methods]
     if len(set(names)) != len(names):
         raise ConfigError(f"{source}: methods: a method is listed twice")

@@ -94,6 +94,38 @@ def lamb_k_factors(a: float, b: float) -> tuple[float, float, float]:
     return k1, k2, k_prime
 
 
+#: The hull's domain: a prolate spheroid (L > diam; Lamb's factors lose their digits as L/diam -> 1) of a
+#: vehicle's size.
+HULL_MIN_ASPECT, HULL_MAX_L, HULL_MIN_DIAM = 1.1, 1000.0, 1e-3
+
+
+def hull_problem(p: dict[str, Any], rho: float, g: float) -> str | None:
+    """Why a `hull:` section is outside its equations' domain (one line naming the key), or None: the
+    spheroid's aspect, the vehicle's size, then every constant of the model finite and the masses, inertias
+    and damping positive."""
+    L, diam = p["L"], p["diam"]
+    if not L <= HULL_MAX_L:
+        return f"hull.L: expected a length of at most {HULL_MAX_L:g} m, got {L:g}"
+    if not diam >= HULL_MIN_DIAM:
+        return f"hull.diam: expected a diameter of at least {HULL_MIN_DIAM:g} m, got {diam:g}"
+    if not L >= HULL_MIN_ASPECT * diam:
+        return (
+            f"hull.diam: expected a diameter below L / {HULL_MIN_ASPECT:g} = {L / HULL_MIN_ASPECT:.4g} m (the hull "
+            f"is a prolate spheroid, longer than wide), got {diam:g} with L = {L:g}"
+        )
+    try:
+        rm = remus_model(p, rho, g)
+    except (ArithmeticError, ValueError) as exc:
+        return f"hull: its model constants cannot be computed ({type(exc).__name__}: {exc})"
+    for name, value in rm._asdict().items():
+        if not math.isfinite(value):
+            return f"hull: the model's {name} is not a finite number ({value}); check L, diam and the hull's factors"
+    for name in ("m", "I_x", "I_y", "I_z", "A_1", "A_2", "A_3", "A_5", "A_6"):
+        if not getattr(rm, name) > 0.0:
+            return f"hull: the model's {name} is {getattr(rm, name):.4g}, expected > 0; check L and diam"
+    return None
+
+
 def remus_model(p: dict[str, Any], rho: float, g: float) -> Remus:
     """The model's constants from a remus100 vehicle file's `hull:` section (Fossen 2021, §8.4.2; PVS)."""
     L, diam = p["L"], p["diam"]
