@@ -25,14 +25,15 @@ class Case:
     category: str
     build: Callable[[Path], tuple[list[str], int, str]]  # sandbox -> (argv, exit code, message regex)
     needs_results: bool = False  # the sandbox gets a copy of a finished short study in results/
+    env: tuple[tuple[str, str], ...] = ()  # environment variables the command runs with
 
 
 CASES: list[Case] = []
 
 
-def case(category: str, id: str, needs_results: bool = False):
+def case(category: str, id: str, needs_results: bool = False, env: dict[str, str] | None = None):
     def add(fn):
-        CASES.append(Case(f"{category}:{id}", category, fn, needs_results))
+        CASES.append(Case(f"{category}:{id}", category, fn, needs_results, tuple((env or {}).items())))
         return fn
 
     return add
@@ -1009,7 +1010,7 @@ def _suite_cmp_missing(sb):
 @case("suites", "compare-damaged")
 def _suite_cmp_damaged(sb):
     (sb / "a.json").write_text(json.dumps({"schema": "auvbench-scoreboard/1", "rows": 3}))
-    return ["suite", "--compare", str(sb / "a.json"), str(sb / "a.json")], 2, r"rows: expected a list"
+    return ["suite", "--compare", str(sb / "a.json"), str(sb / "a.json")], 2, r"a.json: not a scoreboard: .*no "
 
 
 # ---------------------------------------------------------------------------------- anti-windup (issue 24)
@@ -1118,3 +1119,6 @@ def _factors_out(sb):
     (sb / "f").write_text("x")
     path = _yaml(sb / "r.yaml", realistic())
     return ["factors", path, "-m", "los-ndobs", "--out", str(sb / "f")], 2, r"--out"
+
+
+from tests.trust import cases_third  # noqa: E402,F401 - the third round's cases, registered in CASES

@@ -3,7 +3,9 @@
 Each case runs as its own process (`python -m auvbench.cli ...`) with a time limit, so an input that makes
 a version run for days counts as broken instead of hanging the count. Run it with any installed version:
 
-    python -m tests.trust.measure [--timeout 20] [--promise-only]
+    python -m tests.trust.measure [--timeout 20] [--promise-only] [--generated 400]
+
+The generated mutations (tests/trust/generated.py) run in this process, each with its own 30 s alarm.
 """
 
 from __future__ import annotations
@@ -25,6 +27,9 @@ def main(argv=None) -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--timeout", type=float, default=20.0)
     ap.add_argument("--promise-only", action="store_true", help="do not check the exact messages")
+    ap.add_argument(
+        "--generated", type=int, default=400, help="generated mutations to count (tests/trust/generated.sample)"
+    )
     args = ap.parse_args(argv)
     held, total, failures = Counter(), Counter(), {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,7 +58,7 @@ def main(argv=None) -> None:
                 shutil.copytree(results, sandbox / "results")
             cmd, code, regex = case.build(sandbox)
             before = snapshot(sandbox)
-            env = {"PYTHONPATH": str(sandbox)}
+            env = {"PYTHONPATH": str(sandbox), **dict(case.env)}
             try:
                 done = _run(
                     [sys.executable, "-m", "auvbench.cli", *cmd],
@@ -81,10 +86,31 @@ def main(argv=None) -> None:
             else:
                 held[case.category] += 1
             shutil.rmtree(sandbox, ignore_errors=True)
+    _count_generated(args.generated, held, total, failures)
     for cat in total:
         print(f"{cat:<16} {held[cat]:>3} of {total[cat]:>3} held")
     print(f"{'all':<16} {sum(held.values()):>3} of {sum(total.values()):>3} held")
     print(json.dumps(failures, indent=1))
+
+
+def _count_generated(n: int, held: Counter, total: Counter, failures: dict) -> None:
+    """The generated set (tests/trust/generated.py): n mutations, every (file kind, mutation) in turn, each run
+    in this process against the installed version, counted in the category "generated"."""
+    from tqdm import tqdm
+
+    from tests.trust import generated
+
+    for c in tqdm(generated.sample(n), desc="generated", unit="case", disable=None):
+        with tempfile.TemporaryDirectory() as tmp:
+            try:
+                problems = generated.check(*c, Path(tmp))
+            except Exception as exc:  # noqa: BLE001 - an old version may break the harness itself: it counts
+                problems = [f"the harness failed: {type(exc).__name__}: {exc}"]
+        total["generated"] += 1
+        if problems:
+            failures[generated.describe(*c)] = problems
+        else:
+            held["generated"] += 1
 
 
 def _run(cmd, cwd, capture_output, text, timeout, env):

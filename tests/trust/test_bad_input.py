@@ -53,7 +53,7 @@ def test_bad_input_is_one_line_and_writes_nothing(case, tmp_path, monkeypatch, f
     monkeypatch.syspath_prepend(str(sandbox))
     argv, code, regex = case.build(sandbox)
     before = snapshot(sandbox)
-    res = CliRunner().invoke(app, argv)
+    res = CliRunner().invoke(app, argv, env=dict(case.env))
     after = snapshot(sandbox)
     for name in [m for m in sys.modules if m.startswith("law_")]:
         del sys.modules[name]

@@ -86,7 +86,7 @@ def test_damaged_chunks_are_recomputed_and_the_tables_equal_an_uninterrupted_run
     assert again.exit_code == 0, again.output
     notes = [ln for ln in again.stderr.splitlines() if "damaged" in ln]
     assert len(notes) == 1 and "recomputed 3 damaged chunk(s)" in notes[0]
-    assert "checksum mismatch" in notes[0] and "not readable text" in notes[0]
+    assert "checksum mismatch" in notes[0] and "not UTF-8 text" in notes[0]
     pd.testing.assert_frame_equal(pd.read_csv(folder / "summary.csv"), reference[0], check_exact=True)
     assert (folder / "paired.csv").read_bytes() == reference[1]
     assert (folder / runs_ref_name(folder)).read_bytes() == runs_ref
@@ -157,6 +157,7 @@ def test_a_full_disk_is_one_line_exit_1_and_nothing_partial(tmp_path, monkeypatc
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: cannot write ") and "No space left on device" in lines[0]
     assert run_folders(out) == [] and not [p for p in out.rglob("*") if p.is_file()]
+    assert not out.exists() or not any(out.iterdir()), "a failed first write leaves no empty case folder"
 
 
 def test_an_early_failure_says_the_step_may_be_too_large(tmp_path):
@@ -171,6 +172,8 @@ def test_stale_temporaries_are_ignored_then_removed(tmp_path):
     args = ["run", "case2", "-m", "ndo-absc", "--set", "case2.duration=1.0", "--out", str(out)]
     assert CliRunner().invoke(app, args).exit_code == 0
     dead = 2**22 + 12345  # a process id no process has
+    huge = "1" * 25  # a process id past what os.kill takes (it overflows a C int)
+    (out / "case2" / f".ndo-absc.tmp-{huge}-abcd1234").mkdir()
     (out / "case2" / f".ndo-absc.tmp-{dead}-abcd1234").mkdir()
     (out / "case2" / f".ndo-absc.tmp-{dead}-abcd1234" / "metrics.json").write_text("{}")
     (out / f".table.md.{dead}.0badc0de.tmp").write_text("half")
