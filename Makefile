@@ -64,4 +64,4 @@ lint:
 
 # Speed, measured (never asserted in a test): prints a table and writes results/bench.json.
 bench: install
-	$(PYTHON) -m auvbench.bench
+	$(PYTHON) -m auvbench.cli.bench

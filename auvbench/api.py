@@ -14,9 +14,9 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.config import Method, Scenario, Study, Suite, load_method, load_scenario, load_study
-from auvbench.errors import ConfigError, UsageError
-from auvbench.paper import PAPER_CASES, PAPER_METHODS
-from auvbench.results import RunResult
+from auvbench.core.errors import ConfigError, UsageError
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS
+from auvbench.runs.results import RunResult
 
 __all__ = [
     "Method",
@@ -43,7 +43,7 @@ def _method(m: Method | str | Path | dict) -> Method:
 
 def run(scenario: Scenario | str | Path | dict, method: Method | str | Path | dict) -> RunResult:
     """Simulate one (scenario, method) pair; nothing is written (see :func:`write`)."""
-    from auvbench.runner import run as run_one
+    from auvbench.runs.runner import run as run_one
 
     return run_one(_scenario(scenario), _method(method))
 
@@ -55,7 +55,7 @@ def run_many(scenario, methods, jobs: int | None = None) -> list[RunResult]:
     """
     from concurrent.futures import ThreadPoolExecutor
 
-    from auvbench.batch import default_jobs
+    from auvbench.studies.batch import default_jobs
 
     pairs = list(methods) if scenario is None else [(scenario, m) for m in methods]
     resolved = [(_scenario(s), _method(m)) for s, m in pairs]
@@ -65,7 +65,7 @@ def run_many(scenario, methods, jobs: int | None = None) -> list[RunResult]:
 
 def write(result: RunResult, out: str | Path = "results") -> Path:
     """Write a result's folder (trajectory.csv, metrics.json, manifest.json) as `auvbench run` does."""
-    from auvbench.results import write_run
+    from auvbench.runs.results import write_run
 
     return write_run(Path(out), result)
 
@@ -87,13 +87,13 @@ def warm_up(notify=None) -> bool:
 
     Returns whether it compiled. Afterwards every run's wall time is its own, without the compile.
     """
-    from auvbench import jit
+    from auvbench.core import jit
 
     if jit.engine_is_compiled():
         return False
     if notify is not None:
         notify("compiling the engine, once per install or upgrade (about a minute on two cores) ...")
-    from auvbench.runner import run as run_one
+    from auvbench.runs.runner import run as run_one
 
     short = {"duration": 0.01, "output_interval": 0.01}
     for scenario in ("case2", "realistic-case2"):  # continuous and sampled control: the two compiled loops
@@ -104,8 +104,8 @@ def warm_up(notify=None) -> bool:
 def warm_up_lanes(notify=None) -> bool:
     """Compile the lanes engine before a study that uses it, if its on-disk cache is empty (``notify`` says
     so first); returns whether it compiled."""
-    from auvbench import lanes
-    from auvbench.runner import prepare
+    from auvbench.runs.runner import prepare
+    from auvbench.sim import lanes
 
     if lanes.is_compiled():
         return False
@@ -135,7 +135,7 @@ def expand(refs: list[str], every: tuple[str, ...], what: str = "name") -> list[
 
 def parse_sets(sets: list[str], targets: list[str]) -> dict[str, dict[str, object]]:
     """`--set name.key.sub=value` -> {name: {"key.sub": value}}; name is a selected case or method."""
-    from auvbench.io import parse_yaml_value
+    from auvbench.core.io import parse_yaml_value
 
     out: dict[str, dict[str, object]] = {}
     for item in sets:
@@ -154,7 +154,7 @@ def resolve_runs(cases: list[str], methods: list[str], sets: list[str]):
 
     Returns (scenarios, methods, overrides by name).
     """
-    from auvbench.plugins import check_methods
+    from auvbench.model.plugins import check_methods
 
     case_refs = expand(cases, PAPER_CASES, "case")
     method_refs = expand(methods, PAPER_METHODS, "method")
@@ -174,8 +174,8 @@ def resolve_runs(cases: list[str], methods: list[str], sets: list[str]):
 
 def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list[str], list[str] | None]:
     """The stored cases (and methods; None = every stored one) that `auvbench plot` draws."""
-    from auvbench.errors import ResultsError
-    from auvbench.results import stored_runs
+    from auvbench.core.errors import ResultsError
+    from auvbench.runs.results import stored_runs
 
     stored = stored_runs(out)
     names = expand(cases, ("all",), "case")
@@ -197,7 +197,7 @@ def select_stored(out: Path, cases: list[str], methods: list[str]) -> tuple[list
 
 def _check_scheduler(scheduler) -> None:
     if scheduler:
-        from auvbench.batch import check_scheduler_address
+        from auvbench.studies.batch import check_scheduler_address
 
         check_scheduler_address(scheduler)
         try:
@@ -209,7 +209,7 @@ def _check_scheduler(scheduler) -> None:
 def load_suite_for(ref: str, methods: list[str], n: int | None, seed: int | None, scheduler):
     """A suite for the given method names or paths ('all': the paper's four), checked before any run."""
     from auvbench.config import load_suite
-    from auvbench.plugins import check_methods
+    from auvbench.model.plugins import check_methods
 
     chosen = [load_method(r) for r in expand(methods, PAPER_METHODS, "method")]
     suite = load_suite(ref, chosen, runs=n, seed=seed)
@@ -225,7 +225,7 @@ def suite(
 ):  # fmt: skip
     """Run a suite and write its scoreboard (json, csv, md) and figures under <out>/suites/<suite>/."""
     from auvbench.report.suite import write_suite_report
-    from auvbench.suite import run_suite
+    from auvbench.studies.suite import run_suite
 
     result = run_suite(suite, out, jobs, scheduler, progress_bar, connect_timeout, engine)
     write_suite_report(result.folder, result.board)
@@ -236,7 +236,7 @@ def load_study_for(ref: str, n: int | None, seed: int | None, kind: str, params:
     """A study and its sweep grid, checked before any run (bounds, user laws built, dask importable)."""
     from auvbench.config import parse_sweep
     from auvbench.config.study import check_grid
-    from auvbench.plugins import check_methods
+    from auvbench.model.plugins import check_methods
 
     study = load_study(ref, runs=n, seed=seed)
     grid: dict = {}
@@ -263,7 +263,7 @@ def study(
 ):
     """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md)."""
     from auvbench.report.studies import write_study_report
-    from auvbench.study import run_study
+    from auvbench.studies.study import run_study
 
     result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar, connect_timeout, engine)
     write_study_report(result)
@@ -282,10 +282,10 @@ def tune(
     engine: str = "scalar",
 ) -> dict[str, Any]:
     """Equal-budget tuning, held-out evaluation, and their summary.md."""
-    from auvbench.io import atomic_write_text
+    from auvbench.core.io import atomic_write_text
     from auvbench.report.studies import write_study_report
     from auvbench.report.tuning import tuning_markdown
-    from auvbench.tuning import tune_all
+    from auvbench.studies.tuning import tune_all
 
     summary = tune_all(study, methods, budget, seed, out, jobs, heldout, heldout_seed, engine)
     if summary["heldout_result"] is not None:
@@ -304,9 +304,9 @@ def calibrate(
     engine: str = "scalar",
 ) -> dict[str, Any]:
     """Calibration to the paper's tables, and calibration.md."""
-    from auvbench.io import atomic_write_text
+    from auvbench.core.io import atomic_write_text
     from auvbench.report.tuning import calibration_markdown
-    from auvbench.tuning import calibrate_all
+    from auvbench.studies.tuning import calibrate_all
 
     summary = calibrate_all(methods, scenarios, budget, seed, out, jobs, engine)
     atomic_write_text(Path(out) / "calibration.md", calibration_markdown(summary))
@@ -317,8 +317,8 @@ def factors_plan(cases: list[str], methods: list[str]) -> list[tuple[Scenario, l
     """Every scenario and method of `auvbench factors`, validated before any run: each scenario has the three
     realism factors, and each method can run each of its configurations."""
     from auvbench.config.method import incompatibility
-    from auvbench.errors import ConfigError
-    from auvbench.factors import configurations, variant
+    from auvbench.core.errors import ConfigError
+    from auvbench.studies.factors import configurations, variant
 
     scenarios, meths, _ = resolve_runs(cases, methods, [])
     plan = []
@@ -334,10 +334,10 @@ def factors_plan(cases: list[str], methods: list[str]) -> list[tuple[Scenario, l
 
 
 def factors(plan: list[tuple[Scenario, list[Method]]], out: str | Path = "results", jobs: int = 1, progress=None):
-    """Run the attribution of every planned scenario (auvbench.factors) and write its table and figure under
+    """Run the attribution of every planned scenario (auvbench.studies.factors) and write its table and figure under
     <out>/factors/<scenario>/; returns the folders."""
-    from auvbench.factors import run_factors, write_factors
     from auvbench.report.figures import fig_factors, plt, save
+    from auvbench.studies.factors import run_factors, write_factors
 
     folders = []
     for sc, meths in plan:

@@ -14,8 +14,8 @@ settings.register_profile("auvbench", deadline=None)
 settings.load_profile("auvbench")
 
 from auvbench.config import load_method, load_scenario  # noqa: E402
-from auvbench.paper import PAPER_METHODS  # noqa: E402
-from auvbench.runner import run  # noqa: E402
+from auvbench.model.paper import PAPER_METHODS  # noqa: E402
+from auvbench.runs.runner import run  # noqa: E402
 
 PAPER_CASES = ("case1", "case2")
 
@@ -48,7 +48,7 @@ def compile_lock(name: str):
     except ImportError:  # not POSIX
         yield
         return
-    from auvbench import jit
+    from auvbench.core import jit
 
     jit.cache_dir().parent.mkdir(parents=True, exist_ok=True)
     with open(jit.cache_dir().parent / f"{jit.cache_dir().name}.{name}.lock", "w") as f:
@@ -87,7 +87,8 @@ class _Warmer:
         import sys
         import tempfile
 
-        from auvbench import jit, lanes
+        from auvbench.core import jit
+        from auvbench.sim import lanes
 
         self.proc, self.log = None, tempfile.TemporaryFile()  # a file, not a pipe: a full pipe would block it
         if jit.ENABLED and not lanes.is_compiled():

@@ -14,51 +14,17 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "auvbench"
 
-#: The layers, lowest first: a module may import its own layer and the layers before it, never a later one.
+#: The layers, lowest first, each a folder of the package: a module may import its own layer and the layers
+#: before it, never a later one. The folder is the layer (only the package's own three files sit at the top).
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    (
-        "ground",
-        (
-            "_version",
-            "errors",
-            "limits",
-            "io",
-            "jsonfile",
-            "angles",
-            "jit_inline",
-            "jit",
-            "vecmath",
-            "soa",
-            "metrics",
-            "layout",
-            "scenarios",
-        ),
-    ),
-    (
-        "model",
-        (
-            "vehicle",
-            "paths",
-            "environment",
-            "guidance",
-            "control",
-            "actuators",
-            "plants",
-            "sensors",
-            "feasibility",
-            "plugins",
-            "paper",
-        ),
-    ),
+    ("core", ("core", "_version", "scenarios")),  # scenarios: the bundled YAML (the top-level scenarios/ folder)
+    ("model", ("model",)),
     ("config", ("config",)),
-    ("engine", ("closed_loop", "engine", "external", "lanes")),
-    ("run", ("results", "runner")),
-    ("studies", ("batch", "stats", "aggregate", "study", "tuning", "scoreboard", "suite", "factors")),
+    ("sim", ("sim",)),
+    ("runs", ("runs",)),
+    ("studies", ("studies",)),
     ("report", ("report",)),
-    (
-        "top",
-        ("api", "cli", "cli_base", "cli_suite", "cli_factors", "bench", ""),
-    ),  # "" is the package itself (auvbench/__init__.py)
+    ("top", ("api", "cli", "")),  # "" is the package itself (auvbench/__init__.py)
 ]
 MAX_LINES = 500
 
@@ -191,9 +157,13 @@ def test_every_module_has_a_layer():
 
 
 def test_the_checker_finds_circles_and_upward_imports():
-    graph = {"auvbench.io": {"auvbench.engine"}, "auvbench.engine": {"auvbench.io"}, "auvbench.cli": set()}
-    assert cycles(graph) == [["auvbench.engine", "auvbench.io"]]
-    assert upward_imports(graph) == ["auvbench.io (ground) imports auvbench.engine (engine)"]
+    graph = {
+        "auvbench.core.io": {"auvbench.sim.engine"},
+        "auvbench.sim.engine": {"auvbench.core.io"},
+        "auvbench.cli.main": set(),
+    }
+    assert cycles(graph) == [["auvbench.core.io", "auvbench.sim.engine"]]
+    assert upward_imports(graph) == ["auvbench.core.io (core) imports auvbench.sim.engine (sim)"]
 
 
 @pytest.mark.parametrize("path", sorted(PACKAGE.rglob("*.py")), ids=lambda p: str(p.relative_to(PACKAGE)))
@@ -204,7 +174,30 @@ def test_no_module_over_500_lines(path):
 
 def test_reading_results_does_not_load_the_engine():
     code = (
-        "import sys, auvbench.results, auvbench.config; print('numba' in sys.modules, 'auvbench.engine' in sys.modules)"
+        "import sys, auvbench.runs.results, auvbench.config; "
+        "print('numba' in sys.modules, 'auvbench.sim.engine' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert out == ["False", "False"]
+
+
+def test_every_module_lives_in_its_layers_folder():
+    top = sorted(p.name for p in PACKAGE.glob("*.py"))
+    assert top == ["__init__.py", "_version.py", "api.py"]  # the package, its version and its Python API
+    folders = {p.name for p in PACKAGE.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
+    assert folders == {name for _, heads in LAYERS for name in heads if name and name not in ("_version", "api")}
+
+
+def test_the_public_api_and_the_old_import_paths_keep_working():
+    code = (
+        "import auvbench, auvbench.layout, auvbench.core.layout\n"
+        "from auvbench.plugins import CompiledLaw\n"
+        "from auvbench.model.plugins import CompiledLaw as C2\n"
+        "import auvbench.guidance.alos as a, auvbench.model.guidance.alos as b\n"
+        "assert auvbench.layout is auvbench.core.layout and CompiledLaw is C2 and a is b\n"
+        "assert callable(auvbench.run) and callable(auvbench.load_scenario)\n"
+        "print(auvbench.load_scenario('case2').name)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["case2"]

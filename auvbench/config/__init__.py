@@ -12,9 +12,9 @@ from auvbench.config.scenario import Scenario, load_scenario, load_vehicle
 from auvbench.config.schema import json_schema
 from auvbench.config.study import PLANT_DRAW_KEYS, SWEEP_PARAMS, Study, load_study, parse_sweep
 from auvbench.config.suite import Family, Suite, load_suite
-from auvbench.errors import ConfigError
-from auvbench.io import canonical_hash as config_hash
-from auvbench.io import parse_yaml_value as parse_value
+from auvbench.core.errors import ConfigError
+from auvbench.core.io import canonical_hash as config_hash
+from auvbench.core.io import parse_yaml_value as parse_value
 
 __all__ = [
     "PLANT_DRAW_KEYS",

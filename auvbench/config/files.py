@@ -12,10 +12,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from auvbench import plugins
 from auvbench.config.messages import did_you_mean
-from auvbench.errors import ConfigError
-from auvbench.io import IDENTIFIER, is_identifier, read_yaml
+from auvbench.core.errors import ConfigError
+from auvbench.core.io import IDENTIFIER, is_identifier, read_yaml
+from auvbench.model import plugins
 
 #: Bundled file kinds: folder under auvbench.scenarios ('' is the scenarios themselves).
 KINDS = {"scenario": "", "method": "methods", "vehicle": "vehicles", "study": "studies"}
@@ -37,7 +37,7 @@ def _looks_like_path(ref: str) -> bool:
 
 def locate(ref: str, folder: str, what: str) -> Path:
     """The file a name or path refers to; an unknown name fails with the known ones and a hint."""
-    from auvbench.io import name_length_problem, read_bytes
+    from auvbench.core.io import name_length_problem, read_bytes
 
     shown = ref if len(ref) <= 80 else f"{ref[:60]}... ({len(ref)} characters)"
     problem = name_length_problem(Path(ref)) or name_length_problem(Path(f"{ref}.yaml"))

@@ -11,7 +11,7 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from auvbench.errors import ConfigError
+from auvbench.core.errors import ConfigError
 
 
 def show(value: Any) -> str:

@@ -1,7 +1,7 @@
 """Method files: a guidance law and a controller from their registries, gains resolved, search spaces checked.
 
-The parameters a law takes and their defaults come from the registries (:data:`auvbench.guidance.GUIDANCE`,
-:data:`auvbench.control.CONTROLLERS`); this module only checks a file against them.
+The parameters a law takes and their defaults come from the registries (:data:`auvbench.model.guidance.GUIDANCE`,
+:data:`auvbench.model.control.CONTROLLERS`); this module only checks a file against them.
 """
 
 from __future__ import annotations
@@ -19,11 +19,11 @@ from auvbench.config.files import check_name, overridden, read_source
 from auvbench.config.messages import validate
 from auvbench.config.scenario import dump_schedule, parse_schedule
 from auvbench.config.schema import MethodFile
-from auvbench.errors import ConfigError, PluginError
-from auvbench.io import atomic_write_text, dump_yaml
+from auvbench.core.errors import ConfigError, PluginError
+from auvbench.core.io import atomic_write_text, dump_yaml
 
 if TYPE_CHECKING:
-    from auvbench import environment as env
+    from auvbench.model import environment as env
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,7 @@ def _thrust(cparams: dict[str, Any], gtype: str, source: str):
     """The open-loop controller's schedules (it takes guidance 'none'): forces (`thrust`), or actuator
     commands (`commands`: rpm and fin angles in SI, carried in the same channels), and the schedules as given
     (their record in the resolved configuration) under "thrust" or "commands"."""
-    from auvbench import environment as env
+    from auvbench.model import environment as env
 
     tspec, cspec = cparams.pop("thrust"), cparams.pop("commands")
     if (tspec is None) == (cspec is None):
@@ -120,7 +120,7 @@ def _check_entry(entry: Any, folder: str, source: str) -> None:
     """A python controller's entry: the form 'package.module:factory', importable now (before any run)."""
     if not isinstance(entry, str) or not re.fullmatch(r"[A-Za-z_][\w.]*:[A-Za-z_]\w*", entry):
         raise ConfigError(f"{source}: controller.entry: expected 'package.module:factory', got {entry!r}")
-    from auvbench.plugins import resolve_entry
+    from auvbench.model.plugins import resolve_entry
 
     try:
         resolve_entry(entry, folder)
@@ -155,8 +155,8 @@ def _search(spec: MethodFile, gparams: dict, cparams: dict, ctype: str, source: 
 
 def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     """Load and validate a method (bundled name, path, entry-point name, or a mapping), with `--set` overrides."""
-    from auvbench.control import CONTROLLERS
-    from auvbench.guidance import GUIDANCE
+    from auvbench.model.control import CONTROLLERS
+    from auvbench.model.guidance import GUIDANCE
 
     data, source_name, path = read_source(ref, "methods", "method")
     data, source = overridden(data, overrides, source_name)

@@ -14,14 +14,14 @@ from typing import TYPE_CHECKING, Any
 from auvbench.config.files import check_name, locate, overridden, read_source
 from auvbench.config.messages import did_you_mean, show, validate
 from auvbench.config.schema import PieceSpec, PlantSpec, RemusVehicleFile, ScenarioFile, VehicleFile
-from auvbench.errors import ConfigError
-from auvbench.io import read_yaml
+from auvbench.core.errors import ConfigError
+from auvbench.core.io import read_yaml
 
 # The model modules load numba when first imported; they are imported only where a file is turned into model
 # objects, so that reading descriptions (`auvbench list`) stays instant.
 if TYPE_CHECKING:
-    from auvbench import environment as env
-    from auvbench.vehicle import Vehicle
+    from auvbench.model import environment as env
+    from auvbench.model.vehicle import Vehicle
 
 
 @dataclass(frozen=True)
@@ -64,8 +64,8 @@ class Scenario:
 def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
     """A vehicle file (name or path) as the controllers' Vehicle and its resolved entries (with its
     `actuators:` section, if it declares one, under "actuators"). A ``model: remus100`` file's Vehicle is
-    derived from its hull (auvbench.plants.nominal); its resolved entries hold the hull and that model."""
-    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle, physical_problems
+    derived from its hull (auvbench.model.plants.nominal); its resolved entries hold the hull and that model."""
+    from auvbench.model.vehicle import TABLE1_FIELDS, make_vehicle, physical_problems
 
     path = locate(ref, "vehicles", "vehicle")
     data = read_yaml(path)
@@ -84,11 +84,11 @@ def load_vehicle(ref: str) -> tuple[Vehicle, dict[str, Any]]:
 
 
 def _load_remus(data: dict[str, Any], path: Path) -> tuple[Vehicle, dict[str, Any]]:
-    from auvbench.actuators import RHO
-    from auvbench.plants import GRAVITY
-    from auvbench.plants.nominal import nominal_table1
-    from auvbench.plants.remus100 import hull_problem, remus_model
-    from auvbench.vehicle import make_vehicle
+    from auvbench.model.actuators import RHO
+    from auvbench.model.plants import GRAVITY
+    from auvbench.model.plants.nominal import nominal_table1
+    from auvbench.model.plants.remus100 import hull_problem, remus_model
+    from auvbench.model.vehicle import make_vehicle
 
     spec = validate(RemusVehicleFile, data, path.name)
     hull = spec.hull.model_dump()
@@ -116,7 +116,7 @@ def _load_remus(data: dict[str, Any], path: Path) -> tuple[Vehicle, dict[str, An
 
 def parse_schedule(pieces: list[PieceSpec], source: str, key: str) -> env.Schedule:
     """A validated schedule (its pieces start at 0 and in increasing order; each term takes its keys)."""
-    from auvbench import environment as env
+    from auvbench.model import environment as env
 
     if not pieces:
         raise ConfigError(f"{source}: {key}: expected at least one piece")
@@ -178,7 +178,7 @@ def is_multiple(value: float, step: float) -> bool:
 
 def _path(spec: ScenarioFile, source: str) -> tuple[dict[str, Any], tuple[float, float]]:
     """The resolved path parameters (the type's defaults, then the file's), checked by the path type."""
-    from auvbench.paths import PATH_TYPES
+    from auvbench.model.paths import PATH_TYPES
 
     ptype = PATH_TYPES.get(spec.path.type)
     if ptype is None:
@@ -206,8 +206,8 @@ def _path(spec: ScenarioFile, source: str) -> tuple[dict[str, Any], tuple[float,
 
 def _check_work(spec: ScenarioFile, schedules: dict, out_dt: float, source: str) -> None:
     """Steps, stored rows, Gauss-Markov points and memory of one run, each within its limit."""
-    from auvbench import limits
-    from auvbench.layout import N_SIGNALS, N_STATES
+    from auvbench.core import limits
+    from auvbench.core.layout import N_SIGNALS, N_STATES
 
     steps = spec.duration / spec.dt
     limits.check("STEPS", steps, f"{source}: duration / dt")
@@ -224,7 +224,7 @@ def _check_work(spec: ScenarioFile, schedules: dict, out_dt: float, source: str)
 
 def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
     """dt must divide the duration, every switch time and the window start; returns the output interval."""
-    from auvbench import limits
+    from auvbench.core import limits
 
     dt = spec.dt
     limits.check("STEPS", spec.duration / dt, f"{source}: duration / dt")
@@ -255,7 +255,7 @@ def _check_times(spec: ScenarioFile, schedules: dict, source: str) -> float:
 
 def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
     """Load and validate a scenario (bundled name, path, or a mapping), with optional `--set` overrides."""
-    from auvbench.vehicle import table1_of
+    from auvbench.model.vehicle import table1_of
 
     data, source_name, path = read_source(ref, "", "scenario")
     check_name(path.stem, source_name, None if isinstance(ref, dict) else path)
@@ -359,7 +359,7 @@ def default_output_interval(spec: ScenarioFile) -> float:
 
 
 def _perturbed(vehicle: Vehicle, spec: PlantSpec, source: str) -> Vehicle:
-    from auvbench.vehicle import make_vehicle, physical_problems, table1_of
+    from auvbench.model.vehicle import make_vehicle, physical_problems, table1_of
 
     table = table1_of(vehicle)
     for group, values in (("scale", spec.scale), ("set", spec.set)):

@@ -290,7 +290,7 @@ class VehicleFile(_Strict):
 
 
 class HullSpec(_Strict):
-    """A 6-DOF REMUS-class hull (auvbench.plants.remus100): geometry, drag and damping."""
+    """A 6-DOF REMUS-class hull (auvbench.model.plants.remus100): geometry, drag and damping."""
 
     L: Positive  # m
     diam: Positive  # m

@@ -11,8 +11,8 @@ from auvbench.config.messages import did_you_mean, validate
 from auvbench.config.method import Method, load_method
 from auvbench.config.scenario import Scenario, load_scenario
 from auvbench.config.schema import StudyFile
-from auvbench.errors import ConfigError
-from auvbench.io import read_yaml
+from auvbench.core.errors import ConfigError
+from auvbench.core.io import read_yaml
 
 #: Sweepable knobs of `auvbench sweep --param NAME=lo:hi:n` and a study's `sweep:` section.
 SWEEP_PARAMS = {
@@ -112,7 +112,7 @@ def plant_scale_range(draws: dict[str, Any], sweep: tuple[float, float] | None =
 
 
 def _check_plant_factors(scenario: Scenario, keys, low: float, high: float, where: str) -> None:
-    from auvbench.vehicle import scaled_problems, table1_of
+    from auvbench.model.vehicle import scaled_problems, table1_of
 
     problems = scaled_problems(table1_of(scenario.plant), keys, low, high)
     if problems:
@@ -120,8 +120,8 @@ def _check_plant_factors(scenario: Scenario, keys, low: float, high: float, wher
 
 
 def check_draws(draws: dict[str, Any], scenario: Scenario, source: str) -> None:
-    from auvbench import environment as env
-    from auvbench.vehicle import TABLE1_FIELDS
+    from auvbench.model import environment as env
+    from auvbench.model.vehicle import TABLE1_FIELDS
 
     for group in ("current", "disturbance"):
         for i, ch in enumerate(draws.get(group, {}).get("channels") or []):
@@ -159,7 +159,7 @@ def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: s
     """A sweep grid within the limits (points, simulations) whose plant.scale keeps the plant physical."""
     import math as _math
 
-    from auvbench import limits
+    from auvbench.core import limits
 
     points = _math.prod(n for _, _, n in grid.values()) if grid else 1
     limits.check("SWEEP_POINTS", points, f"{where}: the sweep grid")
@@ -198,7 +198,7 @@ def check_grid(study: Study, grid: dict[str, tuple[float, float, int]], where: s
 
 def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> Study:
     """Load and validate a study file (bundled name in scenarios/studies/ or a path)."""
-    from auvbench.metrics import METRIC_KEYS
+    from auvbench.core.metrics import METRIC_KEYS
 
     path = locate(ref, "studies", "study")
     source = path.name
@@ -232,7 +232,7 @@ def load_study(ref: str, runs: int | None = None, seed: int | None = None) -> St
         sweep[name] = (lo, hi, int(n))
     runs = spec.runs if runs is None else runs
     seed = spec.seed if seed is None else seed
-    from auvbench import limits
+    from auvbench.core import limits
 
     limits.check("RUNS", runs, f"{source}: runs (or --n)")
     limits.check("SIMULATIONS", runs * len(methods), f"{source}: runs x methods")

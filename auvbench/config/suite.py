@@ -23,8 +23,8 @@ from auvbench.config.method import Method, incompatibility, load_method
 from auvbench.config.scenario import load_scenario
 from auvbench.config.schema import SuiteFile
 from auvbench.config.study import Study, check_draws
-from auvbench.errors import ConfigError
-from auvbench.io import canonical_hash, read_yaml
+from auvbench.core.errors import ConfigError
+from auvbench.core.io import canonical_hash, read_yaml
 
 
 @dataclass(frozen=True)
@@ -73,7 +73,7 @@ def load_suite(
 ) -> Suite:
     """Load and validate a suite file (bundled name in scenarios/suites/ or a path) for the given methods
     (added after the baselines; a method already among them is not run twice)."""
-    from auvbench import limits
+    from auvbench.core import limits
 
     path = locate(ref, "suites", "suite")
     source = path.name

@@ -8,7 +8,7 @@ sources): ``ndo-absc-projected`` (projection), ``ndo-absc-leakage`` (sigma-modif
 
 from __future__ import annotations
 
-from auvbench.paper import PROPOSED, numeral
+from auvbench.model.paper import PROPOSED, numeral
 from auvbench.report.evidence import Study
 
 #: IV and its remedies: method name -> what it changes in eq. (16).

@@ -6,16 +6,16 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.errors import ResultsError
-from auvbench.paper import ordered
-from auvbench.results import read_manifest, read_trajectory, stored_runs
+from auvbench.core.errors import ResultsError
+from auvbench.model.paper import ordered
+from auvbench.runs.results import read_manifest, read_trajectory, stored_runs
 
 
 def desired_path(manifest: dict[str, Any], s_max: float, n: int = 2000):
     """The desired path p(s) for s in [0, s_max], from a run's resolved scenario, as (x, y, z) arrays."""
     import numpy as np
 
-    from auvbench.paths import sample_path
+    from auvbench.model.paths import sample_path
 
     p = manifest["scenario_config"]["path"]
     pts = sample_path(p["type"], p, np.linspace(0.0, s_max, n))

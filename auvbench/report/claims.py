@@ -11,11 +11,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.errors import ResultsError
-from auvbench.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings, numeral
+from auvbench.core.errors import ResultsError
+from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings, numeral
 from auvbench.report.evidence import TOLERANCE, Cell, paper_studies
 from auvbench.report.tables import stored_metrics
-from auvbench.results import read_trajectory
+from auvbench.runs.results import read_trajectory
 
 HELD, NOT_HELD, TIE = "HELD", "NOT HELD", "TIE"
 #: The NDO claim's criterion: RMS estimation error below this share of the disturbance's RMS after 10 s.

@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Any
 
 from auvbench._version import __version__
-from auvbench.io import atomic_write_text
-from auvbench.paper import method_label
+from auvbench.core.io import atomic_write_text
+from auvbench.model.paper import method_label
 from auvbench.report.cases import plot_cases
 from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
 from auvbench.report.findings import findings
@@ -208,9 +208,9 @@ def _screen_png(path: Path, factor: int = 2) -> bytes:
 
     from PIL import Image  # a dependency of matplotlib
 
-    from auvbench import limits
-    from auvbench.errors import ResultsError
-    from auvbench.io import read_bytes
+    from auvbench.core import limits
+    from auvbench.core.errors import ResultsError
+    from auvbench.core.io import read_bytes
 
     with Image.open(io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))) as img:
         buf = io.BytesIO()

@@ -17,11 +17,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from auvbench.errors import AuvbenchError
-from auvbench.jsonfile import read_json
-from auvbench.paper import PAPER_CASES, PAPER_METHODS, numeral
-from auvbench.results import read_manifest
-from auvbench.stats import wilson
+from auvbench.core.errors import AuvbenchError
+from auvbench.core.jsonfile import read_json
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, numeral
+from auvbench.runs.results import read_manifest
+from auvbench.studies.stats import wilson
 
 #: Relative difference below which two nominal values are a tie (where no paired study exists).
 TOLERANCE = 0.05
@@ -52,9 +52,9 @@ def _read_table(path: Path):
 
     import pandas as pd
 
-    from auvbench import limits
-    from auvbench.errors import ResultsError
-    from auvbench.io import read_bytes
+    from auvbench.core import limits
+    from auvbench.core.errors import ResultsError
+    from auvbench.core.io import read_bytes
 
     raw = io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))
     return pd.read_parquet(raw) if path.suffix == ".parquet" else pd.read_csv(raw)

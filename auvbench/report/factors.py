@@ -6,10 +6,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.errors import AuvbenchError
-from auvbench.factors import factors_table
-from auvbench.jsonfile import read_json
-from auvbench.paper import numeral
+from auvbench.core.errors import AuvbenchError
+from auvbench.core.jsonfile import read_json
+from auvbench.model.paper import numeral
+from auvbench.studies.factors import factors_table
 
 
 def read_factors(out: Path, case: str) -> list[dict[str, Any]] | None:
@@ -66,7 +66,7 @@ def factor_blocks(out: Path, case: str) -> list[tuple[str, Any]]:
         (
             "p",
             "Each realism factor switched on alone, in pairs and all together, and within the fins their limits, "
-            "lags and side forces one at a time (auvbench/factors.py; `auvbench factors`); y_e / z_e RMSE in m "
+            "lags and side forces one at a time (auvbench/studies/factors.py; `auvbench factors`); y_e / z_e RMSE in m "
             f"and the stern-plane / rudder saturation, or when the run fails (`factors/{case}/factors.md`). "
             + factors_sentence(rows),
         ),

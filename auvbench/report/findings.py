@@ -7,15 +7,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.jsonfile import read_json, reading, reads
-from auvbench.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
+from auvbench.core.jsonfile import read_json, reading, reads
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.evidence import Cell, paper_studies
 from auvbench.report.realism import realism_finding
 from auvbench.report.remus import remus_finding
 from auvbench.report.suite import suite_finding
 from auvbench.report.tables import stored_metrics
-from auvbench.results import read_manifest
+from auvbench.runs.results import read_manifest
 
 OTHERS = [m for m in PAPER_METHODS if m != PROPOSED]
 _WORD = {HELD: "holds", NOT_HELD: "does not hold", "TIE": "is a tie"}

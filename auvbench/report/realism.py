@@ -6,7 +6,7 @@ realistic case named ``realistic-<case>`` is compared with ``<case>`` when that 
 reads what `make run` leaves (see the Makefile): the realistic runs, the Monte Carlo studies and sweeps of the
 realistic scenarios under studies/, and the tuning under realism in realism/tuned/ (`make tune`). Every number is read
 from those files or computed from the stored configurations (the feasibility numbers,
-:mod:`auvbench.feasibility`).
+:mod:`auvbench.model.feasibility`).
 
 Unlike the ideal claims, a failure counts here: a method that fails a draw its rival survives loses that
 draw (:class:`auvbench.report.evidence.Cell` with ``failed_loses``), and a method whose nominal run fails
@@ -20,8 +20,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.jsonfile import read_json, reads
-from auvbench.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
+from auvbench.core.jsonfile import read_json, reads
+from auvbench.model.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
 from auvbench.report.antiwindup import remedy_sentence
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
 from auvbench.report.evidence import Cell, Study, read_study
@@ -29,7 +29,7 @@ from auvbench.report.factors import factor_blocks
 from auvbench.report.sweeps import sweep_blocks
 from auvbench.report.tables import stored_metrics
 from auvbench.report.tuning import mean_ci
-from auvbench.results import read_manifest
+from auvbench.runs.results import read_manifest
 
 PREFIX = "realistic-"
 TITLE = "Does the ranking survive a real vehicle?"
@@ -91,10 +91,10 @@ def metric_value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:
 
 def _feasibility(out: Path, case: str, method: str) -> list[str]:
     """The tightest turn of the case's path against the fins' authority, in sentences."""
-    from auvbench.actuators import fins_model
-    from auvbench.actuators.fins import propeller_rpm_for
-    from auvbench.feasibility import fin_authority, steady_turn, tightest_turn
-    from auvbench.vehicle import TABLE1_FIELDS, make_vehicle
+    from auvbench.model.actuators import fins_model
+    from auvbench.model.actuators.fins import propeller_rpm_for
+    from auvbench.model.feasibility import fin_authority, steady_turn, tightest_turn
+    from auvbench.model.vehicle import TABLE1_FIELDS, make_vehicle
 
     sc = read_manifest(out, case, method)["scenario_config"]
     veh_cfg = sc["vehicle"]
@@ -150,7 +150,7 @@ def _nominal_table(out: Path, case: str, ideal: str | None, by_key):
 
 def _windup(out: Path, case: str, by_key) -> str | None:
     """Why the ALOS methods fail, from their stored trajectories: how far their estimates wound up."""
-    from auvbench.results import read_trajectory
+    from auvbench.runs.results import read_trajectory
 
     parts = []
     for m in ordered({m for c, m in by_key if c == case}):

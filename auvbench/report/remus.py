@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.paper import PAPER_METHODS, method_label, numeral, ordered
+from auvbench.model.paper import PAPER_METHODS, method_label, numeral, ordered
 from auvbench.report.antiwindup import remedy_sentence
 from auvbench.report.factors import factor_blocks
 from auvbench.report.realism import (
@@ -31,7 +31,7 @@ from auvbench.report.realism import (
 )
 from auvbench.report.sweeps import sweep_blocks
 from auvbench.report.tables import stored_metrics
-from auvbench.results import read_manifest, read_trajectory
+from auvbench.runs.results import read_manifest, read_trajectory
 
 TITLE = "A second vehicle: REMUS 100"
 REMUS_PREFIX = "remus-"
@@ -111,8 +111,8 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
             "scenarios/vehicles/remus100.yaml for what was kept and changed): 6-DOF with roll, its published "
             "propeller and fins (lift slopes 0.5 and 0.7, ±15°, 0.1 s servo; 0-1,525 rpm, 1 s). The controllers "
             "keep the paper's 5-DOF design on a nominal model derived from the hull by one stated rule "
-            "(auvbench/plants/nominal.py), so the mismatch is real: roll, the zeroed Munk moments, faded damping, "
-            "the fins' own forces. Roll is left to its passive stability. Control at 10 Hz with the DVL-INS "
+            "(auvbench/model/plants/nominal.py), so the mismatch is real: roll, the zeroed Munk moments, faded "
+            "damping, the fins' own forces. Roll is left to its passive stability. Control at 10 Hz with the DVL-INS "
             "errors of the realistic Table 1 cases; the allocation inverts the fin maps as there.",
         ),
     ]

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from auvbench.io import atomic_write_text, write_json
-from auvbench.paper import method_label
+from auvbench.core.io import atomic_write_text, write_json
+from auvbench.model.paper import method_label
 
 STUDY_FIGURE_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "x_e_rmse", "peak_N")
 
@@ -98,7 +98,7 @@ def study_markdown(record: dict, summary, pairs, study) -> str:
 
 
 def write_study_report(result) -> list[Path]:
-    """Figures and summary.md of a finished study (auvbench.study.StudyResult); study.json gains the figures."""
+    """Figures and summary.md of a finished study (auvbench.studies.study.StudyResult); study.json gains the figures."""
     folder, record = result.folder, result.record
     figures = study_figures(folder, result.runs, result.study, result.kind, result.grid)
     record["figures"] = [str(p) for p in figures]

@@ -7,9 +7,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.io import atomic_write_text
-from auvbench.paper import method_label
-from auvbench.scoreboard import read_scoreboard
+from auvbench.core.io import atomic_write_text
+from auvbench.model.paper import method_label
+from auvbench.studies.scoreboard import read_scoreboard
 
 FIGURES = ("profiles", "ecdf", "poi")
 

@@ -7,7 +7,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from auvbench.paper import numeral
+from auvbench.model.paper import numeral
 from auvbench.report.evidence import Study, read_study
 
 KEYS = ("y_e_rmse", "z_e_rmse")

@@ -5,11 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.jsonfile import read_json, reads
-from auvbench.paper import INDICATORS, PAPER_CASES, numeral, paper_ranking, rank
+from auvbench.core.jsonfile import read_json, reads
+from auvbench.model.paper import INDICATORS, PAPER_CASES, numeral, paper_ranking, rank
 from auvbench.report.claims import cell_values
 from auvbench.report.tables import stored_metrics
-from auvbench.tuning import POPULATION, RANK_METRICS
+from auvbench.studies.tuning import POPULATION, RANK_METRICS
 
 
 def mean_ci(stats, digits: int = 4) -> str:
@@ -205,7 +205,7 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
     if tuned:
         limits = None
         if by_key:
-            from auvbench.results import read_manifest
+            from auvbench.runs.results import read_manifest
 
             limits = read_manifest(out, *next(iter(by_key)))["scenario_config"]["vehicle"].get("actuator_limits")
         blocks.append(("p", _objective_text(tuned, limits)))

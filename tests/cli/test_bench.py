@@ -2,7 +2,7 @@
 
 import json
 
-from auvbench.bench import cold_compile, main, stats
+from auvbench.cli.bench import cold_compile, main, stats
 
 
 def test_stats_median_min_max():

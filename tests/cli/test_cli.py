@@ -215,8 +215,8 @@ def test_new_scenarios_pass_through_run_table_plot_and_montecarlo(tmp_path, scen
 
 def test_factors_writes_the_attribution_and_its_ideal_row_is_the_ideal_run(tmp_path):
     from auvbench.config import load_method, load_scenario
-    from auvbench.factors import configurations
-    from auvbench.runner import run
+    from auvbench.runs.runner import run
+    from auvbench.studies.factors import configurations
 
     data = yaml.safe_load((ROOT / "realistic-case2.yaml").read_text())
     data.update(duration=20.0, vehicle=str(ROOT / "vehicles" / "table1.yaml"))

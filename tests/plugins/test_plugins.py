@@ -70,7 +70,7 @@ def test_cli_compares_the_plugin_with_the_four(tmp_path):
 
 
 def test_entry_point_registration(monkeypatch):
-    import auvbench.plugins as plugins
+    import auvbench.model.plugins as plugins
 
     class EP:
         name = "pid"
@@ -105,7 +105,7 @@ def test_bad_entries_fail_at_load(tmp_path, entry, message):
 
 
 def test_a_factory_that_rejects_its_params_is_a_clear_error():
-    from auvbench.plugins import PluginError
+    from auvbench.model.plugins import PluginError
 
     data = yaml.safe_load(PID_FILE.read_text())
     del data["controller"]["params"]["ki_psi"]
@@ -139,11 +139,11 @@ def test_api_accepts_mappings_and_run_many_keeps_order():
 
 
 def test_a_law_under_the_compiled_contract_runs_compiled_and_matches_the_interpreted_one():
-    from auvbench.plugins import CompiledLaw, load_law
+    from auvbench.model.plugins import CompiledLaw, load_law
 
     compiled_file = PID_FILE.with_name("pid-compiled.yaml")
     method = load_method(str(compiled_file))
-    from auvbench.vehicle import make_vehicle, table1_of
+    from auvbench.model.vehicle import make_vehicle, table1_of
 
     vehicle = make_vehicle(**table1_of(api.load_scenario("case2").vehicle))
     assert isinstance(
@@ -158,7 +158,7 @@ def test_a_law_under_the_compiled_contract_runs_compiled_and_matches_the_interpr
 
 
 def test_montecarlo_and_tune_work_on_a_user_law(tmp_path):
-    from auvbench.tuning import POPULATION
+    from auvbench.studies.tuning import POPULATION
 
     root = Path(__file__).resolve().parents[2] / "scenarios"
     short = yaml.safe_load((root / "case2.yaml").read_text())

@@ -7,10 +7,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from auvbench.angles import wrap
-from auvbench.guidance.alos import lookahead_distance
-from auvbench.metrics import mae, rmse
-from auvbench.paths import (
+from auvbench.core.angles import wrap
+from auvbench.core.metrics import mae, rmse
+from auvbench.model.guidance.alos import lookahead_distance
+from auvbench.model.paths import (
     FRAME_PAPER_EQ8,
     FRAME_STANDARD,
     S_CURVE,
@@ -68,7 +68,7 @@ def test_position_error_preserves_distance(theta_f, psi_f, dx, dy, dz):
 @settings(max_examples=50)
 @given(st.floats(-500.0, 500.0))
 def test_standard_frame_first_row_is_the_s_curve_tangent(s):
-    from auvbench.paths import frame_angles
+    from auvbench.model.paths import frame_angles
 
     pt = path_point(S_CURVE, pack_params((50.0, 50.0, 0.1)), s)
     tangent = np.array(pt[3:6]) / np.linalg.norm(pt[3:6])

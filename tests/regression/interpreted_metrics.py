@@ -6,10 +6,10 @@ Run with AUVBENCH_JIT=0 by test_compiled_matches_interpreted: `python -m tests.r
 import json
 import sys
 
-from auvbench import jit
 from auvbench.config import load_method, load_scenario
-from auvbench.paper import PAPER_METHODS
-from auvbench.runner import run
+from auvbench.core import jit
+from auvbench.model.paper import PAPER_METHODS
+from auvbench.runs.runner import run
 
 if __name__ == "__main__":
     case = sys.argv[1]

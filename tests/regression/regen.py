@@ -10,9 +10,9 @@ from pathlib import Path
 
 from auvbench import __version__
 from auvbench.config import load_method, load_scenario
-from auvbench.metrics import METRIC_KEYS
-from auvbench.paper import PAPER_METHODS
-from auvbench.runner import run
+from auvbench.core.metrics import METRIC_KEYS
+from auvbench.model.paper import PAPER_METHODS
+from auvbench.runs.runner import run
 
 GOLDEN = Path(__file__).with_name("golden_metrics.json")
 CASES = ("case1", "case2")

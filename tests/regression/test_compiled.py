@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from auvbench import jit
-from auvbench.metrics import METRIC_KEYS
-from auvbench.paper import PAPER_METHODS
+from auvbench.core import jit
+from auvbench.core.metrics import METRIC_KEYS
+from auvbench.model.paper import PAPER_METHODS
 
 ROOT = Path(__file__).resolve().parents[2]
 

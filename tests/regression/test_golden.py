@@ -5,8 +5,8 @@ import math
 
 import pytest
 
-from auvbench.metrics import METRIC_KEYS
-from auvbench.paper import INDICATORS, PAPER_METHODS, paper_value
+from auvbench.core.metrics import METRIC_KEYS
+from auvbench.model.paper import INDICATORS, PAPER_METHODS, paper_value
 from tests.regression.regen import CASES, GOLDEN, golden_record
 
 GOLD = json.loads(GOLDEN.read_text())

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from auvbench.stats import cvar, p95, paired, summarize, wilson
+from auvbench.studies.stats import cvar, p95, paired, summarize, wilson
 
 
 def test_cvar_is_the_mean_of_the_worst_five_percent():

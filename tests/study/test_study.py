@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_study, parse_sweep
-from auvbench.study import draw_conditions, plan, read_chunks, run_chunks, run_study, study_folder
+from auvbench.studies.study import draw_conditions, plan, read_chunks, run_chunks, run_study, study_folder
 from tests.study.interrupt import kill_part_way
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -132,7 +132,7 @@ def test_sweep_command_grid_and_figure(tmp_path):
 
 
 def test_sweep_scale_changes_the_current(tmp_path):
-    from auvbench.runner import prepare
+    from auvbench.runs.runner import prepare
 
     study = load_study(_short_study(tmp_path))
     m = study.methods[0]
@@ -206,7 +206,7 @@ def test_unknown_scheduler_is_a_clear_error(tmp_path):
 
 @pytest.mark.usefixtures("lanes_compiled")
 def test_a_study_on_lanes_is_identical_across_workers_and_close_to_the_scalar_one(tmp_path, serial_reference):
-    from auvbench import jit
+    from auvbench.core import jit
 
     if not jit.ENABLED:
         pytest.skip("the lanes engine is a compiled engine")

@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_method, load_suite
 from auvbench.config.suite import family_seed
-from auvbench.suite import run_suite
+from auvbench.studies.suite import run_suite
 from tests.study.interrupt import kill_part_way
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -89,7 +89,7 @@ def test_scoreboard_is_bit_identical_across_workers_and_executors(tmp_path, seri
 
 def test_scoreboard_json_follows_its_schema(serial):
     jsonschema = pytest.importorskip("jsonschema")
-    from auvbench.scoreboard import json_schema
+    from auvbench.studies.scoreboard import json_schema
 
     tmp, _, _ = serial
     jsonschema.validate(json.loads(_board_bytes(tmp / "serial")), json_schema())

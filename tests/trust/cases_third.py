@@ -267,7 +267,7 @@ for _id, _value in {"returns-10**400": "10**400", "returns-nan": "float('nan')",
 @case("plugins", "compiled-law-not-compiled")
 def _compiled_plain(sb):
     src = (
-        "from auvbench.plugins import CompiledLaw\n"
+        "from auvbench.model.plugins import CompiledLaw\n"
         "def fn(t, x, sig, z, p, out):\n    out[0] = 1.0\n"
         "def make(p, v):\n    return CompiledLaw(fn=fn, params=(0.0,))\n"
     )

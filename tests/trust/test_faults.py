@@ -18,7 +18,7 @@ import yaml
 from typer.testing import CliRunner
 
 from auvbench.cli import app
-from auvbench.results import read_run, run_folders
+from auvbench.runs.results import read_run, run_folders
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
@@ -145,7 +145,7 @@ def test_killed_runs_leave_every_folder_whole_and_consistent(tmp_path):
 
 
 def test_a_full_disk_is_one_line_exit_1_and_nothing_partial(tmp_path, monkeypatch):
-    import auvbench.io as aio
+    import auvbench.core.io as aio
 
     def full(*args, **kwargs):
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
@@ -249,7 +249,7 @@ def test_ctrl_c_exits_130_within_2_s_with_nothing_half_written(tmp_path):
     assert err.strip().splitlines()[-1] == "error: interrupted"
     assert not [p for p in out.rglob("*.tmp")]
     from auvbench.config import load_study
-    from auvbench.study import _chunk_body, plan, study_folder
+    from auvbench.studies.study import _chunk_body, plan, study_folder
 
     st = load_study(str(study))
     for task in plan(st, {}):

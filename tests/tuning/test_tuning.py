@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_method, load_scenario, load_study
-from auvbench.tuning import POPULATION, decode, log_ratio_loss, objective_value, search_bounds, tune
+from auvbench.studies.tuning import POPULATION, decode, log_ratio_loss, objective_value, search_bounds, tune
 
 ROOT = Path(__file__).resolve().parents[2]
 OBJ = {"metrics": ["y_e_rmse", "z_e_rmse"], "divergence_penalty": 10.0, "torque_penalty": 1.0}

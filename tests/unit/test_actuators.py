@@ -7,8 +7,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from auvbench.actuators import fins_model
-from auvbench.actuators.fins import (
+from auvbench.config import load_scenario
+from auvbench.model.actuators import fins_model
+from auvbench.model.actuators.fins import (
     achieved_forces,
     allocate,
     fin_forces,
@@ -17,8 +18,7 @@ from auvbench.actuators.fins import (
     propeller_torque,
     servo_rate,
 )
-from auvbench.actuators.forces import rate_limited_rate, saturate
-from auvbench.config import load_scenario
+from auvbench.model.actuators.forces import rate_limited_rate, saturate
 
 RHO = 1026.0
 FINS = fins_model(load_scenario("realistic-case2").actuators)
@@ -138,7 +138,7 @@ def test_fin_sources():
 def test_the_fins_make_case_2_s_tightest_bend_and_prestero_s_would_not():
     """The file's reason for its fins: 8.9 deg of rudder in case 2's steady tightest turn at 1.8 m/s; with
     Prestero's tabulated coefficients (an effective lift slope 2 x 9.64/(rho A) at his lever) 23 deg."""
-    from auvbench.feasibility import steady_turn, tightest_turn
+    from auvbench.model.feasibility import steady_turn, tightest_turn
 
     sc = load_scenario("realistic-case2")
     veh = sc.plant

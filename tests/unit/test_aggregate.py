@@ -1,4 +1,4 @@
-"""The aggregate statistics (auvbench.aggregate) on hand-computed arrays, and their properties."""
+"""The aggregate statistics (auvbench.studies.aggregate) on hand-computed arrays, and their properties."""
 
 import math
 
@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from auvbench.aggregate import (
+from auvbench.studies.aggregate import (
     LOCATIONS,
     SCORE_FLOOR,
     TAUS,

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from auvbench.config import load_method, load_scenario
-from auvbench.guidance import GUIDANCE, guidance_params, guide
-from auvbench.guidance.alos import conditional_integration, leakage
-from auvbench.runner import prepare, run
+from auvbench.model.guidance import GUIDANCE, guidance_params, guide
+from auvbench.model.guidance.alos import conditional_integration, leakage
+from auvbench.runs.runner import prepare, run
 
 
 def test_leakage_is_sigma_modification():

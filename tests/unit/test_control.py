@@ -4,9 +4,9 @@ import math
 
 import pytest
 
-from auvbench.control import SGN_SIGN, SGN_TANH
-from auvbench.control.dynamic import adaptive_bound_rate, backstepping_input, ndo_estimate, ndo_rate, smooth_sign
-from auvbench.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
+from auvbench.model.control import SGN_SIGN, SGN_TANH
+from auvbench.model.control.dynamic import adaptive_bound_rate, backstepping_input, ndo_estimate, ndo_rate, smooth_sign
+from auvbench.model.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
 
 
 def test_relative_speed():

@@ -6,11 +6,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from auvbench import engine, layout
-from auvbench import environment as env
 from auvbench.config import load_method, load_scenario
-from auvbench.metrics import mae, rmse
-from auvbench.runner import prepare, run
+from auvbench.core import layout
+from auvbench.core.metrics import mae, rmse
+from auvbench.model import environment as env
+from auvbench.runs.runner import prepare, run
+from auvbench.sim import engine
 
 
 def _setup(case="case2", method="ndo-absc", overrides=None) -> engine.EngineInputs:
@@ -190,7 +191,7 @@ def test_saturation_and_rate_limits_are_honoured():
 
 
 def test_rate_limit_actuator_law():
-    from auvbench.actuators.forces import rate_limited_rate, saturate
+    from auvbench.model.actuators.forces import rate_limited_rate, saturate
 
     assert saturate(5.0, 3.0) == 3.0 and saturate(-5.0, 3.0) == -3.0 and saturate(1.0, math.inf) == 1.0
     assert rate_limited_rate(10.0, 0.0, 0.05, 50.0) == 50.0  # (10 - 0) / 0.05 = 200 > 50: slewing
@@ -199,8 +200,8 @@ def test_rate_limit_actuator_law():
 
 def test_fixed_target_times_equal_the_stored_trajectory():
     """t_within_eps: the time after the last step with max(|y_e|, |z_e|) > eps, from t = 0 (metrics.TARGETS)."""
-    from auvbench.metrics import TARGET_KEYS, TARGETS
-    from auvbench.runner import outcome, prepare, simulate
+    from auvbench.core.metrics import TARGET_KEYS, TARGETS
+    from auvbench.runs.runner import outcome, prepare, simulate
 
     sc = load_scenario("case1", {"duration": 60.0, "output_interval": 0.01, "metrics": {"window_start": 30.0}})
     method = load_method("los-ndobs")
@@ -224,7 +225,7 @@ def test_fixed_target_times_equal_the_stored_trajectory():
 
 
 def test_target_times_by_hand():
-    from auvbench.metrics import A_OUT, N_ACC, target_times
+    from auvbench.core.metrics import A_OUT, N_ACC, target_times
 
     acc = np.zeros(N_ACC)
     acc[A_OUT[0]], acc[A_OUT[1]], acc[A_OUT[2]] = 0.0, 250.0, 1001.0  # never outside; step 249; the last step

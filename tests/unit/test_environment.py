@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from auvbench import environment as env
+from auvbench.model import environment as env
 
 
 def _table():

@@ -4,11 +4,11 @@ import math
 
 import pytest
 
-from auvbench.actuators import RHO, fins_model
-from auvbench.actuators.fins import fin_forces
 from auvbench.config import load_scenario
-from auvbench.feasibility import fin_authority, steady_turn, tightest_turn
-from auvbench.vehicle import kinetics
+from auvbench.model.actuators import RHO, fins_model
+from auvbench.model.actuators.fins import fin_forces
+from auvbench.model.feasibility import fin_authority, steady_turn, tightest_turn
+from auvbench.model.vehicle import kinetics
 
 
 @pytest.fixture(scope="module")

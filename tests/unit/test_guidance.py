@@ -4,9 +4,9 @@ import math
 
 import pytest
 
-from auvbench.guidance.alos import alos_adaptation, alos_desired_angles, alos_error_angles, lookahead_distance
-from auvbench.guidance.ilos import ilos_desired_angles, ilos_equivalent_angle, ilos_integral_rates
-from auvbench.guidance.los import los_desired_angles, plain_error_angles
+from auvbench.model.guidance.alos import alos_adaptation, alos_desired_angles, alos_error_angles, lookahead_distance
+from auvbench.model.guidance.ilos import ilos_desired_angles, ilos_equivalent_angle, ilos_integral_rates
+from auvbench.model.guidance.los import los_desired_angles, plain_error_angles
 
 
 def test_lookahead_eq12_bounds_and_zero_curvature():
@@ -61,7 +61,7 @@ def test_ilos_desired_angles_and_rates():
 
 
 def test_projection_keeps_the_alos_estimates_inside_their_bound():
-    from auvbench.guidance.alos import projection
+    from auvbench.model.guidance.alos import projection
 
     assert projection(0.1, 0.5, 0.2) == 0.5  # inside: eq (16) unchanged
     assert projection(0.2, 0.5, 0.2) == 0.0  # at the bound, pushing out: stopped

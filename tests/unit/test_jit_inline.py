@@ -1,4 +1,5 @@
-"""auvbench.jit_inline: numba's inliner with one deepcopy memo per IR copy generates the same code as numba's own."""
+"""auvbench.core.jit_inline: numba's inliner with one deepcopy memo per IR copy generates the same code as
+numba's own."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import sys
 
 import pytest
 
-from auvbench import jit
+from auvbench.core import jit
 
 pytestmark = pytest.mark.skipif(not jit.ENABLED, reason="the inliner is numba's: compiled mode only")
 
@@ -18,8 +19,8 @@ pytestmark = pytest.mark.skipif(not jit.ENABLED, reason="the inliner is numba's:
 _LLVM_OF_GUIDE = """
 import numba
 from numba.core import inline_closurecall as icc
-from auvbench import jit_inline
-from auvbench.guidance import guide, guidance_params
+from auvbench.core import jit_inline
+from auvbench.model.guidance import guide, guidance_params
 calls, inline_ir = [], icc.InlineWorker.inline_ir
 def counted(*a, **k):
     calls.append(1)
@@ -55,7 +56,7 @@ def test_install_is_idempotent_and_swaps_only_deepcopy_of_blocks():
     from numba.core import inline_closurecall as icc
     from numba.core import ir
 
-    from auvbench import jit_inline
+    from auvbench.core import jit_inline
 
     assert jit_inline.install() and jit_inline.install()
     shim = icc.copy

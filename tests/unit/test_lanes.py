@@ -8,12 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from auvbench import engine, jit, lanes
 from auvbench.config import load_method, load_scenario, load_study
-from auvbench.layout import SIGNALS
-from auvbench.paper import PAPER_CASES, PAPER_METHODS
-from auvbench.runner import outcome, prepare
-from auvbench.study import draw_conditions, simulate_run, simulate_runs
+from auvbench.core import jit
+from auvbench.core.layout import SIGNALS
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS
+from auvbench.runs.runner import outcome, prepare
+from auvbench.sim import engine, lanes
+from auvbench.studies.study import draw_conditions, simulate_run, simulate_runs
 
 pytestmark = [
     pytest.mark.skipif(not jit.ENABLED, reason="the lanes engine is a compiled engine"),
@@ -97,8 +98,8 @@ def test_a_lane_does_not_depend_on_its_block():
 
 
 def test_the_cli_checks_the_engines_the_lanes_module_knows():
-    from auvbench.cli_base import _engine
-    from auvbench.errors import UsageError
+    from auvbench.cli.base import _engine
+    from auvbench.core.errors import UsageError
 
     assert all(_engine(e) == e for e in lanes.ENGINES)
     with pytest.raises(UsageError):
@@ -121,7 +122,7 @@ def test_auto_keeps_small_groups_on_the_scalar_engine():
 
 
 def test_runs_the_lanes_engine_cannot_take_say_why():
-    from auvbench.actuators import IDEAL
+    from auvbench.model.actuators import IDEAL
 
     def why(inp):
         return lanes.unsupported(inp)
@@ -149,7 +150,7 @@ def test_a_schedule_phase_beyond_the_sin_range_goes_to_the_scalar_engine():
 
 def _gain_points(method, n: int, seed: int = 5):
     """n points of the method's search space (uniform in its bounds, log10 for log-scaled gains)."""
-    from auvbench.tuning import search_bounds
+    from auvbench.studies.tuning import search_bounds
 
     rng = np.random.default_rng(seed)
     return [np.array([rng.uniform(lo, hi) for lo, hi in search_bounds(method)]) for _ in range(n)]
@@ -158,7 +159,7 @@ def _gain_points(method, n: int, seed: int = 5):
 @pytest.mark.parametrize("name", PAPER_METHODS)
 def test_lanes_with_different_gains_match_the_scalar_engine(name):
     """A block whose lanes differ in their gains (and draws): each lane as the scalar engine, and as alone."""
-    from auvbench.tuning import decode
+    from auvbench.studies.tuning import decode
 
     st = _study(10, duration=40.0)
     base = load_method(name)
@@ -189,7 +190,7 @@ def test_a_block_shares_laws_not_gains():
 
 def test_search_objectives_on_lanes_match_the_scalar_engine():
     """tune's and calibrate's objectives: a generation at once on lanes = each point alone = scalar (1e-9)."""
-    from auvbench.tuning import CalibrationObjective, TuningObjective
+    from auvbench.studies.tuning import CalibrationObjective, TuningObjective
 
     st = dataclasses.replace(_study(3, duration=30.0), objective=load_study("tuning-case2").objective)
     m = load_method("ilos-ndobs")
@@ -203,7 +204,7 @@ def test_search_objectives_on_lanes_match_the_scalar_engine():
 
 
 def test_tune_on_lanes_end_to_end_is_the_same_with_one_or_two_workers(tmp_path):
-    from auvbench.tuning import POPULATION, tune
+    from auvbench.studies.tuning import POPULATION, tune
 
     st = dataclasses.replace(_study(2, duration=10.0), objective=load_study("tuning-case2").objective)
     m = load_method("ndo-absc")

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from auvbench.paths import (
+from auvbench.model.paths import (
     FRAME_PAPER_EQ8,
     FRAME_STANDARD,
     LINE,
@@ -124,7 +124,7 @@ def _curvature(pt):
 
 @pytest.mark.parametrize("radius,pitch", [(20.0, 1.0), (5.0, 3.0), (10.0, -2.0)])
 def test_helix_is_arc_length_with_curvature_r_over_r2_plus_c2(radius, pitch):
-    from auvbench.paths import HELIX
+    from auvbench.model.paths import HELIX
 
     prm = pack_params((1.0, 2.0, 3.0, radius, pitch, 0.3))
     for s in (0.0, 7.0, 40.0):
@@ -142,7 +142,7 @@ def test_helix_is_arc_length_with_curvature_r_over_r2_plus_c2(radius, pitch):
 
 @pytest.mark.parametrize("s", [0.0, 3.0, 31.0])
 def test_helix_frames_are_orthonormal(s):
-    from auvbench.paths import HELIX
+    from auvbench.model.paths import HELIX
 
     pt = path_point(HELIX, pack_params((0.0, 0.0, 0.0, 15.0, 2.0, 0.0)), s)
     theta_f, psi_f = frame_angles(*pt[3:6])
@@ -152,7 +152,7 @@ def test_helix_frames_are_orthonormal(s):
 
 
 def test_waypoint_spline_passes_through_its_points_with_analytic_derivatives():
-    from auvbench.paths import WAYPOINTS, path_tuple, spline_table
+    from auvbench.model.paths import WAYPOINTS, path_tuple, spline_table
 
     pts = [[0.0, 0.0, 0.0], [30.0, 10.0, 2.0], [60.0, -5.0, 6.0], [90.0, 0.0, 8.0]]
     prm = path_tuple("waypoints", {"points": pts})

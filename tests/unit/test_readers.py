@@ -11,8 +11,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from auvbench import io, jsonfile, limits
-from auvbench.errors import ConfigError, ResultsError, UsageError
+from auvbench.core import io, jsonfile, limits
+from auvbench.core.errors import ConfigError, ResultsError, UsageError
 
 # ------------------------------------------------------------------------------ reading files
 
@@ -112,7 +112,7 @@ def test_check_names_the_first_field_that_breaks_the_schema(data, problem):
 def test_the_committed_scoreboard_passes_its_own_schema():
     from pathlib import Path
 
-    from auvbench.scoreboard import read_scoreboard
+    from auvbench.studies.scoreboard import read_scoreboard
 
     path = Path(__file__).resolve().parents[2] / "results" / "suites" / "standard" / "scoreboard.json"
     if not path.is_file():
@@ -218,9 +218,9 @@ def test_a_pid_no_system_can_number_is_not_alive():
 def test_a_remus_hull_outside_its_equations_domain_is_named(change, key):
     import yaml
 
-    from auvbench.actuators import RHO
-    from auvbench.plants import GRAVITY
-    from auvbench.plants.remus100 import hull_problem
+    from auvbench.model.actuators import RHO
+    from auvbench.model.plants import GRAVITY
+    from auvbench.model.plants.remus100 import hull_problem
     from tests.trust.cases import ROOT
 
     hull = yaml.safe_load((ROOT / "vehicles" / "remus100.yaml").read_text())["hull"]
@@ -229,7 +229,7 @@ def test_a_remus_hull_outside_its_equations_domain_is_named(change, key):
 
 
 def test_waypoints_closer_than_a_millimetre_are_refused():
-    from auvbench.paths import _check_waypoints
+    from auvbench.model.paths import _check_waypoints
 
     pts = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [20.0, 5.0, 0.0]]
     assert _check_waypoints({"points": pts}) is None

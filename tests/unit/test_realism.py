@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from auvbench.config import ConfigError, load_method, load_scenario
-from auvbench.runner import prepare, run, sensor_errors
+from auvbench.runs.runner import prepare, run, sensor_errors
 
 SHORT = {"duration": 40.0, "output_interval": 0.01}
 

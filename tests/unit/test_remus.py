@@ -1,4 +1,4 @@
-"""REMUS 100 (auvbench.plants.remus100): every force term against hand-computed values or an independent matrix
+"""REMUS 100 (auvbench.model.plants.remus100): every force term against hand-computed values or an independent matrix
 form of the Python Vehicle Simulator's remus100; energy conservation without damping; RK4's order on the
 open-loop plant; agreement with scipy's DOP853 on the same equations."""
 
@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from auvbench.actuators import RHO, fins_model
 from auvbench.api import load_method, load_scenario, run
 from auvbench.config.scenario import load_vehicle
-from auvbench.layout import STATES
-from auvbench.plants import GRAVITY
-from auvbench.plants.remus100 import (
+from auvbench.core.layout import STATES
+from auvbench.model.actuators import RHO, fins_model
+from auvbench.model.plants import GRAVITY
+from auvbench.model.plants.remus100 import (
     actuator_forces,
     coriolis_added,
     coriolis_rigid,

@@ -13,7 +13,7 @@ from auvbench.report.suite import (
     suite_finding,
     write_suite_report,
 )
-from auvbench.scoreboard import build, compare, to_json_data
+from auvbench.studies.scoreboard import build, compare, to_json_data
 from tests.unit.test_scoreboard import _runs, _suite
 
 

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from auvbench.config import load_method, load_scenario
-from auvbench.control.discrete import zoh_gain
-from auvbench.control.dynamic import ndo_estimate, ndo_rate
-from auvbench.control.kinematic import filter_rate
-from auvbench.layout import STATES
-from auvbench.runner import run
+from auvbench.core.layout import STATES
+from auvbench.model.control.discrete import zoh_gain
+from auvbench.model.control.dynamic import ndo_estimate, ndo_rate
+from auvbench.model.control.kinematic import filter_rate
+from auvbench.runs.runner import run
 
 T, T_F = 0.1, 0.05  # 10 Hz control, SPEC §6's filter time constant
 

@@ -1,4 +1,4 @@
-"""The scoreboard (auvbench.scoreboard) on a hand-made runs table: every statistic checked by hand."""
+"""The scoreboard (auvbench.studies.scoreboard) on a hand-made runs table: every statistic checked by hand."""
 
 import math
 from types import SimpleNamespace
@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from auvbench import scoreboard
-from auvbench.scoreboard import build, compare, path_errors, to_json_data, worst_baseline_mean
+from auvbench.studies import scoreboard
+from auvbench.studies.scoreboard import build, compare, path_errors, to_json_data, worst_baseline_mean
 
 INF = math.inf
 

@@ -1,4 +1,4 @@
-"""The vectorisable elementary functions of auvbench.vecmath: accuracy against the C library, identities,
+"""The vectorisable elementary functions of auvbench.sim.vecmath: accuracy against the C library, identities,
 special values, and that a loop over lanes calling them compiles to packed instructions."""
 
 import math
@@ -9,7 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from auvbench import angles, jit, vecmath
+from auvbench.core import angles, jit
+from auvbench.sim import vecmath
 
 BOUND_ULP = 2.0  # the issue's bound against libm
 
@@ -85,7 +86,7 @@ def test_wrap_equals_the_engines_within_one_turn_and_stays_in_range():
 def test_a_lane_loop_of_them_is_vectorised():
     import numba
 
-    from auvbench.soa import WIDTH, lane
+    from auvbench.sim.soa import WIDTH, lane
 
     @numba.njit(error_model="numpy")
     def loop(B):

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from auvbench.vehicle import (
+from auvbench.model.vehicle import (
     current_in_body,
     damping,
     flow_angles,

@@ -226,7 +226,7 @@ def fig_pitch(trajs: dict, case: str, ctx: dict | None = None):
 def ilos_equivalent_angles(df, sigma_y: float, sigma_z: float, delta: float):
     """The ILOS integral terms as angles (guidance.ilos.ilos_equivalent_angle): atan(sigma_z z_i / Delta)
     beside alpha_hat, atan(sigma_y y_i / Delta) beside beta_hat."""
-    from auvbench.guidance.ilos import ilos_equivalent_angle
+    from auvbench.model.guidance.ilos import ilos_equivalent_angle
 
     a = np.array([ilos_equivalent_angle(float(v), sigma_z, delta) for v in df["z_i"].to_numpy()])
     b = np.array([ilos_equivalent_angle(float(v), sigma_y, delta) for v in df["y_i"].to_numpy()])

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvbench.paper import numeral
+from auvbench.model.paper import numeral
 from auvbench.report.figures.style import label, legend, plt, styles
 
 METRIC_LABELS = {

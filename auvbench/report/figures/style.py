@@ -13,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from auvbench.io import atomic_write_bytes  # noqa: E402
-from auvbench.paper import PAPER_LABELS, PAPER_METHODS  # noqa: E402
+from auvbench.core.io import atomic_write_bytes  # noqa: E402
+from auvbench.model.paper import PAPER_LABELS, PAPER_METHODS  # noqa: E402
 
 #: The paper's four methods keep their styles; other methods take the next free one, in the order drawn.
 #: Okabe-Ito colours (no yellow: it vanishes on white), each with its own dash pattern, so that the methods

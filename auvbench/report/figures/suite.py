@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvbench.paper import numeral
+from auvbench.model.paper import numeral
 from auvbench.report.figures.study import _grid
 from auvbench.report.figures.style import label, legend, plt, styles
 

@@ -1,0 +1,158 @@
+"""Compilation of the model's equations: one source, compiled by numba or run as plain Python.
+
+Every hot function (each equation, the closed loop, the RK4 stage helpers) is decorated with :func:`kernel`,
+and the loop is compiled by :func:`compile_loop`: ``numba.njit(nogil=True)`` without fastmath, so the
+compiled code evaluates the same expressions in the same order as the Python source. With ``AUVBENCH_JIT=0`` in the
+environment (or numba's own ``NUMBA_DISABLE_JIT=1``) :func:`kernel` returns the function unchanged and
+everything runs interpreted: the reference path, used to check the compiled one.
+
+numba's on-disk cache does not notice when a function called by a cached function changes in another
+file, so the cache lives in a folder named for a hash of the package's sources: any edit to the model
+starts a fresh cache instead of running stale machine code.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import sys
+import types
+from pathlib import Path
+
+ENABLED = os.environ.get("AUVBENCH_JIT", "1") != "0" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
+
+
+def source_hash() -> str:
+    """sha256 (first 16 hex digits) of every .py file of the package, in a stable order."""
+    root = Path(__file__).resolve().parents[1]  # the package, not this folder
+    digest = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cache_dir() -> Path:
+    """Where compiled code is cached: $AUVBENCH_CACHE_DIR, else the user cache folder, per source hash."""
+    base = os.environ.get("AUVBENCH_CACHE_DIR") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "auvbench"
+    )
+    return Path(base) / f"numba-{source_hash()}"
+
+
+if ENABLED:
+    if "numba" in sys.modules:
+        import numba.core.config as _numba_config
+
+        _numba_config.CACHE_DIR = str(cache_dir())
+    else:
+        os.environ["NUMBA_CACHE_DIR"] = str(cache_dir())
+    import numba
+
+    from auvbench.core import jit_inline
+
+    jit_inline.install()  # numba's inliner copies IR in time linear in its size (see auvbench.core.jit_inline)
+
+    def kernel(fn):
+        """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
+        return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
+
+    def compile_loop(fn, cache: bool):
+        """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``)."""
+        return numba.njit(cache=cache, nogil=True, error_model="numpy")(fn)
+
+    from numba.core import types as _nbt
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def _float_of_bits(typingctx, bits):
+        """The float64 whose IEEE bits are the int64 ``bits`` (one LLVM bitcast, which vectorises)."""
+
+        def codegen(context, builder, signature, args):
+            return builder.bitcast(args[0], context.get_value_type(_nbt.float64))
+
+        return _nbt.float64(_nbt.int64), codegen
+
+    @kernel
+    def pow2(k: int) -> float:
+        """2.0**k for an integer -1022 <= k <= 1023, from its exponent bits."""
+        return _float_of_bits((k + 1023) << 52)
+
+else:
+
+    def kernel(fn):
+        """Interpreted mode: return fn unchanged."""
+        return fn
+
+    def compile_loop(fn, cache: bool):
+        """Interpreted mode: return fn unchanged."""
+        return fn
+
+    def pow2(k: int) -> float:
+        """2.0**k for an integer -1022 <= k <= 1023."""
+        return math.ldexp(1.0, k)
+
+
+def _is_kernel(value) -> bool:
+    """A function of this package compiled (or, interpreted, meant to be compiled) by :func:`kernel`."""
+    fn = getattr(value, "py_func", value)
+    return isinstance(fn, types.FunctionType) and fn.__module__.startswith("auvbench.")
+
+
+def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict | None = None):
+    """A copy of ``fn`` and of every kernel it calls, down the tree, with the globals in ``replace`` swapped.
+
+    ``replace`` maps objects — a module (``math``), a kernel (``angles.wrap``) — to their stand-ins; a module
+    of this package that ``fn`` reads attributes of (``env.evaluate_pieces``) is copied with its kernels
+    copied the same way. The copies are new functions named ``<qualname><suffix>`` (so numba's on-disk cache
+    keeps them apart from the originals); the equations stay written once. A stand-in compiled by
+    :func:`compile_loop` is used as it is (a function of its own, not inlined). ``fn`` itself is returned as
+    a plain function for :func:`compile_loop` (``compiled`` False: its kernels are plain functions too).
+    """
+    memo = {} if _memo is None else _memo
+
+    def swap(value):
+        if id(value) in memo:
+            return memo[id(value)]
+        for original, stand_in in replace.items():
+            if value is original:  # a stand-in kernel is itself copied (it may read the replaced math), a
+                inline = getattr(stand_in, "targetoptions", {}).get("inline", "always")  # compiled loop is not
+                copy = _is_kernel(stand_in) and stand_in is not value and inline == "always"
+                return swap(stand_in) if copy else stand_in
+        if isinstance(value, types.ModuleType) and value.__name__.startswith("auvbench."):
+            proxy = types.ModuleType(value.__name__ + suffix)
+            memo[id(value)] = proxy
+            proxy.__dict__.update({k: swap(v) if _is_kernel(v) else v for k, v in vars(value).items()})
+            return proxy
+        if _is_kernel(value) and (hasattr(value, "py_func") or not (compiled and ENABLED)):
+            out = variant(value, replace, suffix, compiled, memo)
+            out = kernel(out) if compiled and ENABLED else out
+            memo[id(value)] = out
+            return out
+        return value
+
+    py = getattr(fn, "py_func", fn)
+    names = set()
+    stack = [py.__code__]
+    while stack:  # the names of fn's code and of any code nested in it (comprehensions)
+        code = stack.pop()
+        names.update(code.co_names)
+        stack.extend(c for c in code.co_consts if isinstance(c, types.CodeType))
+    glb = dict(py.__globals__)
+    for name in names & set(glb):
+        glb[name] = swap(glb[name])
+    new = types.FunctionType(py.__code__, glb, py.__name__, py.__defaults__, py.__closure__)
+    new.__qualname__ = py.__qualname__ + suffix
+    new.__module__ = py.__module__
+    new.__doc__ = py.__doc__
+    return new
+
+
+#: The compiled loops a first run may need (continuous and sampled control).
+LOOPS = ("simulate_closed_loop", "simulate_sampled_loop")
+
+
+def engine_is_compiled() -> bool:
+    """Whether the compiled loops are in the on-disk cache already (else the first runs compile them)."""
+    return not ENABLED or all(any(cache_dir().rglob(f"engine.{name}-*.nbi")) for name in LOOPS)

@@ -1,0 +1,376 @@
+"""Fixed-step classical RK4 over one augmented state: plant, virtual target, estimator, filter and actuator
+states.
+
+The fixed-step loop is written once, :func:`fixed_step_loop`: metrics accumulate at every step, the
+trajectory is stored every ``every`` steps, and a step that fails the checks of SPEC §8 ends the run. It
+integrates whatever its ``STAGE`` evaluates, and calls ``SAMPLE`` before each step (sampled control: the
+discrete update, measurement and control of a sample); :func:`specialise` makes a copy of it around other
+hooks (the sampled closed loop here,
+the user-law loops of :mod:`auvbench.sim.external`). The closed loop itself is :mod:`auvbench.sim.closed_loop`.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+from typing import NamedTuple
+
+import numpy as np
+
+from auvbench.core import jit
+from auvbench.core.jit import kernel
+from auvbench.core.layout import (
+    IDR,
+    IDS,
+    IMA,
+    INA,
+    IQ,
+    IR,
+    ITH,
+    IU,
+    IXA,
+    IXPS,
+    IXQ,
+    IXR,
+    IXTH,
+    IZ1,
+    IZ2,
+    IZ3,
+    N_SIGNALS,
+    PLANT_STATES,
+    S_DRD,
+    S_DSD,
+    S_M,
+    S_MC,
+    S_N,
+    S_NC,
+    S_PSD,
+    S_QD,
+    S_RD,
+    S_SATN,
+    S_SATR,
+    S_SATS,
+    S_THD,
+    S_X,
+    S_XC,
+    S_XE,
+    S_YE,
+    S_ZE,
+)
+from auvbench.core.metrics import (
+    A_ABS_RUDDER,
+    A_ABS_STERN,
+    A_N,
+    A_OUT,
+    A_PEAK_M,
+    A_PEAK_N,
+    A_PEAK_X,
+    A_SAT_PROP,
+    A_SAT_RUDDER,
+    A_SAT_STERN,
+    A_TRAVEL_RUDDER,
+    A_TRAVEL_STERN,
+    A_XE_ABS,
+    A_XE_SQ,
+    A_YE_ABS,
+    A_YE_SQ,
+    A_ZE_ABS,
+    A_ZE_SQ,
+    N_ACC,
+    TARGETS,
+)
+from auvbench.model import environment as env
+from auvbench.model.actuators import FINS
+from auvbench.model.control.discrete import zoh_gain
+from auvbench.sim.closed_loop import (
+    MethodParams,
+    Problem,
+    Sampled,
+    closed_loop,
+    closed_loop_stage,
+    control_sample,
+    flow_signals,
+    plant_stage,
+)
+
+__all__ = ["MethodParams", "Problem", "closed_loop", "flow_signals"]
+
+
+class EngineInputs(NamedTuple):
+    """One run, ready for :func:`simulate`: initial state, step and counts, problem, schedules and method, and
+    for sampled control its period in steps and the sensor errors (continuous: every = 0)."""
+
+    X0: np.ndarray  # the augmented initial state (layout.STATES of the run, then a user law's states)
+    dt: float  # s
+    n_steps: int
+    every: int  # store every `every` steps (and the last)
+    n_window: int  # metrics from step n_window on
+    problem: Problem
+    schedules: env.ScheduleTable
+    method: MethodParams
+    control_every: int = 0  # steps per control period; 0: continuous control
+    sensors: np.ndarray = np.zeros((0, len(PLANT_STATES)))  # (n_samples, 10) errors of the measurements
+
+
+class EngineOutput(NamedTuple):
+    """What a run leaves: the stored rows (only the first ``n_stored`` are valid), the metric accumulators
+    (metrics.ACC), and the failure code (FAIL_*) with its time (NaN if none)."""
+
+    t: np.ndarray
+    states: np.ndarray
+    signals: np.ndarray
+    acc: np.ndarray
+    n_stored: int
+    status: int
+    t_fail: float
+
+
+# --------------------------------------------------------------------------------------------- RK4
+
+#: Butcher tableau of the classical RK4 method (data, tested for its invariants).
+RK4_A = np.array([[0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
+RK4_B = np.array([1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0])
+RK4_C = np.array([0.0, 0.5, 0.5, 1.0])
+
+
+@kernel
+def rk_stage_state(X, K, i, h, Xs):
+    """Xs = X + h sum_k A[i, k] K[k]: the state at which stage i of the tableau is evaluated."""
+    for j in range(X.shape[0]):
+        acc = X[j]
+        for k in range(i):
+            acc += h * RK4_A[i, k] * K[k, j]
+        Xs[j] = acc
+
+
+@kernel
+def rk_final_state(X, K, h, out):
+    """out = X + h sum_k B[k] K[k]: the state after a step, from its stage derivatives (out may be X)."""
+    for j in range(X.shape[0]):
+        acc = X[j]
+        for k in range(K.shape[0]):
+            acc += h * RK4_B[k] * K[k, j]
+        out[j] = acc
+
+
+# ------------------------------------------------------------------------------------ failure and metrics
+
+FAIL_NONE = 0
+FAIL_NONFINITE = 1
+FAIL_PITCH = 2
+FAIL_CROSS_TRACK = 3
+FAIL_VERTICAL = 4
+FAIL_REASONS = {
+    FAIL_NONE: "",
+    FAIL_NONFINITE: "a state or signal is not finite",
+    FAIL_PITCH: "|theta| reached the pitch limit",
+    FAIL_CROSS_TRACK: "|y_e| exceeded the cross-track limit",
+    FAIL_VERTICAL: "|z_e| exceeded the vertical limit",
+}
+
+
+@kernel
+def failure(X, sig, pr: Problem) -> int:
+    """The SPEC §8 check of one step: FAIL_NONE, or why the run has failed."""
+    # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
+    probe = 0.0
+    for j in range(X.shape[0]):
+        probe += X[j] * 0.0
+    for j in range(sig.shape[0]):
+        probe += sig[j] * 0.0
+    if probe != 0.0:
+        return FAIL_NONFINITE
+    return limit_failure(X, sig, pr)
+
+
+@kernel
+def limit_failure(X, sig, pr: Problem) -> int:
+    """The limits of SPEC §8 on finite values: FAIL_NONE, or which limit the step broke."""
+    if abs(X[ITH]) >= pr.theta_max:
+        return FAIL_PITCH
+    if abs(sig[S_YE]) > pr.y_max:
+        return FAIL_CROSS_TRACK
+    if abs(sig[S_ZE]) > pr.z_max:
+        return FAIL_VERTICAL
+    return FAIL_NONE
+
+
+@kernel
+def accumulate(acc, sig) -> None:
+    """Add one step's signals to the metric accumulators (metrics.ACC; SPEC §8)."""
+    acc[A_N] += 1.0
+    for a_abs, a_sq, s in ((A_XE_ABS, A_XE_SQ, S_XE), (A_YE_ABS, A_YE_SQ, S_YE), (A_ZE_ABS, A_ZE_SQ, S_ZE)):
+        acc[a_abs] += abs(sig[s])
+        acc[a_sq] += sig[s] * sig[s]
+    for a, s in ((A_PEAK_X, S_X), (A_PEAK_M, S_M), (A_PEAK_N, S_N)):
+        acc[a] = max(acc[a], abs(sig[s]))
+
+
+@kernel
+def accumulate_actuators(acc, X, sig) -> None:
+    """The vehicle's actuators: steps at a limit, fin travel |delta'| (times dt later), |delta| (metrics.ACC)."""
+    acc[A_SAT_PROP] += sig[S_SATN]
+    acc[A_SAT_STERN] += sig[S_SATS]
+    acc[A_SAT_RUDDER] += sig[S_SATR]
+    acc[A_TRAVEL_STERN] += abs(sig[S_DSD])
+    acc[A_TRAVEL_RUDDER] += abs(sig[S_DRD])
+    acc[A_ABS_STERN] += abs(X[IDS])
+    acc[A_ABS_RUDDER] += abs(X[IDR])
+
+
+@kernel
+def track_targets(acc, sig, n: int) -> None:
+    """Mark step n in each fixed target's accumulator when the path error is outside it (metrics.TARGETS)."""
+    err = max(abs(sig[S_YE]), abs(sig[S_ZE]))
+    for k in range(len(TARGETS)):
+        if err > TARGETS[k]:
+            acc[A_OUT[k]] = n + 1.0
+
+
+@kernel
+def record_step(n, t, X, sig0, E0, status, every, n_steps, n_window, T, XS, SIG, acc, stored, pr) -> int:
+    """Book-keeping of step n at (t, X): store the row when due (every `every` steps, the last one, or a
+    failure), and add its signals to the metrics when inside the window and not failed. Returns the new
+    number of stored rows."""
+    if n % every == 0 or n == n_steps or status != FAIL_NONE:
+        flow_signals(X, E0, sig0, pr)
+        T[stored] = t
+        for j in range(X.shape[0]):  # element by element: X and sig0 may be lanes of the lanes engine
+            XS[stored, j] = X[j]
+        for j in range(sig0.shape[0]):
+            SIG[stored, j] = sig0[j]
+        stored += 1
+    if status == FAIL_NONE:
+        track_targets(acc, sig0, n)
+    if status == FAIL_NONE and n >= n_window:
+        accumulate(acc, sig0)
+        if pr.actuation == FINS:
+            accumulate_actuators(acc, X, sig0)
+    return stored
+
+
+# ------------------------------------------------------------------------------------ the main loop
+
+
+@kernel
+def no_sample(n: int, X, E, sig, pr, ctx) -> None:
+    """Continuous control: nothing happens between steps."""
+
+
+STAGE = closed_loop_stage  # what fixed_step_loop integrates at each stage
+SAMPLE = no_sample  # called at the start of each step, on its state (sampled control: update, measure, control)
+
+
+def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
+    """Integrate from t = 0 over n_steps of dt; store every ``every`` steps (and the last); accumulate metrics.
+
+    Each step first calls ``SAMPLE(n, X, E, sig0, problem, ctx)``; each stage of it then calls
+    ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative dX and the signals.
+    Metrics are accumulated at every step n >= n_window, both ends included, from the signals of the first
+    RK4 stage (which is f at the step's own point). A step whose state or signals fail the checks of SPEC §8
+    ends the run. The schedules' pieces are those in force
+    at a step's midpoint (no step straddles a switch), and the environment is evaluated once per distinct
+    stage time.
+    """
+    X0, dt, n_steps, every, pr, tab = inp.X0, inp.dt, inp.n_steps, inp.every, inp.problem, inp.schedules
+    n_all = X0.shape[0]
+    n_out = n_steps // every + 2
+    T = np.zeros(n_out)
+    XS = np.zeros((n_out, n_all))
+    SIG = np.zeros((n_out, N_SIGNALS))
+    acc = np.zeros(N_ACC)
+    n_stages = RK4_B.shape[0]
+    K = np.zeros((n_stages, n_all))
+    Xs = np.zeros(n_all)
+    sig0 = np.zeros(N_SIGNALS)
+    sig = np.zeros(N_SIGNALS)
+    E = np.zeros(env.N_CHANNELS)
+    E0 = np.zeros(env.N_CHANNELS)
+    piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
+    X = X0.copy()
+    stored = 0
+    status = FAIL_NONE
+    t_fail = math.nan
+    for n in range(n_steps + 1):
+        t = n * dt
+        # E still holds the environment at the end of the previous step; it is the same at t unless a piece
+        # switches here (the previous step used the pieces at t - dt/2).
+        if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
+            env.select_pieces(tab, t + 0.5 * dt, piece)
+            env.evaluate_pieces(tab, piece, t, E)
+        E0[:] = E
+        SAMPLE(n, X, E, sig0, pr, ctx)
+        for i in range(1 if n == n_steps else n_stages):  # the last step needs only its signals
+            if i > 0 and RK4_C[i] != RK4_C[i - 1]:
+                env.evaluate_pieces(tab, piece, t + RK4_C[i] * dt, E)
+            rk_stage_state(X, K, i, dt, Xs)
+            STAGE(t + RK4_C[i] * dt, Xs, E, K[i], sig0 if i == 0 else sig, pr, ctx)
+        status = failure(X, sig0, pr)
+        stored = record_step(n, t, X, sig0, E0, status, every, n_steps, inp.n_window, T, XS, SIG, acc, stored, pr)
+        if status != FAIL_NONE:
+            t_fail = t
+            break
+        if n == n_steps:
+            break
+        rk_final_state(X, K, dt, X)
+    return EngineOutput(T, XS, SIG, acc, stored, status, t_fail)
+
+
+def specialise(stage, name: str, compiled: bool = True, cache: bool = False, sample=no_sample):
+    """A copy of :func:`fixed_step_loop` whose stages call ``stage`` (and whose steps ``sample``): compiled
+    with numba (cached on disk if ``cache``) when the engine is, else plain Python (which may call compiled
+    stages)."""
+    if not compiled:  # plain Python calls the hooks with Python objects: take their Python form
+        sample = getattr(sample, "py_func", sample)
+    glb = dict(fixed_step_loop.__globals__)
+    glb["STAGE"], glb["SAMPLE"] = stage, sample
+    fn = types.FunctionType(fixed_step_loop.__code__, glb, name)
+    fn.__qualname__ = name  # its own name, so that numba's on-disk cache keeps it apart
+    fn.__doc__ = fixed_step_loop.__doc__
+    return jit.compile_loop(fn, cache) if compiled else fn
+
+
+_simulate = specialise(closed_loop_stage, "simulate_closed_loop", cache=True)
+_simulate_sampled = specialise(plant_stage, "simulate_sampled_loop", cache=True, sample=control_sample)
+
+
+def sampled_context(inp: EngineInputs) -> Sampled:
+    """The context of a sampled run (its scratch arrays are fresh: one context per run)."""
+    n = inp.X0.shape[0]
+    T = inp.control_every * inp.dt
+    return Sampled(inp.method, inp.control_every, T, inp.sensors, np.zeros(3), np.zeros(n), np.zeros(len(PLANT_STATES)))
+
+
+def simulate(inp: EngineInputs) -> EngineOutput:
+    """Run the built-in controllers: every stage is the closed loop, or under sampled control the plant with
+    the commands of the last sample."""
+    if inp.control_every > 0:
+        return _simulate_sampled(inp, sampled_context(inp))
+    return _simulate(inp, inp.method)
+
+
+def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: float = 0.0) -> None:
+    """Complete an initial state in place: filters start at the t = 0 commands, NDO states at -p(x(0)) (SPEC §4-5),
+    with p's gain that of control period T (0: continuous; auvbench.model.control.discrete), so that tau_hat(0) = 0.
+
+    ``X0`` holds the plant state and zeros. The signals at t = 0 come from zero-step runs, so no second
+    compiled entry point is needed.
+    """
+    unlimited = pr._replace(y_max=math.inf, z_max=math.inf, theta_max=math.inf)
+
+    def signals_at_zero():
+        return simulate(EngineInputs(X0, 1.0, 0, 1, 0, unlimited, tab, mp)).signals[0]  # continuous, one stage
+
+    sig = signals_at_zero()
+    X0[IXTH], X0[IXPS] = sig[S_THD], sig[S_PSD]
+    sig = signals_at_zero()  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
+    X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
+    cp = mp.control
+    X0[IZ1], X0[IZ2], X0[IZ3] = (
+        -zoh_gain(cp.h_1, T) * X0[IU],
+        -zoh_gain(cp.h_2, T) * X0[IQ],
+        -zoh_gain(cp.h_3, T) * X0[IR],
+    )
+    sig = signals_at_zero()  # every filter at rest: the t = 0 commands
+    X0[IXA], X0[IMA], X0[INA] = sig[S_XC], sig[S_MC], sig[S_NC]  # rate-limited actuators start there
+    # the vehicle's own actuators start at rest: the propeller stopped, the fins centred (X0's zeros)

@@ -1,0 +1,416 @@
+"""The lanes engine: L runs of one method advanced side by side, for studies.
+
+Every quantity of the L runs lives in a row of L values — states ``X[j, l]``, signals, environment, the RK4
+stage derivatives ``K[i, j, l]`` — and each stage evaluates the closed loop in one loop over the lanes,
+through lane views (:mod:`auvbench.sim.soa`), so that the compiler turns it into packed instructions. The closed
+loop is not written twice: it is :func:`auvbench.sim.closed_loop.closed_loop` itself, copied by
+:func:`auvbench.core.jit.variant` with
+
+- the elementary functions of :mod:`auvbench.sim.vecmath` in place of libm's (libm calls cannot vectorise), and
+- the pieces a lanes configuration does not take swapped for the ones it does (ideal actuators, the 5-DOF
+  plant, a path given by a formula), so that the loop carries no branch it never runs.
+
+What may differ between the lanes of a block is what a study draws or a search tries: the initial state,
+the simulated vehicle (Table 1), the schedules' term values (their pieces and terms are shared) and the
+method's gains. Everything else — the method's laws, step, horizon, path, limits — is common;
+:func:`block_key` says which runs can share a block. All the lanes' per-stage values live in one workspace
+block at offsets the compiler knows (see OFF_X), so that it can prove the loop's writes never overlap its
+reads and vectorise it without run-time checks.
+
+Each lane is computed exactly as it would be alone — its own operations in the scalar loop's order, the
+lane count and the other lanes have no effect on a bit of it (tests/unit/test_lanes.py) — and it differs
+from the scalar engine only by the rounding of the elementary functions (at most 2 ulp each): metrics
+agree to ~1e-12 relative, and the scalar engine stays the reference. A failed lane stops: its state is
+frozen, its record kept, the other lanes go on.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from auvbench.core import angles, jit
+from auvbench.core.jit import kernel
+from auvbench.core.layout import N_SIGNALS, N_STATES
+from auvbench.core.metrics import N_ACC
+from auvbench.model import environment as env
+from auvbench.model import paths
+from auvbench.model.actuators import IDEAL
+from auvbench.model.control import ControlParams
+from auvbench.model.guidance import GuidanceParams
+from auvbench.model.plants import TABLE1
+from auvbench.model.vehicle import Vehicle
+from auvbench.sim import closed_loop as cl
+from auvbench.sim import vecmath
+from auvbench.sim.engine import (
+    FAIL_NONE,
+    FAIL_NONFINITE,
+    RK4_A,
+    RK4_B,
+    RK4_C,
+    EngineInputs,
+    EngineOutput,
+    limit_failure,
+    record_step,
+)
+from auvbench.sim.soa import WIDTH, lane
+
+#: A chunk runs on lanes (``--engine auto``) when it holds at least this many runs of one method.
+MIN_RUNS = 4
+ENGINES = ("auto", "scalar", "lanes")  # the CLI's --engine (checked in cli_base._engine)
+
+
+# ------------------------------------------------------------------------------------------ one lane
+
+
+@kernel
+def lane_vehicle(p) -> Vehicle:
+    """A lane's simulated vehicle from its column p (one row per Vehicle field)."""
+    return Vehicle(
+        p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12], p[13], p[14], p[15],
+        p[16], p[17], p[18], p[19], p[20], p[21], p[22], p[23], p[24], p[25],
+    )  # fmt: skip
+
+
+assert len(Vehicle._fields) == 26, "lane_vehicle lists every Vehicle field"
+
+
+@kernel
+def lane_problem(pr: cl.Problem, p) -> cl.Problem:
+    """A lane's problem: the block's common problem with the lane's vehicle (its column p)."""
+    return cl.Problem(
+        lane_vehicle(p), pr.model, pr.path_kind, pr.path_prm, pr.cf_max, pr.cu_max, pr.y_max, pr.z_max,
+        pr.theta_max, pr.actuation, pr.fins, pr.plant_kind, pr.remus,
+    )  # fmt: skip
+
+
+assert len(cl.Problem._fields) == 13, "lane_problem lists every Problem field"
+
+
+#: A method's gains, which may differ between the lanes of a block (its kinds, actuators and frame may not).
+GUIDANCE_GAINS = GuidanceParams._fields[1:]
+CONTROL_GAINS = ControlParams._fields[3:]
+assert GuidanceParams._fields[:1] == ("code",) and ControlParams._fields[:3] == ("code", "observer", "sgn")
+assert len(GUIDANCE_GAINS) == 11 and len(CONTROL_GAINS) == 16, "lane_method lists every gain"
+
+
+@kernel
+def lane_method(mp: cl.MethodParams, g) -> cl.MethodParams:
+    """A lane's method: the block's common method with the lane's gains (its column g, GUIDANCE_GAINS then
+    CONTROL_GAINS)."""
+    gp, cp = mp.guidance, mp.control
+    return cl.MethodParams(
+        GuidanceParams(gp.code, g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], g[9], g[10]),
+        ControlParams(
+            cp.code, cp.observer, cp.sgn, g[11], g[12], g[13], g[14], g[15], g[16], g[17], g[18], g[19], g[20],
+            g[21], g[22], g[23], g[24], g[25], g[26],
+        ),
+        mp.actuators, mp.frame, mp.observer_input, mp.direct,
+    )  # fmt: skip
+
+
+def method_gains(mp: cl.MethodParams) -> list[float]:
+    """A method's gains in :func:`lane_method`'s order."""
+    return [float(getattr(mp.guidance, f)) for f in GUIDANCE_GAINS] + [
+        float(getattr(mp.control, f)) for f in CONTROL_GAINS
+    ]
+
+
+def method_shape(mp: cl.MethodParams) -> cl.MethodParams:
+    """What the lanes of a block share of their methods: everything but the gains (set to 0 here)."""
+    return mp._replace(
+        guidance=mp.guidance._replace(**dict.fromkeys(GUIDANCE_GAINS, 0.0)),
+        control=mp.control._replace(**dict.fromkeys(CONTROL_GAINS, 0.0)),
+    )
+
+
+class LaneTerms(NamedTuple):
+    """The schedule values of a block's lanes, one column per lane (the pieces and terms are shared)."""
+
+    a: np.ndarray  # (n_terms, WIDTH)
+    omega: np.ndarray
+    phi: np.ndarray
+    samples: np.ndarray  # (n_samples, WIDTH)
+
+
+@kernel
+def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W) -> None:
+    """:func:`auvbench.model.environment.evaluate_pieces` on every lane, into the workspace rows OFF_E: the pieces
+    (``piece``, selected on ``tab``) are shared, each lane has its own term values; each lane's sum is the
+    scalar one, term by term in the same order."""
+    for channel in range(piece.shape[0]):
+        k = piece[channel]
+        row = OFF_E + channel
+        for l in range(WIDTH):  # noqa: E741
+            W[row, l] = 0.0
+        for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
+            kind, first = tab.term_kind[i], tab.term_first[i]
+            for l in range(WIDTH):  # noqa: E741
+                W[row, l] += env.term_value(
+                    kind, terms.a[i, l], terms.omega[i, l], terms.phi[i, l], first, lane(terms.samples, l), t
+                )
+
+
+# ---------------------------------------------------------------------------------------- RK4 on lanes
+
+
+@kernel
+def rk_stage_lanes(X, K, i, h, Xs):
+    """:func:`auvbench.sim.engine.rk_stage_state` on every lane: each lane's sum in the same order, the lanes
+    innermost (so that they vectorise)."""
+    for j in range(X.shape[0]):
+        for l in range(WIDTH):  # noqa: E741
+            Xs[j, l] = X[j, l]
+        for k in range(i):
+            c = h * RK4_A[i, k]
+            for l in range(WIDTH):  # noqa: E741
+                Xs[j, l] += c * K[k, j, l]
+
+
+@kernel
+def rk_final_lanes(X, K, h, out):
+    """:func:`auvbench.sim.engine.rk_final_state` on every lane, likewise."""
+    for j in range(X.shape[0]):
+        for l in range(WIDTH):  # noqa: E741
+            out[j, l] = X[j, l]
+        for k in range(K.shape[0]):
+            c = h * RK4_B[k]
+            for l in range(WIDTH):  # noqa: E741
+                out[j, l] += c * K[k, j, l]
+
+
+# The workspace of one stage: every lane view the closed loop gets is a row range of one block, at an offset
+# the compiler knows, so it can prove that the loop's writes (derivatives, signals) never touch what the same
+# or another lane reads (state, environment, vehicle) — with separate arrays it would need run-time overlap
+# checks, which it does not emit for a loop of WIDTH iterations.
+OFF_X = 0
+OFF_E = OFF_X + N_STATES
+OFF_DX = OFF_E + env.N_CHANNELS
+OFF_SIG = OFF_DX + N_STATES
+OFF_P = OFF_SIG + N_SIGNALS
+OFF_G = OFF_P + len(Vehicle._fields)
+ROWS = OFF_G + len(GUIDANCE_GAINS) + len(CONTROL_GAINS)
+
+
+def closed_loop_lanes(W, pr, mp) -> None:
+    """One RK4 stage of every lane: the closed loop on each lane's column of the workspace (the loop that
+    vectorises; compiled as a function of its own)."""
+    for l in range(WIDTH):  # noqa: E741
+        cl.closed_loop(
+            lane(W, l, OFF_X, N_STATES), lane(W, l, OFF_E, env.N_CHANNELS), lane(W, l, OFF_DX, N_STATES),
+            lane(W, l, OFF_SIG, N_SIGNALS), lane_problem(pr, lane(W, l, OFF_P)), lane_method(mp, lane(W, l, OFF_G)),
+        )  # fmt: skip
+
+
+def book_lanes(n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, status, t_fail, active, pr):
+    """The scalar loop's failure check and book-keeping of step n, lane by lane (the active ones), on the
+    state X and the signals and environment of the step's first stage (in the workspace); returns how many
+    lanes failed at this step. Compiled as a function of its own."""
+    probe = np.zeros(WIDTH)  # engine.failure's finiteness probe, every lane at once
+    for j in range(X.shape[0]):
+        for l in range(WIDTH):  # noqa: E741
+            probe[l] += X[j, l] * 0.0
+    for j in range(OFF_SIG, OFF_SIG + N_SIGNALS):
+        for l in range(WIDTH):  # noqa: E741
+            probe[l] += W[j, l] * 0.0
+    failed = 0
+    for l in range(WIDTH):  # noqa: E741
+        if not active[l]:
+            continue
+        x, s0 = lane(X, l), lane(W, l, OFF_SIG, N_SIGNALS)
+        code = FAIL_NONFINITE if probe[l] != 0.0 else limit_failure(x, s0, pr)
+        e0 = lane(W, l, OFF_E, env.N_CHANNELS)
+        stored[l] = record_step(
+            n, t, x, s0, e0, code, every, n_steps, n_window, T[l], XS[l], SIG[l], ACC[l], stored[l],
+            lane_problem(pr, lane(W, l, OFF_P)),
+        )  # fmt: skip
+        if code != FAIL_NONE:
+            status[l], t_fail[l], active[l] = code, t, False
+            failed += 1
+    return failed
+
+
+# ----------------------------------------------------------------------------------------- the loop
+
+
+def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
+    """:func:`auvbench.sim.engine.fixed_step_loop` on a block of WIDTH lanes (continuous control).
+
+    X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; G (27, WIDTH) their methods' gains; tab the
+    schedule table of the first lane (its pieces and terms are every lane's) and terms the lanes' term
+    values; mp the method without its gains (:func:`method_shape`). Returns per lane the stored times
+    (WIDTH, n_out), states (WIDTH, n_out, N_STATES), signals, accumulators (WIDTH, N_ACC), stored counts,
+    failure codes and times. The failure checks and book-keeping are the scalar loop's, lane by lane
+    (:func:`book_lanes`); the stages run in :func:`closed_loop_lanes`.
+    """
+    n_all = X0.shape[0]
+    L = WIDTH
+    n_out = n_steps // every + 2
+    T = np.zeros((L, n_out))
+    XS = np.zeros((L, n_out, n_all))
+    SIG = np.zeros((L, n_out, N_SIGNALS))
+    ACC = np.zeros((L, N_ACC))
+    stored = np.zeros(L, dtype=np.int64)
+    status = np.zeros(L, dtype=np.int64)
+    t_fail = np.full(L, math.nan)
+    active = np.ones(L, dtype=np.bool_)
+    n_stages = RK4_B.shape[0]
+    K = np.zeros((n_stages, n_all, L))
+    W = np.zeros((ROWS, L))
+    W[OFF_P : OFF_P + P.shape[0], :] = P
+    W[OFF_G : OFF_G + G.shape[0], :] = G
+    Xs = W[OFF_X : OFF_X + n_all]
+    piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
+    X = X0.copy()
+    Xn = np.zeros((n_all, L))
+    n_active = L
+    for n in range(n_steps + 1):
+        t = n * dt
+        # as in the scalar loop: the environment at the end of the previous step is the one at t unless a
+        # piece switches here
+        if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
+            env.select_pieces(tab, t + 0.5 * dt, piece)
+            evaluate_lanes(tab, terms, piece, t, W)
+        for i in range(1 if n == n_steps else n_stages):  # the last step needs only its signals
+            if i > 0 and RK4_C[i] != RK4_C[i - 1]:
+                evaluate_lanes(tab, terms, piece, t + RK4_C[i] * dt, W)
+            rk_stage_lanes(X, K, i, dt, Xs)
+            closed_loop_lanes(W, pr, mp)
+            K[i, :, :] = W[OFF_DX : OFF_DX + n_all]
+            if i == 0:  # the step's checks and metrics: on X and the first stage's signals, as the scalar loop
+                n_active -= book_lanes(
+                    n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, status, t_fail, active, pr
+                )
+                if n_active == 0:
+                    break
+        if n == n_steps or n_active == 0:
+            break
+        rk_final_lanes(X, K, dt, Xn)
+        for j in range(n_all):
+            for l in range(L):  # noqa: E741
+                X[j, l] = Xn[j, l] if active[l] else X[j, l]
+    return T, XS, SIG, ACC, stored, status, t_fail
+
+
+#: What a lanes configuration swaps: libm for vecmath, and each generic piece for the one it takes.
+REPLACE = {
+    math: vecmath.MATH,
+    angles.wrap: vecmath.wrap,
+    cl.actuator_commands: cl.ideal_commands,
+    cl.actuate: cl.ideal_actuate,
+    cl.observed_input: cl.ideal_observed_input,
+    cl.plant_rates: cl.table1_plant_rates,
+    paths.path_point: paths.formula_point,
+}
+
+
+def build(replace: dict, suffix: str):
+    """The lanes loop compiled with ``replace`` (its stage and book-keeping functions of their own)."""
+    stage = jit.compile_loop(jit.variant(closed_loop_lanes, replace, suffix), cache=True)
+    book = jit.compile_loop(jit.variant(book_lanes, replace, suffix), cache=True)
+    return jit.compile_loop(
+        jit.variant(lanes_loop, {**replace, closed_loop_lanes: stage, book_lanes: book}, suffix), True
+    )
+
+
+_SUFFIX = f"_lanes{WIDTH}"  # the compiled code is cached per width
+_lanes_loop = build(REPLACE, _SUFFIX)
+
+
+# ------------------------------------------------------------------------------------- the blocks
+
+
+def unsupported(inp: EngineInputs) -> str:
+    """Why a run cannot go on lanes ('' if it can)."""
+    pr = inp.problem
+    if inp.control_every:
+        return "sampled control runs on the scalar engine"
+    if pr.actuation != IDEAL:
+        return "the vehicle's own actuators run on the scalar engine"
+    if pr.plant_kind != TABLE1:
+        return "a 6-DOF plant runs on the scalar engine"
+    if pr.path_kind == paths.WAYPOINTS:
+        return "a waypoint path runs on the scalar engine"
+    if inp.X0.shape[0] != N_STATES:
+        return "a run with states of its own runs on the scalar engine"
+    tab = inp.schedules
+    sinusoid = (tab.term_kind == env.TERM_SIN) | (tab.term_kind == env.TERM_COS)
+    if sinusoid.any():
+        reach = np.abs(tab.term_omega[sinusoid]) * inp.n_steps * inp.dt + np.abs(tab.term_phi[sinusoid])
+        if not np.all(reach < vecmath.SIN_RANGE):
+            return "a schedule's phase leaves the range of the lanes engine's sin"
+    return ""
+
+
+def is_compiled() -> bool:
+    """Whether the lanes engine's compiled code is in the on-disk cache (else its first use compiles it)."""
+    return not jit.ENABLED or any(jit.cache_dir().rglob(f"lanes.lanes_loop{_SUFFIX}-*.nbi"))
+
+
+def method_supported(method) -> bool:
+    """Whether a method can run on lanes: the built-in controllers (a user's law runs on the scalar engine)."""
+    return method.controller != "python"
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and np.array_equal(a, b)
+    if isinstance(a, tuple):
+        return isinstance(b, tuple) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    return a == b
+
+
+STRUCTURE = ("piece_ptr", "piece_start", "term_ptr", "term_kind", "term_first")  # what a block's lanes share
+
+
+def block_key(inp: EngineInputs) -> tuple:
+    """What the runs of one block share: everything but the initial state, the vehicle, the schedule values
+    and the gains (a hashable summary; :func:`simulate_lanes` checks the full equality)."""
+    tab = inp.schedules
+    shape = tuple(tuple(getattr(tab, f).tolist()) for f in STRUCTURE) + (tab.samples.shape,)
+    return (inp.dt, inp.n_steps, inp.every, inp.n_window, inp.X0.shape, repr(method_shape(inp.method)), shape)
+
+
+def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
+    """Run runs on lanes, WIDTH at a time (the last block padded with copies of its first run, whose results
+    are dropped); they must share :func:`block_key` and pass :func:`unsupported`. Each run's result is the
+    same whatever block it falls in. ``loop``: another :func:`build` of the loop (the bench's breakdown)."""
+    if not inputs:
+        return []
+    first = inputs[0]
+    for inp in inputs:
+        why = unsupported(inp)
+        if why:
+            raise ValueError(f"simulate_lanes: {why}")
+        if block_key(inp) != block_key(first) or not _same(
+            inp.problem._replace(plant=None), first.problem._replace(plant=None)
+        ):
+            raise ValueError("simulate_lanes: the runs of a block must share their laws, step, horizon and problem")
+    out = []
+    for start in range(0, len(inputs), WIDTH):
+        block = inputs[start : start + WIDTH]
+        out += _simulate_block(block + [block[0]] * (WIDTH - len(block)), loop or _lanes_loop)[: len(block)]
+    return out
+
+
+def _simulate_block(inputs: list[EngineInputs], loop) -> list[EngineOutput]:
+    first = inputs[0]
+    X0 = np.ascontiguousarray(np.stack([inp.X0 for inp in inputs], axis=1))
+    P = np.ascontiguousarray(np.array([list(inp.problem.plant) for inp in inputs], dtype=float).T)
+    G = np.ascontiguousarray(np.array([method_gains(inp.method) for inp in inputs], dtype=float).T)
+    terms = LaneTerms(
+        *(np.ascontiguousarray(np.stack([getattr(i.schedules, f) for i in inputs], axis=1)) for f in
+          ("term_a", "term_omega", "term_phi", "samples"))
+    )  # fmt: skip
+    # the path's parameters without the waypoint table (an array in the loop would be reference-counted there)
+    pr = first.problem._replace(path_prm=tuple(first.problem.path_prm[: paths.N_PATH_PRM]))
+    T, XS, SIG, ACC, stored, status, t_fail = loop(
+        X0, first.dt, first.n_steps, first.every, first.n_window, pr, P, G, first.schedules, terms,
+        method_shape(first.method),
+    )  # fmt: skip
+    return [
+        EngineOutput(T[l], XS[l], SIG[l], ACC[l], int(stored[l]), int(status[l]), float(t_fail[l]))
+        for l in range(len(inputs))  # noqa: E741
+    ]
