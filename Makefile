@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run tune suite test regen lint bench
+.PHONY: install run tune suite test test-fast regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
@@ -53,6 +53,11 @@ suite: install
 
 test: install
 	$(PYTHON) -m pytest -q -n auto --maxprocesses 4
+
+# The inner loop: the unit and property tests of the equations, the layers and the readers (no end-to-end
+# run, no lanes compile; the slow tier is the rest, marked in tests/conftest.py).
+test-fast: install
+	$(PYTHON) -m pytest -q -n auto --maxprocesses 4 -m "not slow"
 
 # Rewrite tests/regression/golden_metrics.json from the code; explain every change in its commit.
 regen: install

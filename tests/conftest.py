@@ -31,10 +31,29 @@ def table1():
     return load_scenario("case1").vehicle
 
 
-@pytest.hookimpl(trylast=True)
+#: The fast tier (`make test-fast`): the unit and property tests of the equations, the layers and the readers.
+#: Everything else is marked ``slow``: end-to-end runs through the CLI, reports and figures, studies,
+#: suites, tuning, the trust sets, the regression of the golden metrics, and the lanes engine (its compile).
+SLOW_FILES = ("test_report", "test_figures", "test_lanes", "test_engine")
+FAST_FOLDERS = ("unit", "property")
+
+
+def _slow(item) -> bool:
+    path = Path(str(item.fspath))
+    folder = path.parent.name
+    if path.name == "test_layers.py":
+        return False
+    return folder not in FAST_FOLDERS or path.stem.startswith(SLOW_FILES) or "lanes_compiled" in item.fixturenames
+
+
+@pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(items):
-    """The tests that need the lanes engine run last, so that its background compile (:class:`_Warmer`)
-    overlaps the other tests instead of holding one up."""
+    """Mark the slow tier (first, so that `-m "not slow"` sees the marks), then run the tests that need the
+    lanes engine last, so that its background compile (:class:`_Warmer`) overlaps the other tests instead of
+    holding one up."""
+    for item in items:
+        if _slow(item):
+            item.add_marker(pytest.mark.slow)
     items.sort(key=lambda item: "lanes_compiled" in getattr(item, "fixturenames", ()))
 
 
@@ -104,9 +123,13 @@ class _Warmer:
 
 
 @pytest.fixture(scope="session", autouse=True)
-def lanes_warm_up():
+def lanes_warm_up(request):
     """Compile the lanes engine in a process of its own while the tests run (a minute or two on a fresh
-    machine, on the second core); its tests wait for it (:func:`lanes_compiled`)."""
+    machine, on the second core); its tests wait for it (:func:`lanes_compiled`). Not started when no test
+    of the session needs it (the fast tier)."""
+    if not any("lanes_compiled" in getattr(item, "fixturenames", ()) for item in request.session.items):
+        yield None
+        return
     warmer = _Warmer()
     yield warmer
     if warmer.proc is not None and warmer.proc.poll() is None:
