@@ -16,7 +16,6 @@ from __future__ import annotations
 import hashlib
 import math
 import os
-import sys
 import types
 from pathlib import Path
 
@@ -41,18 +40,47 @@ def cache_dir() -> Path:
     return Path(base) / f"numba-{source_hash()}"
 
 
-if ENABLED:
-    if "numba" in sys.modules:
-        import numba.core.config as _numba_config
+def _own(py_func) -> bool:
+    """Whether numba is compiling one of auvbench's functions (not a user's or another library's)."""
+    module = getattr(py_func, "__module__", None) or ""
+    return module == "auvbench" or module.startswith("auvbench.")
 
-        _numba_config.CACHE_DIR = str(cache_dir())
-    else:
-        os.environ["NUMBA_CACHE_DIR"] = str(cache_dir())
+
+def _install_cache_locator(folder: str) -> None:
+    """auvbench's compiled code cached in ``folder``, everyone else's where numba would put it: a locator
+    that answers for auvbench's functions only, ahead of numba's own (NUMBA_CACHE_DIR stays untouched)."""
+    from numba.core import caching
+
+    class AuvbenchCacheLocator(caching.UserProvidedCacheLocator):
+        def __init__(self, py_func, py_file):
+            self._py_file = py_file
+            self._lineno = py_func.__code__.co_firstlineno
+            self._cache_path = os.path.join(folder, self.get_suitable_cache_subpath(py_file))
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if not _own(py_func):
+                return None
+            return caching._SourceFileBackedLocatorMixin.from_function.__func__(cls, py_func, py_file)
+
+    impl = getattr(caching, "CacheImpl", None) or getattr(caching, "_CacheImpl", None)
+    locators = getattr(impl, "_locator_classes", None)
+    if not isinstance(locators, list):  # a numba without this hook: its cache folder for every user, as before
+        import numba.core.config
+
+        numba.core.config.CACHE_DIR = folder
+        return
+    locators[:] = [c for c in locators if c.__name__ != "AuvbenchCacheLocator"]
+    locators.insert(0, AuvbenchCacheLocator)
+
+
+if ENABLED:
     import numba
 
     from auvbench.core import jit_inline
 
-    jit_inline.install()  # numba's inliner copies IR in time linear in its size (see auvbench.core.jit_inline)
+    _install_cache_locator(str(cache_dir()))
+    jit_inline.install(_own)  # numba's inliner copies IR in time linear in its size (see auvbench.core.jit_inline)
 
     def kernel(fn):
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""

@@ -36,8 +36,10 @@ class _SharedMemoCopy:
         return copy.deepcopy(x, memo)
 
 
-def install() -> bool:
-    """Patch numba's inliner (once); returns whether the patch is in place."""
+def install(own=None) -> bool:
+    """Patch numba's inliner (once); returns whether the patch is in place. With ``own`` (py_func -> bool),
+    the shared memo is used only while inlining into a function ``own`` accepts (auvbench's), so another
+    library's compiles in the same process get numba's own copy."""
     if os.environ.get("AUVBENCH_INLINE_COPY", "1") == "0":
         return False
     from numba.core import inline_closurecall as icc
@@ -52,6 +54,10 @@ def install() -> bool:
     shim = _SharedMemoCopy(ir.Block)
 
     def shared_memo_inline_ir(self, *args, **kwargs):
+        caller_ir = args[0] if args else kwargs.get("caller_ir")
+        caller = getattr(getattr(caller_ir, "func_id", None), "func", None)
+        if own is not None and caller is not None and not own(caller):
+            return inline_ir(self, *args, **kwargs)  # not auvbench's: numba's own copy (shim.memos stays None)
         outer, shim.memos = shim.memos, {}
         try:
             return inline_ir(self, *args, **kwargs)

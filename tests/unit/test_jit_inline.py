@@ -71,3 +71,36 @@ def test_install_is_idempotent_and_swaps_only_deepcopy_of_blocks():
         shim.memos = None
     assert a2.scope is b2.scope is not scope  # inside: the blocks of one scope share one copy of it
     assert shim.deepcopy([1, [2]]) == [1, [2]]
+
+
+_SCOPE = """
+import os, inspect
+import numba
+from numba.core import caching
+from auvbench.core import jit
+from auvbench.core.angles import wrap
+locator = caching.CacheImpl._locator_classes[0]
+def theirs(x):
+    return x + 1
+mine = locator.from_function(wrap.py_func, inspect.getfile(wrap.py_func))
+print(locator.__name__, locator.from_function(theirs, inspect.getfile(os)) is None,
+      mine.get_cache_path().startswith(str(jit.cache_dir())), os.environ.get("NUMBA_CACHE_DIR") is None,
+      numba.core.config.CACHE_DIR in ("", None))
+"""
+
+
+def test_numbas_cache_folder_is_changed_for_auvbenchs_functions_only():
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    out = subprocess.run([sys.executable, "-c", _SCOPE], env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["AuvbenchCacheLocator", "True", "True", "True", "True"]
+
+
+def test_the_inliner_patch_serves_auvbenchs_functions_only():
+    from auvbench.core.jit import _own
+    from auvbench.model.guidance import guide
+
+    def theirs():
+        pass
+
+    assert _own(guide.py_func) and not _own(theirs) and not _own(print)
