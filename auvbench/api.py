@@ -17,6 +17,7 @@ from auvbench.config import Method, Scenario, Study, Suite, load_method, load_sc
 from auvbench.core.errors import ConfigError, UsageError
 from auvbench.model.paper import PAPER_CASES, PAPER_METHODS
 from auvbench.runs.results import RunResult
+from auvbench.studies.execution import Execution
 
 __all__ = [
     "Method",
@@ -219,15 +220,13 @@ def load_suite_for(ref: str, methods: list[str], n: int | None, seed: int | None
     return suite
 
 
-def suite(
-    suite: Suite, out: Path, jobs: int, scheduler: str | None = None, progress_bar=True, connect_timeout=10.0,
-    engine: str = "scalar",
-):  # fmt: skip
-    """Run a suite and write its scoreboard (json, csv, md) and figures under <out>/suites/<suite>/."""
+def suite(suite: Suite, out: Path, execution: Execution | None = None):
+    """Run a suite and write its scoreboard (json, csv, md) and figures under <out>/suites/<suite>/.
+    ``execution``: how the runs are carried out (default: one worker, the scalar engine)."""
     from auvbench.report.suite import write_suite_report
     from auvbench.studies.suite import run_suite
 
-    result = run_suite(suite, out, jobs, scheduler, progress_bar, connect_timeout, engine)
+    result = run_suite(suite, out, execution or Execution())
     write_suite_report(result.folder, result.board)
     return result
 
@@ -255,17 +254,14 @@ def study(
     out: Path,
     kind: str,
     grid,
-    jobs: int,
-    scheduler: str | None = None,
-    progress_bar=True,
-    connect_timeout: float = 10.0,
-    engine: str = "scalar",
+    execution: Execution | None = None,
 ):
-    """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md)."""
+    """Run a Monte Carlo study or sweep and write everything a reader needs (data, figures, summary.md).
+    ``execution``: how the runs are carried out (default: one worker, the scalar engine)."""
     from auvbench.report.studies import write_study_report
     from auvbench.studies.study import run_study
 
-    result = run_study(study, out, kind, grid, jobs, scheduler, progress_bar, connect_timeout, engine)
+    result = run_study(study, out, kind, grid, execution or Execution())
     write_study_report(result)
     return result
 

@@ -131,6 +131,19 @@ def _reading(out: Path, writes=()) -> None:
     confine(out)
 
 
+def execution(jobs: int | None, scheduler: str | None, connect_timeout: float, engine: str):
+    """The run options of a many-run command, each checked once, as the one record passed down
+    (auvbench.studies.execution.Execution)."""
+    from auvbench.studies.execution import Execution
+
+    return Execution(
+        jobs=_jobs(jobs),
+        scheduler=scheduler,
+        connect_timeout=_positive(connect_timeout, "--connect-timeout"),
+        engine=_engine(engine),
+    )
+
+
 def _engine(engine: str) -> str:
     """The --engine value, checked (the names are :data:`auvbench.sim.lanes.ENGINES`, kept here without importing
     the engine, so that a wrong name is told at once)."""

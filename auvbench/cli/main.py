@@ -32,10 +32,10 @@ from auvbench.cli.base import (
     _destination,
     _engine,
     _jobs,
-    _positive,
     _reading,
     app,
     echo_pool,
+    execution,
 )
 from auvbench.core.errors import UsageError
 
@@ -168,17 +168,16 @@ def report(out: OutOption = Path("results")) -> None:
 def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, params=None, engine="scalar"):
     from auvbench import api
 
-    engine = _engine(engine)
+    ex = execution(jobs, scheduler, timeout, engine)
     _at_least(n, 1, "--n")
     _at_least(seed, 0, "--seed")
-    n_jobs, timeout = _jobs(jobs), _positive(timeout, "--connect-timeout")
     study, grid = api.load_study_for(study_ref, n, seed, kind, params, scheduler)
     if scheduler is not None:
         from auvbench.studies.batch import probe_scheduler
 
-        probe_scheduler(scheduler, timeout)  # a wrong address is told before the engine compiles
-    _destination(out, [f"studies/{study.name}"], engine=engine)
-    result = api.study(study, out, kind, grid, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
+        probe_scheduler(scheduler, ex.connect_timeout)  # a wrong address is told before the engine compiles
+    _destination(out, [f"studies/{study.name}"], engine=ex.engine)
+    result = api.study(study, out, kind, grid, ex)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
     typer.echo(f"wrote {record['folder']}/ (summary.md, summary.csv, paired.csv, {record['runs_table']}, figures/)")

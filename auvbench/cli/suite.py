@@ -15,10 +15,8 @@ from auvbench.cli.base import (
     TimeoutOption,
     _at_least,
     _destination,
-    _engine,
-    _jobs,
-    _positive,
     echo_pool,
+    execution,
 )
 from auvbench.core.errors import UsageError
 
@@ -64,17 +62,16 @@ def suite(
     from auvbench import api
     from auvbench.report.suite import headline
 
-    engine = _engine(engine)
+    ex = execution(jobs, scheduler, connect_timeout, engine)
     _at_least(n, 1, "--n")
     _at_least(seed, 0, "--seed")
-    n_jobs, timeout = _jobs(jobs), _positive(connect_timeout, "--connect-timeout")
     chosen = api.load_suite_for(name, api.split_names(method), n, seed, scheduler)
     if scheduler is not None:
         from auvbench.studies.batch import probe_scheduler
 
-        probe_scheduler(scheduler, timeout)
-    _destination(out, [f"suites/{chosen.name}"], engine=engine)
-    result = api.suite(chosen, out, n_jobs, scheduler, connect_timeout=timeout, engine=engine)
+        probe_scheduler(scheduler, ex.connect_timeout)
+    _destination(out, [f"suites/{chosen.name}"], engine=ex.engine)
+    result = api.suite(chosen, out, ex)
     rec = result.record
     echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")
     for fam in chosen.families:

@@ -25,6 +25,7 @@ from typing import Any
 
 from auvbench.core import jit
 from auvbench.core.errors import AuvbenchError, UsageError
+from auvbench.studies.execution import Execution
 
 
 class ExecutorError(AuvbenchError):
@@ -174,20 +175,15 @@ def _lost(scheduler: str, exc: BaseException) -> str:
 
 
 def map_unordered(
-    fn: Callable,
-    items: list,
-    jobs: int,
-    processes: bool,
-    scheduler: str | None = None,
-    key=None,
-    connect_timeout: float = 10.0,
+    fn: Callable, items: list, execution: Execution, processes: bool, key=None
 ) -> Iterator[tuple[Any, Any]]:
-    """(item, fn(item)) for every item, as each finishes, on the executor the policy picks.
+    """(item, fn(item)) for every item, as each finishes, on the executor the policy picks for ``execution``.
 
     ``key(item)`` names a Dask task (so that a rerun does not collide with a finished one).
     """
-    if scheduler:
-        yield from _dask_results(fn, items, key, scheduler, connect_timeout)
+    jobs = execution.jobs
+    if execution.scheduler:
+        yield from _dask_results(fn, items, key, execution.scheduler, execution.connect_timeout)
         return
     if jobs <= 1 or len(items) <= 1:
         for it in items:
@@ -242,5 +238,5 @@ def run_pairs(
     """
     items = [(sc, me, Path(out), provenance(sc, me) if provenance else None) for sc, me in pairs]
     processes = needs_processes(me for _, me in pairs)
-    for (sc, me, _, _), (metrics, manifest) in map_unordered(_run_and_write, items, jobs, processes):
+    for (sc, me, _, _), (metrics, manifest) in map_unordered(_run_and_write, items, Execution(jobs=jobs), processes):
         yield sc, me, metrics, manifest

@@ -33,6 +33,7 @@ from auvbench.core.metrics import METRIC_KEYS
 from auvbench.runs.runner import NonPhysicalPlant, outcome, prepare, simulate, simulate_many
 from auvbench.sim import lanes
 from auvbench.studies import batch
+from auvbench.studies.execution import ONE_WORKER, Execution
 
 #: The metrics a study summarises (peak inputs included: an unrealistic torque is part of the comparison).
 STUDY_METRICS = METRIC_KEYS
@@ -235,9 +236,7 @@ def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
     return body, ""
 
 
-def run_chunks(
-    tasks: list[Task], folder, jobs: int, scheduler: str | None = None, progress=None, connect_timeout=10.0
-) -> dict:
+def run_chunks(tasks: list[Task], folder, execution: Execution, progress=None) -> dict:
     """Run every task whose chunk is not on disk yet, or is damaged (recomputed); returns counts, the damaged
     chunks with the reason, and the executor used. ``folder`` is the study's folder, or a function giving the
     folder of each task (a suite runs the tasks of all its families in one pool)."""
@@ -278,18 +277,12 @@ def run_chunks(
         return {**counts, "executor": "none (all chunks on disk)"}
     processes = batch.needs_processes(m for t in tasks for m in t.study.methods)
     for task, rows in batch.map_unordered(
-        run_task,
-        todo,
-        jobs,
-        processes,
-        scheduler,
-        key=lambda t: f"auvbench-{folder_of(t).name}-{t.key}",
-        connect_timeout=connect_timeout,
+        run_task, todo, execution, processes, key=lambda t: f"auvbench-{folder_of(t).name}-{t.key}"
     ):
         _write_chunk(folder_of(task), task, rows)
         if progress is not None:
             progress.update(len(rows))
-    return {**counts, "executor": batch.describe(jobs, processes, scheduler)}
+    return {**counts, "executor": batch.describe(execution.jobs, processes, execution.scheduler)}
 
 
 def read_chunks(folder: Path, tasks: list[Task]):
@@ -391,21 +384,18 @@ def run_study(
     out: Path,
     kind: str,
     grid: dict[str, tuple[float, float, int]],
-    jobs: int,
-    scheduler: str | None = None,
-    progress_bar: bool = True,
-    connect_timeout: float = 10.0,
-    engine: str = "scalar",
+    execution: Execution = ONE_WORKER,
 ) -> StudyResult:
     """Plan, execute (resuming), collect and summarise one study; writes its data files."""
     from tqdm import tqdm
 
-    folder = study_folder(out, study, kind, grid, engine)
-    tasks = plan(study, grid, engine)
+    folder = study_folder(out, study, kind, grid, execution.engine)
+    tasks = plan(study, grid, execution.engine)
+    progress_bar = execution.progress_bar
     total = sum(t.last - t.first for t in tasks) * len(study.methods)
     start = time.perf_counter()
     with tqdm(total=total, desc=f"{study.name} ({kind})", unit="run", disable=None if progress_bar else True) as bar:
-        info = run_chunks(tasks, folder, jobs, scheduler, bar, connect_timeout)
+        info = run_chunks(tasks, folder, execution, bar)
     return collect_study(study, folder, tasks, kind, grid, info, time.perf_counter() - start)
 
 

@@ -18,6 +18,7 @@ from typing import Any
 from auvbench.config import Suite
 from auvbench.core.io import atomic_write_text, write_json
 from auvbench.studies import scoreboard
+from auvbench.studies.execution import ONE_WORKER, Execution
 from auvbench.studies.study import collect_study, plan, run_chunks, study_folder
 
 KIND = "suite"  # the kind of the families' study folders
@@ -37,23 +38,21 @@ class SuiteResult:
 def run_suite(
     suite: Suite,
     out: Path,
-    jobs: int,
-    scheduler: str | None = None,
-    progress_bar: bool = True,
-    connect_timeout: float = 10.0,
-    engine: str = "scalar",
+    execution: Execution = ONE_WORKER,
 ) -> SuiteResult:
     """Every family's runs (one pool, resuming), each family's study files, then scoreboard.json/.csv."""
     from tqdm import tqdm
 
     folder = suite_folder(out, suite)
+    engine = execution.engine
     folders = {f.name: study_folder(folder, f.study, KIND, {}, engine) for f in suite.families}
     tasks = {f.name: plan(f.study, {}, engine) for f in suite.families}
     every = [t for f in suite.families for t in tasks[f.name]]
     total = sum((t.last - t.first) * len(t.study.methods) for t in every)
     start = time.perf_counter()
-    with tqdm(total=total, desc=f"suite {suite.name}", unit="run", disable=None if progress_bar else True) as bar:
-        info = run_chunks(every, lambda t: folders[t.study.name], jobs, scheduler, bar, connect_timeout)
+    bar_off = None if execution.progress_bar else True
+    with tqdm(total=total, desc=f"suite {suite.name}", unit="run", disable=bar_off) as bar:
+        info = run_chunks(every, lambda t: folders[t.study.name], execution, bar)
     wall = time.perf_counter() - start
     families_runs = []
     for fam in suite.families:

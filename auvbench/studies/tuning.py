@@ -31,6 +31,7 @@ from auvbench.core.jsonfile import read_json
 from auvbench.model import paper
 from auvbench.runs.runner import outcome, prepare, simulate_many
 from auvbench.studies import batch
+from auvbench.studies.execution import Execution
 from auvbench.studies.study import draw_conditions, simulate_items
 
 POPULATION = 16
@@ -391,7 +392,7 @@ def tune_all(
     if heldout_runs > 0:
         tuned = [load_method(r["file"]) for r in records]
         evaluation = heldout_study(study, methods, tuned, heldout_runs, heldout_seed)
-        result = run_study(evaluation, out, "heldout", {}, jobs, engine=engine)
+        result = run_study(evaluation, out, "heldout", {}, Execution(jobs=jobs, engine=engine))
         summary["heldout"] = heldout_table(result.runs, evaluation, [m.name for m in methods], [m.name for m in tuned])
         summary["heldout_folder"] = result.record["folder"]
     write_json(Path(out) / "tuned" / "summary.json", summary)

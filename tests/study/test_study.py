@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_study, parse_sweep
+from auvbench.studies.execution import Execution
 from auvbench.studies.study import draw_conditions, plan, read_chunks, run_chunks, run_study, study_folder
 from tests.study.interrupt import kill_part_way
 
@@ -47,14 +48,14 @@ def serial_reference(tmp_path_factory):
     study = load_study(_short_study(tmp))
     tasks = plan(study, {})
     folder = tmp / "out"
-    run_chunks(tasks, folder, jobs=1)
+    run_chunks(tasks, folder, Execution(jobs=1))
     return study, read_chunks(folder, tasks)
 
 
 def test_local_pool_with_two_workers_is_bit_identical(tmp_path, serial_reference):
     study, ref = serial_reference
     tasks = plan(study, {})
-    run_chunks(tasks, tmp_path / "pool", jobs=2)
+    run_chunks(tasks, tmp_path / "pool", Execution(jobs=2))
     pd.testing.assert_frame_equal(read_chunks(tmp_path / "pool", tasks), ref, check_exact=True)
 
 
@@ -65,7 +66,7 @@ def test_dask_local_cluster_is_bit_identical(tmp_path, serial_reference):
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
     ) as cluster:
-        run_chunks(tasks, tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address)
+        run_chunks(tasks, tmp_path / "dask", Execution(jobs=1, scheduler=cluster.scheduler_address))
     pd.testing.assert_frame_equal(read_chunks(tmp_path / "dask", tasks), ref, check_exact=True)
 
 
@@ -85,12 +86,12 @@ def test_resume_after_a_killed_study_equals_an_uninterrupted_one(tmp_path, seria
     chunks = study_folder(out, study, "montecarlo", {}) / "chunks"
     done = kill_part_way(cmd, lambda: len(list(chunks.glob("*.csv"))))
     assert 3 <= done < 200, "the study should have been killed part-way"
-    record = run_study(study, out, "montecarlo", {}, jobs=1, progress_bar=False).record
+    record = run_study(study, out, "montecarlo", {}, Execution(jobs=1, progress_bar=False)).record
     assert record["chunks_resumed"] == done
     tasks = plan(study, {})
     resumed = read_chunks(study_folder(out, study, "montecarlo", {}), tasks)
     full_out = tmp_path / "full"
-    run_chunks(tasks, full_out, jobs=1)
+    run_chunks(tasks, full_out, Execution(jobs=1))
     pd.testing.assert_frame_equal(resumed, read_chunks(full_out, tasks), check_exact=True)
 
 
@@ -212,8 +213,8 @@ def test_a_study_on_lanes_is_identical_across_workers_and_close_to_the_scalar_on
         pytest.skip("the lanes engine is a compiled engine")
     study, ref = serial_reference
     tasks = plan(study, {}, engine="lanes")
-    run_chunks(tasks, tmp_path / "one", jobs=1)
-    run_chunks(tasks, tmp_path / "two", jobs=2)
+    run_chunks(tasks, tmp_path / "one", Execution(jobs=1))
+    run_chunks(tasks, tmp_path / "two", Execution(jobs=2))
     lanes_runs = read_chunks(tmp_path / "one", tasks)
     pd.testing.assert_frame_equal(read_chunks(tmp_path / "two", tasks), lanes_runs, check_exact=True)
     pd.testing.assert_frame_equal(lanes_runs, ref, check_exact=False, rtol=1e-9, atol=0.0)

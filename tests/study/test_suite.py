@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_method, load_suite
 from auvbench.config.suite import family_seed
+from auvbench.studies.execution import Execution
 from auvbench.studies.suite import run_suite
 from tests.study.interrupt import kill_part_way
 
@@ -56,7 +57,7 @@ def _board_bytes(out):
 def serial(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("suite")
     suite = load_suite(_suite(tmp))
-    result = run_suite(suite, tmp / "serial", jobs=1, progress_bar=False)
+    result = run_suite(suite, tmp / "serial", Execution(jobs=1, progress_bar=False))
     return tmp, suite, result
 
 
@@ -77,13 +78,13 @@ def test_families_draw_from_their_own_seeds_and_pair_the_methods(serial):
 def test_scoreboard_is_bit_identical_across_workers_and_executors(tmp_path, serial):
     tmp, suite, _ = serial
     reference = _board_bytes(tmp / "serial")
-    run_suite(suite, tmp_path / "pool", jobs=2, progress_bar=False)
+    run_suite(suite, tmp_path / "pool", Execution(jobs=2, progress_bar=False))
     assert _board_bytes(tmp_path / "pool") == reference
     distributed = pytest.importorskip("dask.distributed")
     with distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
     ) as cluster:
-        run_suite(suite, tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address, progress_bar=False)
+        run_suite(suite, tmp_path / "dask", Execution(jobs=1, scheduler=cluster.scheduler_address, progress_bar=False))
     assert _board_bytes(tmp_path / "dask") == reference
 
 
@@ -107,9 +108,9 @@ def test_a_killed_suite_resumes_to_the_same_scoreboard(tmp_path, serial):
     assert 3 <= done < 120, "the suite should have been killed part-way"
     assert not (out / "suites" / "mini" / "scoreboard.json").exists()
     suite = load_suite(path)
-    record = run_suite(suite, out, jobs=1, progress_bar=False).record
+    record = run_suite(suite, out, Execution(jobs=1, progress_bar=False)).record
     assert record["chunks_resumed"] == done
-    run_suite(suite, tmp_path / "full", jobs=2, progress_bar=False)
+    run_suite(suite, tmp_path / "full", Execution(jobs=2, progress_bar=False))
     assert (out / "suites" / "mini" / "scoreboard.json").read_bytes() == _board_bytes(tmp_path / "full")
 
 
@@ -124,7 +125,7 @@ def test_a_law_that_cannot_run_a_family_is_left_out_of_it_and_of_the_aggregate(t
     real = suite.families[1]
     assert [m.name for m in real.study.methods] == list(suite.baselines)
     assert real.excluded[0][0] == "pid" and "continuous control only" in real.excluded[0][1]
-    board = run_suite(suite, tmp_path / "out", jobs=1, progress_bar=False).board
+    board = run_suite(suite, tmp_path / "out", Execution(jobs=1, progress_bar=False)).board
     assert board["common_families"] == ["c2"]
     assert {r["method"] for r in board["rows"] if r["family"] == "real"} == set(suite.baselines)
     assert [a["families"] for a in board["aggregate"]] == [1] * 5
