@@ -184,8 +184,10 @@ def test_reading_results_does_not_load_the_engine():
 def test_every_module_lives_in_its_layers_folder():
     top = sorted(p.name for p in PACKAGE.glob("*.py"))
     assert top == ["__init__.py", "_version.py", "api.py"]  # the package, its version and its Python API
-    folders = {p.name for p in PACKAGE.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
-    assert folders == {name for _, heads in LAYERS for name in heads if name and name not in ("_version", "api")}
+    # auvbench.scenarios is the top-level scenarios/ folder, installed under the package (a link in a worktree)
+    folders = {p.name for p in PACKAGE.iterdir() if p.is_dir() and (p / "__init__.py").exists()} - {"scenarios"}
+    layers = {name for _, heads in LAYERS for name in heads if name and name not in ("_version", "api", "scenarios")}
+    assert folders == layers
 
 
 def test_the_public_api_and_the_old_import_paths_keep_working():
