@@ -174,7 +174,7 @@ def test_no_module_over_500_lines(path):
 
 def test_reading_results_does_not_load_the_engine():
     code = (
-        "import sys, auvbench.runs.results, auvbench.config; "
+        "import sys, auvbench.runs.results, auvbench.config, auvbench.model.registry; "
         "print('numba' in sys.modules, 'auvbench.sim.engine' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()

@@ -1,7 +1,7 @@
 """Method files: a guidance law and a controller from their registries, gains resolved, search spaces checked.
 
-The parameters a law takes and their defaults come from the registries (:data:`auvbench.model.guidance.GUIDANCE`,
-:data:`auvbench.model.control.CONTROLLERS`); this module only checks a file against them.
+The parameters a law takes and their defaults come from the registries (:mod:`auvbench.model.registry`:
+GUIDANCE, CONTROLLERS, plain data read at import); this module only checks a file against them.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from auvbench.config.scenario import dump_schedule, parse_schedule
 from auvbench.config.schema import MethodFile
 from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.io import atomic_write_text, dump_yaml
+from auvbench.model.registry import CONTROLLERS, GUIDANCE
 
 if TYPE_CHECKING:
     from auvbench.model import environment as env
@@ -155,8 +156,6 @@ def _search(spec: MethodFile, gparams: dict, cparams: dict, ctype: str, source: 
 
 def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     """Load and validate a method (bundled name, path, entry-point name, or a mapping), with `--set` overrides."""
-    from auvbench.model.control import CONTROLLERS
-    from auvbench.model.guidance import GUIDANCE
 
     data, source_name, path = read_source(ref, "methods", "method")
     data, source = overridden(data, overrides, source_name)

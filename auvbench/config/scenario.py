@@ -16,6 +16,7 @@ from auvbench.config.messages import did_you_mean, show, validate
 from auvbench.config.schema import PieceSpec, PlantSpec, RemusVehicleFile, ScenarioFile, VehicleFile
 from auvbench.core.errors import ConfigError
 from auvbench.core.io import read_yaml
+from auvbench.model.registry import PATH_TYPES
 
 # The model modules load numba when first imported; they are imported only where a file is turned into model
 # objects, so that reading descriptions (`auvbench list`) stays instant.
@@ -178,7 +179,6 @@ def is_multiple(value: float, step: float) -> bool:
 
 def _path(spec: ScenarioFile, source: str) -> tuple[dict[str, Any], tuple[float, float]]:
     """The resolved path parameters (the type's defaults, then the file's), checked by the path type."""
-    from auvbench.model.paths import PATH_TYPES
 
     ptype = PATH_TYPES.get(spec.path.type)
     if ptype is None:

@@ -88,7 +88,7 @@ class InitialSpec(_Strict):
 
 
 class PathSpec(BaseModel):
-    # Type-specific parameters are checked against paths.PATH_TYPES after this layer.
+    # Type-specific parameters are checked against registry.PATH_TYPES after this layer.
     model_config = ConfigDict(strict=True, extra="allow", allow_inf_nan=False, frozen=True)
     type: str
     s_range: Annotated[list[float], Field(min_length=2, max_length=2)]

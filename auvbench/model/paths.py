@@ -7,21 +7,21 @@ parameter s is not arc length in general, so the rates per unit arc length divid
 
 from __future__ import annotations
 
-import json
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 
 from auvbench.core.jit import kernel
+from auvbench.model.registry import (  # noqa: F401 - the path types as plain data (re-exported); equations below
+    HELIX,
+    LINE,
+    MIN_WAYPOINT_GAP,
+    PATH_TYPES,
+    S_CURVE,
+    WAYPOINTS,
+    PathType,
+)
 
-S_CURVE = 0
-LINE = 1
-HELIX = 2
-WAYPOINTS = 3
-#: Path parameters travel as a tuple of this many floats (zero-padded), then one spline table, whatever the
-#: path type: a (segments, 13) array of [s_i, 4 x-coefficients, 4 y-, 4 z-] (zeros for analytic paths).
 N_PATH_PRM = 8
 
 
@@ -52,95 +52,6 @@ def spline_table(points) -> tuple[np.ndarray, float]:
     c = cs.c  # (4, segments, 3): p(s) = sum_m c[m] (s - s_i)^(3 - m)
     table = np.column_stack([s[:-1], c[:, :, 0].T, c[:, :, 1].T, c[:, :, 2].T])
     return table, float(s[-1])
-
-
-def _no_check(params: dict) -> str | None:
-    return None
-
-
-def _check_s_curve(params: dict) -> str | None:
-    return "path.half_period: expected a non-zero number, got 0" if params["half_period"] == 0.0 else None
-
-
-def _check_helix(params: dict) -> str | None:
-    return f"path.radius: expected a number > 0, got {params['radius']}" if params["radius"] <= 0.0 else None
-
-
-def _is_number(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _check_waypoints(params: dict) -> str | None:
-    points = params.get("points")
-    ok = isinstance(points, list) and len(points) >= 3
-    ok = ok and all(isinstance(p, list) and len(p) == 3 and all(_is_number(v) for v in p) for p in points)
-    if not ok:
-        shown = repr(points) if isinstance(points, str) else json.dumps(points, default=str)
-        return f"path.points: expected at least 3 waypoints [x, y, z] of finite numbers, got {shown}"
-    if any(a == b for a, b in zip(points, points[1:], strict=False)):
-        return "path.points: two consecutive waypoints are the same"
-    gaps = np.array([math.dist(a, b) for a, b in zip(points, points[1:], strict=False)])  # no underflow
-    with np.errstate(over="ignore", invalid="ignore"):
-        s = np.concatenate([[0.0], np.cumsum(gaps)])
-    if not np.all(np.isfinite(s)):
-        return "path.points: the waypoints are too far apart for the path's length to be a finite number"
-    i = int(np.argmin(gaps))
-    if gaps[i] < MIN_WAYPOINT_GAP or not np.all(np.diff(s) > 0.0):
-        return (
-            f"path.points: waypoints {i} and {i + 1} are {gaps[i]:.3g} m apart; expected at least "
-            f"{MIN_WAYPOINT_GAP:g} m between consecutive waypoints"
-        )
-    return None
-
-
-#: The closest two consecutive waypoints may be (m): closer, the spline's chord parameter is not resolved.
-MIN_WAYPOINT_GAP = 1e-3
-
-
-@dataclass(frozen=True)
-class PathType:
-    """A registered path type: its engine code, numeric parameters (in order) with their defaults, whether it
-    takes a list of ``points``, and a check of its resolved parameters (a one-line problem, or None)."""
-
-    code: int
-    params: tuple[str, ...]
-    defaults: dict[str, float]
-    description: str
-    check: Callable[[dict], str | None] = _no_check
-    takes_points: bool = False
-
-
-PATH_TYPES: dict[str, PathType] = {
-    "s-curve": PathType(
-        S_CURVE,
-        ("amplitude", "half_period", "slope"),
-        {"amplitude": 50.0, "half_period": 50.0, "slope": 0.1},
-        "x = s, y = amplitude sin(pi s / half_period), z = slope s (eq. 37 with the defaults)",
-        _check_s_curve,
-    ),
-    "line": PathType(
-        LINE,
-        ("x0", "y0", "z0", "heading", "dive"),
-        {"x0": 0.0, "y0": 0.0, "z0": 0.0, "heading": 0.0, "dive": 0.0},
-        "straight line from (x0, y0, z0), heading and dive angle (rad, dive > 0 goes down), s = arc length",
-    ),
-    "waypoints": PathType(
-        WAYPOINTS,
-        (),
-        {},
-        "cubic spline (natural ends) through `points: [[x, y, z], ...]`, s = cumulative chord length",
-        _check_waypoints,
-        takes_points=True,
-    ),
-    "helix": PathType(
-        HELIX,
-        ("x0", "y0", "z0", "radius", "pitch", "phase"),
-        {"x0": 0.0, "y0": 0.0, "z0": 0.0, "radius": 20.0, "pitch": 1.0, "phase": 0.0},
-        "helix about the vertical through (x0, y0): radius, pitch = depth gained per radian (m, > 0 dives), "
-        "starting at angle phase; s = arc length",
-        _check_helix,
-    ),
-}
 
 
 @kernel

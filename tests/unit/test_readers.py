@@ -229,7 +229,7 @@ def test_a_remus_hull_outside_its_equations_domain_is_named(change, key):
 
 
 def test_waypoints_closer_than_a_millimetre_are_refused():
-    from auvbench.model.paths import _check_waypoints
+    from auvbench.model.registry import _check_waypoints
 
     pts = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [20.0, 5.0, 0.0]]
     assert _check_waypoints({"points": pts}) is None

@@ -17,10 +17,10 @@ import math
 from typing import Any
 
 from auvbench.model.actuators.fins import FinsModel
+from auvbench.model.registry import ACTUATIONS, FINS, IDEAL
 
-IDEAL = 0
-FINS = 1
-ACTUATIONS = {"ideal": IDEAL, "vehicle": FINS}
+__all__ = ["ACTUATIONS", "FINS", "IDEAL"]
+
 
 #: Density of sea water (kg/m^3), as in Fossen's REMUS 100 model.
 RHO = 1026.0

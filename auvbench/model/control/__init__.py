@@ -10,65 +10,22 @@ branch in :func:`dynamic_inputs`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 from auvbench.core.jit import kernel
 from auvbench.model.control.dynamic import SGN_SIGN, SGN_TANH, SGN_VARIANTS, backstepping_input, smooth_sign
+from auvbench.model.registry import BACKSTEPPING, BACKSTEPPING_DEFAULTS, CONTROLLERS, SCHEDULE, Controller
 
-__all__ = ["SGN_SIGN", "SGN_TANH", "SGN_VARIANTS"]
-
-BACKSTEPPING = 0
-SCHEDULE = 1  # the inputs come from the thrust channels: an open-loop schedule, or a user law's outputs
-
-
-@dataclass(frozen=True)
-class Controller:
-    """A registered controller: engine code, method-file parameters with their defaults, description."""
-
-    code: int
-    defaults: dict[str, Any]
-    description: str
-
-
-#: SPEC §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none).
-BACKSTEPPING_DEFAULTS: dict[str, float | bool] = {
-    "observer": True,
-    "k_b": 1.0,
-    "k_1": 1.0,
-    "k_theta": 2.0,
-    "k_psi": 4.0,
-    "k_u": 1.0,
-    "k_q": 1.0,
-    "k_r": 2.0,
-    "h_1": 5.0,
-    "h_2": 5.0,
-    "h_3": 5.0,
-    "k_delta_1": 0.01,
-    "k_delta_2": 0.01,
-    "k_delta_3": 0.01,
-    "epsilon": 0.05,
-    "T_f": 0.05,
-    "u_d": 1.8,
-}
-
-CONTROLLERS: dict[str, Controller] = {
-    "backstepping": Controller(BACKSTEPPING, BACKSTEPPING_DEFAULTS, "backstepping sliding mode, eqs (15), (20)-(35)"),
-    # open-loop applies a thrust schedule (or, on a fin vehicle, rpm and fin schedules) and needs T_f for its
-    # command filters
-    "open-loop": Controller(
-        SCHEDULE,
-        {"thrust": None, "commands": None, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
-        "a fixed schedule of forces (`thrust`) or of rpm and fin angles (`commands`): the plant on its own",
-    ),
-    # a user's law (auvbench.model.plugins): the benchmark still moves the virtual target (k_b, k_1 of eq 15) and
-    # runs the chosen guidance and command filters (T_f); the law turns them into X, M, N
-    "python": Controller(
-        SCHEDULE,
-        {"entry": None, "params": {}, "path": ".", "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
-        "a user's law (plugins); `path`: the folder its module is imported from, relative to the method file",
-    ),
-}
+__all__ = [
+    "BACKSTEPPING",
+    "BACKSTEPPING_DEFAULTS",
+    "CONTROLLERS",
+    "SCHEDULE",
+    "SGN_SIGN",
+    "SGN_TANH",
+    "SGN_VARIANTS",
+    "Controller",
+]
 
 
 class ControlParams(NamedTuple):

@@ -10,7 +10,6 @@ record names. A new law is one file with its equations and one entry here: its s
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import NamedTuple
 
 from auvbench.core.jit import kernel
@@ -24,45 +23,9 @@ from auvbench.model.guidance.alos import (
 )
 from auvbench.model.guidance.ilos import ilos_desired_angles, ilos_integral_rates
 from auvbench.model.guidance.los import los_desired_angles, plain_error_angles
+from auvbench.model.registry import ALOS, GUIDANCE, ILOS, LOS, NONE, GuidanceLaw
 
-NONE = 0
-LOS = 1
-ILOS = 2
-ALOS = 3
-
-
-@dataclass(frozen=True)
-class GuidanceLaw:
-    """A registered guidance law: engine code, method-file parameters with their defaults, description."""
-
-    code: int
-    defaults: dict[str, float | None]
-    description: str
-
-
-GUIDANCE: dict[str, GuidanceLaw] = {
-    "none": GuidanceLaw(NONE, {}, "theta_d = theta_f, psi_d = psi_f (open-loop runs: errors are still reported)"),
-    "los": GuidanceLaw(LOS, {"lookahead": 2.5}, "line of sight, constant look-ahead in vehicle lengths"),
-    "ilos": GuidanceLaw(
-        ILOS, {"lookahead": 2.5, "sigma_y": 0.3, "sigma_z": 0.3}, "integral LOS (Borhaug-Caharija form)"
-    ),
-    # the anti-windup remedies of eq. (16), each off by default so the paper's law stays as printed:
-    # projection: bound (rad) of the ALOS estimates; leakage: sigma (1/s) of a sigma-modification;
-    # freeze_on_saturation: conditional integration (alpha_hat while the pitch input saturates, beta_hat yaw)
-    "alos": GuidanceLaw(
-        ALOS,
-        {
-            "k_alpha": 0.5,
-            "k_beta": 0.5,
-            "k_ct": 1.0,
-            "k_cu": 1.0,
-            "projection": None,
-            "leakage": 0.0,
-            "freeze_on_saturation": False,
-        },
-        "adaptive LOS, eqs (11), (12), (16)",
-    ),
-}
+__all__ = ["ALOS", "GUIDANCE", "ILOS", "LOS", "NONE", "GuidanceLaw"]
 
 
 class GuidanceParams(NamedTuple):

@@ -10,10 +10,10 @@ and one entry here (its code in PLANTS, its branch in the engine's ``plant_rates
 from __future__ import annotations
 
 from auvbench.model.plants.remus100 import Remus
+from auvbench.model.registry import PLANTS, REMUS100, TABLE1
 
-TABLE1 = 0
-REMUS100 = 1
-PLANTS = {"table1": TABLE1, "remus100": REMUS100}
+__all__ = ["PLANTS", "REMUS100", "TABLE1"]
+
 
 #: Gravity (m/s^2), as in Fossen's REMUS 100 model.
 GRAVITY = 9.81
