@@ -148,16 +148,17 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def read_bytes(path: Path, limit_mb: float | None = None, error: type[AuvbenchError] = ConfigError) -> bytes:
+def read_bytes(path: Path, limit: str = "FILE_MB", error: type[AuvbenchError] = ConfigError) -> bytes:
     """An input file's bytes, read within bounds: a regular file only (never a FIFO, device or folder, which
-    could block or never end), and at most ``limit_mb`` (default: the FILE_MB limit) counted while reading,
-    not taken from st_size (which a device or a growing file does not tell truly).
+    could block or never end), and at most the MB of limit ``limit`` (FILE_MB for an input, RESULT_MB for a
+    stored result) counted while reading, not taken from st_size (which a device or a growing file does not
+    tell truly).
 
     Every problem is one line of ``error`` naming the file.
     """
     path = Path(path)
-    limit = limits.value("FILE_MB") if limit_mb is None else limit_mb
-    cap = int(min(limit * 1e6, 2**62)) + 1
+    mb = limits.value(limit)
+    cap = int(min(mb * 1e6, 2**62)) + 1
     try:
         mode = os.stat(path).st_mode
         if not stat.S_ISREG(mode):
@@ -175,18 +176,17 @@ def read_bytes(path: Path, limit_mb: float | None = None, error: type[AuvbenchEr
     except OSError as exc:
         raise error(f"{path}: cannot read: {exc.strerror or exc}") from None
     if len(raw) >= cap:
-        name = "FILE_MB" if limit_mb is None else "RESULT_MB"
-        where = limits.LIMITS[name].what.removeprefix("MB ")
+        where = limits.LIMITS[limit].what.removeprefix("MB ")
         raise limits.LimitError(
-            f"{path}: more than {limit:.4g} MB ({where}), the limit; set AUVBENCH_MAX_{name} to lift it"
+            f"{path}: more than {mb:.4g} MB ({where}), the limit; set AUVBENCH_MAX_{limit} to lift it"
         )
     return raw
 
 
-def read_text(path: Path, limit_mb: float | None = None, error: type[AuvbenchError] = ConfigError) -> str:
+def read_text(path: Path, limit: str = "FILE_MB", error: type[AuvbenchError] = ConfigError) -> str:
     """An input file's text: a regular file within the size limit, UTF-8 (the first bad byte is named with
     its offset)."""
-    raw = read_bytes(path, limit_mb, error)
+    raw = read_bytes(path, limit, error)
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -19,7 +19,9 @@ import os
 import types
 from pathlib import Path
 
-ENABLED = os.environ.get("AUVBENCH_JIT", "1") != "0" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
+from auvbench.core.limits import word  # the one reader of the AUVBENCH_* switches
+
+ENABLED = word("AUVBENCH_JIT", ("0", "1"), "1") == "1" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
 
 
 def source_hash() -> str:

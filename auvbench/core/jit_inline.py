@@ -18,7 +18,6 @@ inliner is not the one described here is left alone (:func:`install` returns Fal
 from __future__ import annotations
 
 import copy
-import os
 
 
 class _SharedMemoCopy:
@@ -40,7 +39,9 @@ def install(own=None) -> bool:
     """Patch numba's inliner (once); returns whether the patch is in place. With ``own`` (py_func -> bool),
     the shared memo is used only while inlining into a function ``own`` accepts (auvbench's), so another
     library's compiles in the same process get numba's own copy."""
-    if os.environ.get("AUVBENCH_INLINE_COPY", "1") == "0":
+    from auvbench.core.limits import word
+
+    if word("AUVBENCH_INLINE_COPY", ("0", "1"), "1") == "0":
         return False
     from numba.core import inline_closurecall as icc
     from numba.core import ir

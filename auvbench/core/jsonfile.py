@@ -60,9 +60,8 @@ def read_json(
 
     ``allow_nan`` accepts Python's NaN and Infinity (a cache written by json.dumps keeps them)."""
     path = Path(path)
-    from auvbench.core import limits
 
-    text = read_text(path, limits.value("RESULT_MB"), error)
+    text = read_text(path, "RESULT_MB", error)
     if depth(text) > MAX_DEPTH:
         raise error(f"{path}: not a {kind} (nested more than {MAX_DEPTH} levels deep)")
     try:
@@ -136,8 +135,8 @@ class reading:  # noqa: N801 - used as `with reading(path, "tuning summary"):`, 
     ValueError, AttributeError while reading it) is the file's damage: one line naming the file and what
     was not there, instead of a traceback. For records whose every field a schema does not list."""
 
-    def __init__(self, path: Path, kind: str):
-        self.path, self.kind = Path(path), kind
+    def __init__(self, path: Path | str, kind: str):
+        self.path, self.kind = path, kind  # the file, or a few named together ("a or b")
 
     def __enter__(self):
         return self
@@ -158,7 +157,7 @@ def reads(kind: str, *names: str):
         @functools.wraps(fn)
         def builder(out, *args, **kwargs):
             files = " or ".join(str(Path(out) / n) for n in names if (Path(out) / n).exists()) or str(out)
-            with reading(Path(files), kind):
+            with reading(files, kind):
                 return fn(out, *args, **kwargs)
 
         return builder

@@ -100,7 +100,7 @@ def lanes_width(text: str | None = None) -> int:
     if not text:
         return 8
     if not text.isdigit() or not 1 <= int(text) <= 256:
-        raise LimitError(f"AUVBENCH_LANES: expected {VARIABLES['AUVBENCH_LANES'].split(' (')[0]}, got {text!r}")
+        raise LimitError(f"AUVBENCH_LANES: expected an integer from 1 to 256, got {text!r}")
     return int(text)
 
 

@@ -208,11 +208,10 @@ def _screen_png(path: Path, factor: int = 2) -> bytes:
 
     from PIL import Image  # a dependency of matplotlib
 
-    from auvbench.core import limits
     from auvbench.core.errors import ResultsError
     from auvbench.core.io import read_bytes
 
-    with Image.open(io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))) as img:
+    with Image.open(io.BytesIO(read_bytes(path, "RESULT_MB", ResultsError))) as img:
         buf = io.BytesIO()
         img.reduce(factor).save(buf, format="PNG", optimize=True)
     return buf.getvalue()

@@ -52,11 +52,10 @@ def _read_table(path: Path):
 
     import pandas as pd
 
-    from auvbench.core import limits
     from auvbench.core.errors import ResultsError
     from auvbench.core.io import read_bytes
 
-    raw = io.BytesIO(read_bytes(path, limits.value("RESULT_MB"), ResultsError))
+    raw = io.BytesIO(read_bytes(path, "RESULT_MB", ResultsError))
     return pd.read_parquet(raw) if path.suffix == ".parquet" else pd.read_csv(raw)
 
 

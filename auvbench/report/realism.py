@@ -20,7 +20,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.core.jsonfile import read_json, reads
+from auvbench.core.jsonfile import read_json, reading
 from auvbench.model.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
 from auvbench.report.antiwindup import remedy_sentence
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
@@ -230,15 +230,19 @@ def judged_claims(by_key, case: str, study: Study | None) -> list[dict[str, Any]
     return rows
 
 
-@reads("tuning summary", "realism/tuned/summary.json", "remus/tuned/summary.json")
 def tuned_blocks(out: Path, where: Path = TUNED, title: str = "Gains tuned under realism") -> list[tuple[str, Any]]:
-    """The held-out table and rankings of an equal-budget tuning stored at <out>/<where> (summary.json)."""
-    import pandas as pd
-
+    """The held-out table and rankings of an equal-budget tuning stored at <out>/<where> (summary.json); a
+    missing key or wrong shape in it is that file's damage, in one line."""
     path = Path(out) / where
     if not path.is_file():
         return []
-    t = read_json(path, {"type": "object"}, "tuning summary")
+    with reading(path, "tuning summary"):
+        return _tuned_table(read_json(path, {"type": "object"}, "tuning summary"), where, title)
+
+
+def _tuned_table(t: dict[str, Any], where: Path, title: str) -> list[tuple[str, Any]]:
+    import pandas as pd
+
     h = t.get("heldout")
     if not h:
         return []

@@ -35,7 +35,6 @@ from typing import Any
 
 import numpy as np
 
-from auvbench.core import limits
 from auvbench.core.errors import ResultsError
 from auvbench.core.io import (
     WriteError,
@@ -222,9 +221,10 @@ def read_run(folder: Path, trajectory: bool = True) -> tuple[dict[str, Any], dic
     return metrics, manifest
 
 
-def _check_trajectory(path: Path, manifest: dict[str, Any]) -> None:
+def _check_trajectory(path: Path, manifest: dict[str, Any]) -> bytes:
+    """trajectory.csv's bytes, checked against the manifest (header, whole rows, row count)."""
     try:
-        raw = read_bytes(path, limits.value("RESULT_MB"), ResultsError)
+        raw = read_bytes(path, "RESULT_MB", ResultsError)
     except ResultsError as exc:
         raise _damaged(path, str(exc).removeprefix(f"{path}: ")) from None
     header = ",".join(manifest["columns"]).encode()
@@ -235,6 +235,7 @@ def _check_trajectory(path: Path, manifest: dict[str, Any]) -> None:
     rows = raw.count(b"\n") - 1
     if rows != manifest["rows"]:
         raise _damaged(path, f"{rows} rows, but the manifest says {manifest['rows']}")
+    return raw
 
 
 def run_folders(out: Path) -> list[Path]:
@@ -277,8 +278,8 @@ def read_trajectory(out: Path, scenario: str, method: str):
         raise ResultsError(
             f"{folder / 'trajectory.csv'}: no such trajectory; run `auvbench run {scenario} --method {method}` first"
         )
-    _, manifest = read_run(folder)
-    df = pd.read_csv(folder / "trajectory.csv")
+    _, manifest = read_run(folder, trajectory=False)
+    df = pd.read_csv(io.BytesIO(_check_trajectory(folder / "trajectory.csv", manifest)))  # read once, checked
     if not all(pd.api.types.is_numeric_dtype(t) for t in df.dtypes):
         raise _damaged(folder / "trajectory.csv", "a value is not a number")
     return df

@@ -22,11 +22,14 @@ The scoreboard holds no time or machine facts, so it is bit-identical whatever t
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from auvbench._version import __version__
+from auvbench.core.errors import ResultsError
+from auvbench.core.jsonfile import read_json
 from auvbench.core.metrics import TARGET_KEYS, TARGETS
 from auvbench.studies import aggregate as agg
 from auvbench.studies.stats import cvar, wilson
@@ -308,11 +311,6 @@ def read_scoreboard(path) -> dict[str, Any]:
     """A scoreboard.json (its path, or the folder holding it), checked against json_schema() and for the
     agreements a schema cannot state (every row's family and method declared, one probability of
     improvement per method pair, one profile per method); a one-line ResultsError naming the field if not."""
-    from pathlib import Path
-
-    from auvbench.core.errors import ResultsError
-    from auvbench.core.jsonfile import read_json
-
     path = Path(path)
     if path.is_dir():
         path = path / "scoreboard.json"

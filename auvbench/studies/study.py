@@ -26,7 +26,6 @@ from typing import Any
 import numpy as np
 
 from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
-from auvbench.core import limits
 from auvbench.core.errors import ResultsError
 from auvbench.core.io import atomic_write_bytes, atomic_write_text, read_text, remove_stale_temporaries, write_json
 from auvbench.core.metrics import METRIC_KEYS
@@ -219,7 +218,7 @@ def _chunk_body(path: Path, task: Task) -> tuple[str | None, str]:
     if not path.exists():
         return None, "missing"
     try:
-        text = read_text(path, limits.value("RESULT_MB"), ResultsError)
+        text = read_text(path, "RESULT_MB", ResultsError)
     except ResultsError as exc:
         return None, str(exc).removeprefix(f"{path}: ")
     head, _, body = text.partition("\n")

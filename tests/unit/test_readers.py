@@ -30,13 +30,14 @@ def test_read_bytes_refuses_what_is_not_a_regular_file(tmp_path):
         io.read_bytes(tmp_path / "absent")
 
 
-def test_read_bytes_counts_the_size_while_reading(tmp_path):
+def test_read_bytes_counts_the_size_while_reading(tmp_path, monkeypatch):
+    monkeypatch.setenv("AUVBENCH_MAX_RESULT_MB", "0.001")
     path = tmp_path / "f"
     path.write_bytes(b"x" * 1000)
-    assert io.read_bytes(path, limit_mb=0.001) == b"x" * 1000  # exactly the limit is allowed
+    assert io.read_bytes(path, "RESULT_MB") == b"x" * 1000  # exactly the limit is allowed
     path.write_bytes(b"x" * 1001)
     with pytest.raises(limits.LimitError, match=r"more than 0.001 MB \(in a stored result file read back\), the limit"):
-        io.read_bytes(path, limit_mb=0.001)
+        io.read_bytes(path, "RESULT_MB")
 
 
 def _depth(obj) -> int:
