@@ -25,6 +25,36 @@ def did_you_mean(name: str, known) -> str:
     return f" (did you mean '{hint[0]}'?)" if hint else ""
 
 
+def _keys(loc: tuple[Any, ...], model: type[BaseModel]) -> tuple[tuple[Any, ...], Any]:
+    """The keys of a pydantic location, without the tags it adds inside a discriminated union (a law's
+    `type`: ``controller.backstepping.k_u`` is the file's ``controller.k_u``), and the model class at its
+    end (None where the schema has none)."""
+    keys: list[Any] = []
+    cls: Any = model
+    tagged = None  # {tag: member} of the field just passed, if it is a discriminated union
+    for part in loc:
+        if tagged is not None and part in tagged:
+            cls, tagged = tagged[part], None
+            continue
+        keys.append(part)
+        tagged = None
+        if isinstance(part, int) or not (isinstance(cls, type) and issubclass(cls, BaseModel)):
+            continue
+        field = cls.model_fields.get(part)
+        if field is None:
+            cls = None
+            continue
+        if field.discriminator is not None:
+            members = getattr(field.annotation, "__args__", ())
+            tagged = {_tag(m, field.discriminator): m for m in members}
+        cls = _model_in(field.annotation)
+    return tuple(keys), cls
+
+
+def _tag(member: Any, discriminator: str) -> Any:
+    return getattr(member.model_fields[discriminator].annotation, "__args__", (None,))[0]
+
+
 def _loc(parts: tuple[Any, ...]) -> str:
     out = ""
     for p in parts:
@@ -50,7 +80,8 @@ _OPERATORS = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<",
 
 def format_error(source: str, err: dict[str, Any], model: type[BaseModel]) -> str:
     """One pydantic error as one line."""
-    loc, kind, given = _loc(err["loc"]), err["type"], err.get("input")
+    keys = _keys(err["loc"], model)[0]
+    loc, kind, given = _loc(keys), err["type"], err.get("input")
     if kind == "extra_forbidden":
         return f"{source}: {loc}: unknown key{_key_hint(err['loc'], model)}"
     if kind == "missing":
@@ -69,14 +100,7 @@ def format_error(source: str, err: dict[str, Any], model: type[BaseModel]) -> st
 
 def _key_hint(loc: tuple[Any, ...], model: type[BaseModel]) -> str:
     """' (did you mean X?)' for a misspelt key, looking up the keys the schema allows at loc."""
-    cls: Any = model
-    for part in loc[:-1]:
-        if isinstance(part, int) or not (isinstance(cls, type) and issubclass(cls, BaseModel)):
-            continue
-        field = cls.model_fields.get(part)
-        if field is None:
-            return ""
-        cls = _model_in(field.annotation)
+    cls = _keys(loc[:-1], model)[1]
     if not (isinstance(cls, type) and issubclass(cls, BaseModel)):
         return ""
     return did_you_mean(str(loc[-1]), cls.model_fields)

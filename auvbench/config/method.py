@@ -13,15 +13,14 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel
-
 from auvbench.config.files import check_name, overridden, read_source
-from auvbench.config.messages import validate
+from auvbench.config.messages import show, validate
 from auvbench.config.scenario import dump_schedule, parse_schedule
 from auvbench.config.schema import MethodFile
 from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.io import atomic_write_text, dump_yaml
-from auvbench.model.registry import CONTROLLERS, GUIDANCE
+from auvbench.core.spec import LawSpec
+from auvbench.model.registry import CONTROLLERS, GUIDANCE, SCHEDULE_FIELDS
 
 if TYPE_CHECKING:
     from auvbench.model import environment as env
@@ -29,59 +28,102 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class Method:
-    """A validated method: guidance and controller types, every parameter resolved to its value."""
+    """A validated method: guidance and controller types and their specs, every parameter resolved."""
 
     name: str
     source: str
     description: str
     guidance: str
-    guidance_params: dict[str, float]
+    guidance_spec: LawSpec  # the law's declaration (auvbench.model.registry), validated, defaults filled
     controller: str
-    controller_params: dict[str, Any]
+    controller_spec: LawSpec
     frame: str
     sgn: str
     thrust_limits: dict[str, float | None]
     thrust: dict[str, env.Schedule]  # open-loop thrust channels ("thrust.X", ...), empty otherwise
-    resolved: dict[str, Any]
+    schedules: dict[str, Any] = field(default_factory=dict)  # open loop: its schedules as given, for the record
     search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
     thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
     actuator_time_constant: float = 0.05
     law_folder: str | None = None  # a python law: the absolute folder its module is imported from first
     observer_input: str = "achieved"  # variant: what the NDO is told the plant received
     direct: bool = False  # open loop on a fin vehicle: the thrust channels carry rpm and fin angles
+    provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
+
+    @property
+    def guidance_params(self) -> dict[str, Any]:
+        """The guidance law's parameters, {name: value} in declaration order."""
+        return _params(self.guidance_spec, ())
+
+    @property
+    def controller_params(self) -> dict[str, Any]:
+        """The controller's parameters, {name: value} in declaration order (its schedules apart)."""
+        return _params(self.controller_spec, SCHEDULE_FIELDS)
+
+    @property
+    def resolved(self) -> dict[str, Any]:
+        """The method as run, every parameter resolved: what results record and caches are keyed by."""
+        variants: dict[str, Any] = {"frame": self.frame, "sgn": self.sgn}
+        out: dict[str, Any] = {
+            "method": self.name,
+            "description": self.description,
+            "guidance": {"type": self.guidance, **self.guidance_params},
+            "controller": {"type": self.controller, **self.controller_params, **self.schedules},
+            "variants": variants,
+            "thrust_limits": self.thrust_limits,
+        }
+        if any(v is not None for v in self.thrust_rates.values()):
+            out.update(thrust_rates=self.thrust_rates, actuator_time_constant=self.actuator_time_constant)
+        if self.observer_input != "achieved":  # recorded where it differs from the default
+            variants["observer_input"] = self.observer_input
+        if self.provenance:
+            out["provenance"] = self.provenance
+        return out
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
-        g, c = dict(self.guidance_params), dict(self.controller_params)
-        if isinstance(c.get("params"), dict):
-            c["params"] = dict(c["params"])
+        g, c = {}, {}
+        own = dict(self.controller_spec.params) if self.controller == "python" else None
         for name, value in values.items():
             for key in self.search[name]["keys"]:
                 section, param = key.split(".", 1)
                 if section == "controller" and param.startswith("params."):
-                    c["params"][param.split(".", 1)[1]] = float(value)  # a python law's own gain
+                    own[param.split(".", 1)[1]] = float(value)  # a python law's own gain
                 else:
                     (g if section == "guidance" else c)[param] = float(value)
-        resolved = {
-            **self.resolved,
-            "guidance": {**self.resolved["guidance"], **g},
-            "controller": {**self.resolved["controller"], **c},
-        }
-        return replace(self, guidance_params=g, controller_params=c, resolved=resolved)
+        if own is not None and own != self.controller_spec.params:
+            c["params"] = own
+        return replace(
+            self,
+            guidance_spec=self.guidance_spec.model_copy(update=g),
+            controller_spec=self.controller_spec.model_copy(update=c),
+        )
 
 
-def _resolve_params(spec: BaseModel, allowed: dict[str, Any], source: str, section: str, kind: str):
-    """The parameters of one section: those given, checked against the type's list, and the defaults."""
-    out = dict(allowed)
-    for key in spec.model_fields_set - {"type"}:
+def _params(spec: LawSpec, skip: tuple[str, ...]) -> dict[str, Any]:
+    return {k: getattr(spec, k) for k in type(spec).model_fields if k != "type" and k not in skip}
+
+
+def _check_law(raw: Any, section: str, registry: dict, source: str) -> None:
+    """A guidance or controller section's type and keys against its registry, in one line each (the
+    values are checked by the law's declaration next)."""
+    if not isinstance(raw, dict):
+        return  # pydantic names what a section must be
+    if "type" not in raw:
+        raise ConfigError(f"{source}: {section}.type: missing required key")
+    kind = raw["type"]
+    if not isinstance(kind, str) or kind not in registry:
+        raise ConfigError(f"{source}: {section}.type: expected one of {', '.join(registry)}, got {show(kind)}")
+    allowed = registry[kind].defaults
+    known = {k for law in registry.values() for k in law.defaults}  # a key no law takes: pydantic's hint
+    for key, value in raw.items():
+        if key == "type" or key not in known:
+            continue
         if key not in allowed:
             takes = ", ".join(allowed) or "no parameters"
             raise ConfigError(f"{source}: {section}.{key}: not a parameter of '{kind}' (it takes: {takes})")
-        value = getattr(spec, key)
         if value is None:
             raise ConfigError(f"{source}: {section}.{key}: expected a value, got null")
-        out[key] = value
-    return out
 
 
 #: An open-loop `commands:` key -> its schedule channel and the factor to SI (rpm; degrees to radians).
@@ -92,13 +134,13 @@ COMMAND_CHANNELS = {
 }
 
 
-def _thrust(cparams: dict[str, Any], gtype: str, source: str):
+def _thrust(spec: LawSpec, gtype: str, source: str):
     """The open-loop controller's schedules (it takes guidance 'none'): forces (`thrust`), or actuator
     commands (`commands`: rpm and fin angles in SI, carried in the same channels), and the schedules as given
     (their record in the resolved configuration) under "thrust" or "commands"."""
     from auvbench.model import environment as env
 
-    tspec, cspec = cparams.pop("thrust"), cparams.pop("commands")
+    tspec, cspec = spec.thrust, spec.commands
     if (tspec is None) == (cspec is None):
         raise ConfigError(
             f"{source}: controller: an 'open-loop' controller takes one of `thrust` (forces) or `commands` "
@@ -159,60 +201,40 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
 
     data, source_name, path = read_source(ref, "methods", "method")
     data, source = overridden(data, overrides, source_name)
+    if isinstance(data, dict):
+        _check_law(data.get("guidance"), "guidance", GUIDANCE, source)
+        _check_law(data.get("controller"), "controller", CONTROLLERS, source)
     spec: MethodFile = validate(MethodFile, data, source)
 
-    gtype = spec.guidance.type
-    if gtype not in GUIDANCE:
-        raise ConfigError(f"{source}: guidance.type: expected one of {', '.join(GUIDANCE)}, got {gtype!r}")
-    gparams = _resolve_params(spec.guidance, GUIDANCE[gtype].defaults, source, "guidance", gtype)
-    ctype = spec.controller.type
-    if ctype not in CONTROLLERS:
-        raise ConfigError(f"{source}: controller.type: expected one of {', '.join(CONTROLLERS)}, got {ctype!r}")
-    cparams = _resolve_params(spec.controller, CONTROLLERS[ctype].defaults, source, "controller", ctype)
-    thrust, record = _thrust(cparams, gtype, source) if ctype == "open-loop" else ({}, {})
+    gtype, ctype = spec.guidance.type, spec.controller.type
+    gparams, cparams = _params(spec.guidance, ()), _params(spec.controller, SCHEDULE_FIELDS)
+    thrust, record = _thrust(spec.controller, gtype, source) if ctype == "open-loop" else ({}, {})
     law_folder = None
     if ctype == "python":
         law_folder = str((path.parent / cparams["path"]).resolve())
         _check_entry(cparams["entry"], law_folder, source)
     search = _search(spec, gparams, cparams, ctype, source)
-    limits = spec.thrust_limits.model_dump()
-    rates = spec.thrust_rates.model_dump()
     name = check_name(spec.name, source) if spec.name is not None else check_name(path.stem, source, path)
-    controller = {"type": ctype, **cparams}
-    controller.update(record)
-    resolved = {
-        "method": name,
-        "description": spec.description,
-        "guidance": {"type": gtype, **gparams},
-        "controller": controller,
-        "variants": spec.variants.model_dump(exclude={"observer_input"}),
-        "thrust_limits": limits,
-    }
-    if any(v is not None for v in rates.values()):
-        resolved.update(thrust_rates=rates, actuator_time_constant=spec.actuator_time_constant)
-    if spec.variants.observer_input != "achieved":  # recorded where it differs from the default
-        resolved["variants"]["observer_input"] = spec.variants.observer_input
-    if spec.provenance:
-        resolved["provenance"] = spec.provenance
     return Method(
         name=name,
         source=str(path),
         description=spec.description,
         guidance=gtype,
-        guidance_params=gparams,
+        guidance_spec=spec.guidance,
         controller=ctype,
-        controller_params=cparams,
+        controller_spec=spec.controller,
         frame=spec.variants.frame,
         sgn=spec.variants.sgn,
-        thrust_limits=limits,
+        thrust_limits=spec.thrust_limits.model_dump(),
         thrust=thrust,
-        resolved=resolved,
+        schedules=record,
         search=search,
-        thrust_rates=rates,
+        thrust_rates=spec.thrust_rates.model_dump(),
         actuator_time_constant=spec.actuator_time_constant,
         law_folder=law_folder,
         observer_input=spec.variants.observer_input,
         direct="commands" in record,
+        provenance=spec.provenance,
     )
 
 

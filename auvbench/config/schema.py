@@ -6,42 +6,17 @@ editors. What depends on registries or on several keys at once is checked by the
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, TypeAdapter
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
+from auvbench.core.spec import PieceSpec, Positive, ScheduleSpec, Strict, TermSpec
+from auvbench.model.registry import CONTROLLERS, GUIDANCE
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False, frozen=True, validate_default=True)
-
-
-def _number_to_schedule(value: Any) -> Any:
-    """A plain number as a schedule means a constant for all time."""
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return [{"start": 0.0, "terms": [{"kind": "const", "a": value}]}]
-    return value
+__all__ = ["PieceSpec", "TermSpec"]
 
 
-Positive = Annotated[float, Field(gt=0.0)]
-
-
-class TermSpec(_Strict):
-    kind: Literal["const", "sin", "cos", "gauss-markov"]
-    a: float
-    omega: float | None = None
-    phi: float | None = None
-    tau: Positive | None = None  # gauss-markov: correlation time (s)
-    bound: Positive | None = None  # gauss-markov: |value| <= bound
-    seed: Annotated[int, Field(ge=0)] | None = None  # gauss-markov
-    step: Positive | None = None  # gauss-markov: sampling grid (s), default 0.1
-
-
-class PieceSpec(_Strict):
-    start: Annotated[float, Field(ge=0.0)]
-    terms: list[TermSpec]
-
-
-ScheduleSpec = Annotated[list[PieceSpec], BeforeValidator(_number_to_schedule)]
+_Strict = Strict  # the base of every file section (auvbench.core.spec)
 
 
 class CurrentSpec(_Strict):
@@ -56,20 +31,6 @@ class DisturbanceSpec(_Strict):
     w: ScheduleSpec = 0.0
     q: ScheduleSpec = 0.0
     r: ScheduleSpec = 0.0
-
-
-class ThrustSpec(_Strict):
-    X: ScheduleSpec = 0.0
-    M: ScheduleSpec = 0.0
-    N: ScheduleSpec = 0.0
-
-
-class CommandsSpec(_Strict):
-    """Open-loop actuator commands of a fin vehicle (scenarios with `actuators: vehicle`)."""
-
-    rpm: ScheduleSpec = 0.0
-    delta_s_deg: ScheduleSpec = 0.0
-    delta_r_deg: ScheduleSpec = 0.0
 
 
 class InitialSpec(_Strict):
@@ -152,44 +113,10 @@ class ScenarioFile(_Strict):
     limits: LimitsSpec = LimitsSpec()
 
 
-class GuidanceSpec(_Strict):
-    type: str
-    k_alpha: float | None = None
-    k_beta: float | None = None
-    k_ct: float | None = None
-    k_cu: float | None = None
-    projection: Positive | None = None
-    leakage: Annotated[float, Field(ge=0.0)] | None = None
-    freeze_on_saturation: bool | None = None
-    lookahead: Positive | None = None
-    sigma_y: float | None = None
-    sigma_z: float | None = None
-
-
-class ControllerSpec(_Strict):
-    type: str
-    observer: bool | None = None
-    k_b: float | None = None
-    k_1: float | None = None
-    k_theta: float | None = None
-    k_psi: float | None = None
-    k_u: float | None = None
-    k_q: float | None = None
-    k_r: float | None = None
-    h_1: float | None = None
-    h_2: float | None = None
-    h_3: float | None = None
-    k_delta_1: float | None = None
-    k_delta_2: float | None = None
-    k_delta_3: float | None = None
-    epsilon: Positive | None = None
-    T_f: Positive | None = None
-    u_d: float | None = None
-    thrust: ThrustSpec | None = None
-    commands: CommandsSpec | None = None  # open-loop: rpm and fin angles instead of forces
-    entry: str | None = None  # python controllers: "package.module:factory"
-    path: str | None = None  # python controllers: folder of the entry's module, relative to the method file
-    params: dict[str, float | int | bool | str | list[float]] | None = None  # passed to the factory
+#: A method's guidance and controller sections: one declaration per law (auvbench.model.registry), told
+#: apart by `type`.
+GuidanceSpec = Annotated[Union[tuple(g.spec for g in GUIDANCE.values())], Field(discriminator="type")]  # noqa: UP007
+ControllerSpec = Annotated[Union[tuple(c.spec for c in CONTROLLERS.values())], Field(discriminator="type")]  # noqa: UP007
 
 
 class VariantsSpec(_Strict):

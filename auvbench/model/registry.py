@@ -2,8 +2,11 @@
 with its engine code, its method- or scenario-file parameters and their defaults, and its description.
 
 Nothing here imports numba (the equations live in the laws' own modules, which import this one), so the
-config layer reads it at import and a registry is one entry in one place. A new law: its equations in its
-module, its entry here, its gains in its engine record (guidance.GuidanceParams, control.ControlParams).
+config layer reads it at import and a registry is one entry in one place. Each guidance law and
+controller declares its parameters once, as a pydantic model per ``type``; the method-file schema, the
+defaults, the engine record (:data:`GuidanceParams`, :data:`ControlParams`) and the lanes engine's packing
+are generated from it (:mod:`auvbench.core.spec`). A new law: its equations in its module, its class and
+its entry here. A new gain: one line in its law's class.
 """
 
 from __future__ import annotations
@@ -12,9 +15,27 @@ import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+
+from auvbench.core.spec import (
+    GAIN,
+    LawSpec,
+    NonNegative,
+    Positive,
+    ScheduleSpec,
+    Strict,
+    To,
+    record_of,
+    record_type,
+)
+
+
+def defaults(spec: type[LawSpec]) -> dict[str, Any]:
+    """A law's parameters and their defaults, in declaration order."""
+    return {k: f.default for k, f in spec.model_fields.items() if k != "type"}
+
 
 # ------------------------------------------------------------------------------------ guidance laws
 
@@ -23,39 +44,83 @@ LOS = 1
 ILOS = 2
 ALOS = 3
 
-
-@dataclass(frozen=True)
-class GuidanceLaw:
-    """A registered guidance law: engine code, method-file parameters with their defaults, description."""
-
-    code: int
-    defaults: dict[str, float | None]
-    description: str
+#: LOS/ILOS constant look-ahead: vehicle lengths in the file, metres in the record (2.5 L where a law has none:
+#: the look-ahead signal a run without one reports)
+LOOKAHEAD = To("delta", per_length=True, absent=2.5)
 
 
-GUIDANCE: dict[str, GuidanceLaw] = {
-    "none": GuidanceLaw(NONE, {}, "theta_d = theta_f, psi_d = psi_f (open-loop runs: errors are still reported)"),
-    "los": GuidanceLaw(LOS, {"lookahead": 2.5}, "line of sight, constant look-ahead in vehicle lengths"),
-    "ilos": GuidanceLaw(
-        ILOS, {"lookahead": 2.5, "sigma_y": 0.3, "sigma_z": 0.3}, "integral LOS (Borhaug-Caharija form)"
-    ),
+class NoGuidance(LawSpec):
+    """theta_d = theta_f, psi_d = psi_f (open-loop runs: errors are still reported)"""
+
+    type: Literal["none"]
+
+
+class LosGuidance(LawSpec):
+    """line of sight, constant look-ahead in vehicle lengths"""
+
+    type: Literal["los"]
+    lookahead: Annotated[Positive, LOOKAHEAD] = 2.5
+
+
+class IlosGuidance(LawSpec):
+    """integral LOS (Borhaug-Caharija form)"""
+
+    type: Literal["ilos"]
+    lookahead: Annotated[Positive, LOOKAHEAD] = 2.5
+    sigma_y: Annotated[float, GAIN] = 0.3
+    sigma_z: Annotated[float, GAIN] = 0.3
+
+
+class AlosGuidance(LawSpec):
+    """adaptive LOS, eqs (11), (12), (16)"""
+
+    type: Literal["alos"]
+    k_alpha: Annotated[float, GAIN] = 0.5
+    k_beta: Annotated[float, GAIN] = 0.5
+    k_ct: Annotated[float, GAIN] = 1.0
+    k_cu: Annotated[float, GAIN] = 1.0
     # the anti-windup remedies of eq. (16), each off by default so the paper's law stays as printed:
     # projection: bound (rad) of the ALOS estimates; leakage: sigma (1/s) of a sigma-modification;
     # freeze_on_saturation: conditional integration (alpha_hat while the pitch input saturates, beta_hat yaw)
-    "alos": GuidanceLaw(
-        ALOS,
-        {
-            "k_alpha": 0.5,
-            "k_beta": 0.5,
-            "k_ct": 1.0,
-            "k_cu": 1.0,
-            "projection": None,
-            "leakage": 0.0,
-            "freeze_on_saturation": False,
-        },
-        "adaptive LOS, eqs (11), (12), (16)",
-    ),
+    projection: Annotated[Positive | None, To("alos_bound", off=math.inf, absent=math.inf)] = None
+    leakage: Annotated[NonNegative, GAIN] = 0.0
+    freeze_on_saturation: Annotated[bool, To("freeze")] = False
+
+
+@dataclass(frozen=True)
+class Law:
+    """A registered guidance law or controller: its engine code and its declaration (parameters, defaults,
+    description)."""
+
+    code: int
+    spec: type[LawSpec]
+
+    @property
+    def defaults(self) -> dict[str, Any]:
+        return defaults(self.spec)
+
+    @property
+    def description(self) -> str:
+        return self.spec.__doc__
+
+
+GuidanceLaw = Controller = Law
+
+GUIDANCE: dict[str, GuidanceLaw] = {
+    "none": GuidanceLaw(NONE, NoGuidance),
+    "los": GuidanceLaw(LOS, LosGuidance),
+    "ilos": GuidanceLaw(ILOS, IlosGuidance),
+    "alos": GuidanceLaw(ALOS, AlosGuidance),
 }
+
+#: What the engine needs of a guidance law (m, rad): its code, the vehicle length L (the ALOS look-ahead unit
+#: of eq. 12), then every field the laws mark (generated: a new gain is its line in its law's class).
+GuidanceParams = record_type("GuidanceParams", ("code",), ("l",), [g.spec for g in GUIDANCE.values()], module=__name__)
+
+
+def guidance_record(name: str, spec: LawSpec, length: float) -> GuidanceParams:
+    """The engine record of a law from its validated spec; look-aheads scale by the vehicle length."""
+    return record_of(GuidanceParams, spec, {"code": GUIDANCE[name].code, "l": length}, length)
 
 
 # ------------------------------------------------------------------------------------ controllers
@@ -63,54 +128,96 @@ GUIDANCE: dict[str, GuidanceLaw] = {
 BACKSTEPPING = 0
 SCHEDULE = 1  # the inputs come from the thrust channels: an open-loop schedule, or a user law's outputs
 
-
-@dataclass(frozen=True)
-class Controller:
-    """A registered controller: engine code, method-file parameters with their defaults, description."""
-
-    code: int
-    defaults: dict[str, Any]
-    description: str
+SGN_TANH = 0
+SGN_SIGN = 1
+SGN_VARIANTS = {"tanh": SGN_TANH, "sign": SGN_SIGN}
 
 
-#: SPEC §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none).
-BACKSTEPPING_DEFAULTS: dict[str, float | bool] = {
-    "observer": True,
-    "k_b": 1.0,
-    "k_1": 1.0,
-    "k_theta": 2.0,
-    "k_psi": 4.0,
-    "k_u": 1.0,
-    "k_q": 1.0,
-    "k_r": 2.0,
-    "h_1": 5.0,
-    "h_2": 5.0,
-    "h_3": 5.0,
-    "k_delta_1": 0.01,
-    "k_delta_2": 0.01,
-    "k_delta_3": 0.01,
-    "epsilon": 0.05,
-    "T_f": 0.05,
-    "u_d": 1.8,
-}
+class Backstepping(LawSpec):
+    """backstepping sliding mode, eqs (15), (20)-(35)"""
+
+    # SPEC §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none)
+    type: Literal["backstepping"]
+    observer: Annotated[bool, To(shared=True, absent=False)] = True  # the NDO of eqs (20)-(22)
+    k_b: Annotated[float, GAIN] = 1.0  # eq. (15)
+    k_1: Annotated[float, GAIN] = 1.0
+    k_theta: Annotated[float, GAIN] = 2.0
+    k_psi: Annotated[float, GAIN] = 4.0
+    k_u: Annotated[float, GAIN] = 1.0
+    k_q: Annotated[float, GAIN] = 1.0
+    k_r: Annotated[float, GAIN] = 2.0
+    h_1: Annotated[float, GAIN] = 5.0  # observer gains
+    h_2: Annotated[float, GAIN] = 5.0
+    h_3: Annotated[float, GAIN] = 5.0
+    k_delta_1: Annotated[float, GAIN] = 0.01
+    k_delta_2: Annotated[float, GAIN] = 0.01
+    k_delta_3: Annotated[float, GAIN] = 0.01
+    epsilon: Annotated[Positive, To(absent=0.05)] = 0.05
+    T_f: Annotated[Positive, GAIN] = 0.05  # command filters (s)
+    u_d: Annotated[float, GAIN] = 1.8
+
+
+class ThrustSpec(Strict):
+    X: ScheduleSpec = 0.0
+    M: ScheduleSpec = 0.0
+    N: ScheduleSpec = 0.0
+
+
+class CommandsSpec(Strict):
+    """Open-loop actuator commands of a fin vehicle (scenarios with `actuators: vehicle`)."""
+
+    rpm: ScheduleSpec = 0.0
+    delta_s_deg: ScheduleSpec = 0.0
+    delta_r_deg: ScheduleSpec = 0.0
+
+
+class OpenLoop(LawSpec):
+    """a fixed schedule of forces (`thrust`) or of rpm and fin angles (`commands`): the plant on its own"""
+
+    # it still moves the virtual target (k_b, k_1 of eq. 15) and needs T_f for its command filters
+    type: Literal["open-loop"]
+    thrust: ThrustSpec | None = None
+    commands: CommandsSpec | None = None  # rpm and fin angles instead of forces
+    T_f: Annotated[Positive, GAIN] = 0.05
+    k_b: Annotated[float, GAIN] = 1.0
+    k_1: Annotated[float, GAIN] = 1.0
+
+
+class PythonLaw(LawSpec):
+    """a user's law (plugins); `path`: the folder its module is imported from, relative to the method file"""
+
+    # the benchmark still moves the virtual target (k_b, k_1) and runs the chosen guidance and command
+    # filters (T_f); the law turns them into X, M, N
+    type: Literal["python"]
+    entry: str | None = None  # "package.module:factory"
+    params: dict[str, float | int | bool | str | list[float]] = {}  # passed to the factory
+    path: str = "."
+    T_f: Annotated[Positive, GAIN] = 0.05
+    k_b: Annotated[float, GAIN] = 1.0
+    k_1: Annotated[float, GAIN] = 1.0
+
+
+#: A controller's fields that hold its input schedules (open loop), kept apart from its parameters.
+SCHEDULE_FIELDS = ("thrust", "commands")
+
 
 CONTROLLERS: dict[str, Controller] = {
-    "backstepping": Controller(BACKSTEPPING, BACKSTEPPING_DEFAULTS, "backstepping sliding mode, eqs (15), (20)-(35)"),
-    # open-loop applies a thrust schedule (or, on a fin vehicle, rpm and fin schedules) and needs T_f for its
-    # command filters
-    "open-loop": Controller(
-        SCHEDULE,
-        {"thrust": None, "commands": None, "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
-        "a fixed schedule of forces (`thrust`) or of rpm and fin angles (`commands`): the plant on its own",
-    ),
-    # a user's law (auvbench.model.plugins): the benchmark still moves the virtual target (k_b, k_1 of eq 15) and
-    # runs the chosen guidance and command filters (T_f); the law turns them into X, M, N
-    "python": Controller(
-        SCHEDULE,
-        {"entry": None, "params": {}, "path": ".", "T_f": 0.05, "k_b": 1.0, "k_1": 1.0},
-        "a user's law (plugins); `path`: the folder its module is imported from, relative to the method file",
-    ),
+    "backstepping": Controller(BACKSTEPPING, Backstepping),
+    "open-loop": Controller(SCHEDULE, OpenLoop),
+    "python": Controller(SCHEDULE, PythonLaw),
 }
+BACKSTEPPING_DEFAULTS = defaults(Backstepping)
+
+#: What the engine needs of a controller (SI units): its code, the sign variant, then every field the
+#: controllers mark (generated).
+ControlParams = record_type(
+    "ControlParams", ("code", "sgn"), (), [c.spec for c in CONTROLLERS.values()], module=__name__
+)
+
+
+def control_record(name: str, spec: LawSpec, sgn: str) -> ControlParams:
+    """The engine record of a controller from its validated spec and the `sgn` variant."""
+    return record_of(ControlParams, spec, {"code": CONTROLLERS[name].code, "sgn": SGN_VARIANTS[sgn]})
 
 
 # ------------------------------------------------------------------------------------ paths

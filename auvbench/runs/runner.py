@@ -47,8 +47,8 @@ from auvbench.model import environment as env
 from auvbench.model import sensors as nav
 from auvbench.model.actuators import ACTUATIONS, FINS, NO_FINS, RHO, fins_model
 from auvbench.model.actuators.forces import actuator_params
-from auvbench.model.control import control_params
-from auvbench.model.guidance import guidance_params
+from auvbench.model.control import control_record
+from auvbench.model.guidance import guidance_record
 from auvbench.model.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.model.plants import GRAVITY, NO_REMUS, PLANTS
 from auvbench.model.plants.remus100 import remus_model
@@ -61,8 +61,8 @@ from auvbench.sim.closed_loop import OBSERVER_INPUTS
 def method_params(method: Method, vehicle) -> engine.MethodParams:
     """The engine record of a validated method; look-ahead distances are scaled by the vehicle length."""
     return engine.MethodParams(
-        guidance=guidance_params(method.guidance, method.guidance_params, vehicle.L),
-        control=control_params(method.controller, method.controller_params, method.sgn),
+        guidance=guidance_record(method.guidance, method.guidance_spec, vehicle.L),
+        control=control_record(method.controller, method.controller_spec, method.sgn),
         actuators=actuator_params(method.thrust_limits, method.thrust_rates, method.actuator_time_constant),
         frame=FRAMES[method.frame],
         observer_input=OBSERVER_INPUTS[method.observer_input],

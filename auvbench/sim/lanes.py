@@ -55,7 +55,7 @@ from auvbench.sim.engine import (
     limit_failure,
     record_step,
 )
-from auvbench.sim.soa import WIDTH, lane
+from auvbench.sim.soa import WIDTH, lane, values
 
 #: A chunk runs on lanes (``--engine auto``) when it holds at least this many runs of one method.
 MIN_RUNS = 4
@@ -68,13 +68,10 @@ ENGINES = ("auto", "scalar", "lanes")  # the CLI's --engine (checked in cli_base
 @kernel
 def lane_vehicle(p) -> Vehicle:
     """A lane's simulated vehicle from its column p (one row per Vehicle field)."""
-    return Vehicle(
-        p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12], p[13], p[14], p[15],
-        p[16], p[17], p[18], p[19], p[20], p[21], p[22], p[23], p[24], p[25],
-    )  # fmt: skip
+    return Vehicle(*values(p, N_VEHICLE))
 
 
-assert len(Vehicle._fields) == 26, "lane_vehicle lists every Vehicle field"
+N_VEHICLE = len(Vehicle._fields)
 
 
 @kernel
@@ -89,11 +86,16 @@ def lane_problem(pr: cl.Problem, p) -> cl.Problem:
 assert len(cl.Problem._fields) == 13, "lane_problem lists every Problem field"
 
 
-#: A method's gains, which may differ between the lanes of a block (its kinds, actuators and frame may not).
-GUIDANCE_GAINS = GuidanceParams._fields[1:]
-CONTROL_GAINS = ControlParams._fields[3:]
-assert GuidanceParams._fields[:1] == ("code",) and ControlParams._fields[:3] == ("code", "observer", "sgn")
-assert len(GUIDANCE_GAINS) == 11 and len(CONTROL_GAINS) == 16, "lane_method lists every gain"
+#: A method's gains, which may differ between the lanes of a block (its kinds, actuators and frame may not):
+#: the last fields of each record (generated from the laws' declarations, auvbench.core.spec).
+GUIDANCE_GAINS = GuidanceParams.lanes
+CONTROL_GAINS = ControlParams.lanes
+N_GUIDANCE_SHARED = len(GuidanceParams._fields) - len(GUIDANCE_GAINS)
+N_CONTROL_SHARED = len(ControlParams._fields) - len(CONTROL_GAINS)
+N_GUIDANCE_GAINS = len(GUIDANCE_GAINS)
+N_CONTROL_GAINS = len(CONTROL_GAINS)
+assert GuidanceParams._fields[N_GUIDANCE_SHARED:] == GUIDANCE_GAINS
+assert ControlParams._fields[N_CONTROL_SHARED:] == CONTROL_GAINS
 
 
 @kernel
@@ -102,11 +104,8 @@ def lane_method(mp: cl.MethodParams, g) -> cl.MethodParams:
     CONTROL_GAINS)."""
     gp, cp = mp.guidance, mp.control
     return cl.MethodParams(
-        GuidanceParams(gp.code, g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], g[9], g[10]),
-        ControlParams(
-            cp.code, cp.observer, cp.sgn, g[11], g[12], g[13], g[14], g[15], g[16], g[17], g[18], g[19], g[20],
-            g[21], g[22], g[23], g[24], g[25], g[26],
-        ),
+        GuidanceParams(*gp[:N_GUIDANCE_SHARED], *values(g, N_GUIDANCE_GAINS)),
+        ControlParams(*cp[:N_CONTROL_SHARED], *values(g, N_CONTROL_GAINS, N_GUIDANCE_GAINS)),
         mp.actuators, mp.frame, mp.observer_input, mp.direct,
     )  # fmt: skip
 

@@ -49,9 +49,16 @@ def lane(block, l: int, row: int = 0, size: int = -1) -> LaneView:  # noqa: E741
     return LaneView(block[row:] if size < 0 else block[row : row + size], l)
 
 
+def values(view, n: int, start: int = 0) -> tuple:
+    """The ``n`` values of a lane view from ``start`` on, as a tuple (``n`` a constant the compiler knows), to
+    build a record from a lane's column: ``Record(*values(v, len(Record._fields)))``."""
+    return tuple(view[start + j] for j in range(n))
+
+
 if jit.ENABLED:
     from llvmlite import ir
     from numba.core import types
+    from numba.cpython.unsafe.tuple import tuple_setitem
     from numba.extending import (
         intrinsic,
         make_attribute_wrapper,
@@ -105,6 +112,31 @@ if jit.ENABLED:
     @overload(lane)
     def _lane_overload(block, l, row=0, size=-1):  # noqa: E741
         return lambda block, l, row=0, size=-1: _lane(block, l, row, size)
+
+    @intrinsic
+    def _values(typingctx, view, n, start):
+        if not (isinstance(view, LaneViewType) and isinstance(n, types.IntegerLiteral)):
+            return None
+        size = int(n.literal_value)
+        tuple_type = types.UniTuple(view.dtype, size)
+
+        def codegen(context, builder, signature, args):
+            def impl(view, n, start, out):
+                for j in range(n):  # a constant trip count: unrolled into n loads
+                    out = tuple_setitem(out, j, view[start + j])
+                return out
+
+            inner = tuple_type(view, types.intp, types.intp, tuple_type)
+            begin = context.cast(builder, args[2], signature.args[2], types.intp)
+            undefined = context.get_constant_undef(tuple_type)
+            count = context.get_constant(types.intp, size)
+            return context.compile_internal(builder, impl, inner, [args[0], count, begin, undefined])
+
+        return tuple_type(view, n, start), codegen
+
+    @overload(values)
+    def _values_overload(view, n, start=0):
+        return lambda view, n, start=0: _values(view, n, start)
 
     @overload(operator.getitem)
     def _getitem(view, j):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from auvbench.config import load_method, load_scenario
-from auvbench.model.guidance import GUIDANCE, guidance_params, guide
+from auvbench.model.guidance import GUIDANCE, guidance_record, guide
 from auvbench.model.guidance.alos import conditional_integration, leakage
 from auvbench.runs.runner import prepare, run
 
@@ -34,9 +34,9 @@ def test_conditional_integration_freezes_only_when_on_and_saturated():
 
 
 def test_the_alos_law_applies_its_leakage():
-    defaults = GUIDANCE["alos"].defaults
-    plain = guidance_params("alos", defaults, 1.71)
-    leaky = guidance_params("alos", {**defaults, "leakage": 0.2}, 1.71)
+    alos = GUIDANCE["alos"].spec
+    plain = guidance_record("alos", alos(type="alos"), 1.71)
+    leaky = guidance_record("alos", alos(type="alos", leakage=0.2), 1.71)
     args = (0.05, 0.2, 0.0, 0.1, 0.01, 0.02, 0.197, 0.197, 1.5, -0.8)
     a_hat, b_hat = 0.3, -0.2
     *_, a0, b0, _, _ = guide(plain, *args, a_hat, b_hat, 0.0, 0.0)

@@ -20,13 +20,13 @@ _LLVM_OF_GUIDE = """
 import numba
 from numba.core import inline_closurecall as icc
 from auvbench.core import jit_inline
-from auvbench.model.guidance import guide, guidance_params
+from auvbench.model.guidance import GUIDANCE, guide, guidance_record
 calls, inline_ir = [], icc.InlineWorker.inline_ir
 def counted(*a, **k):
     calls.append(1)
     return inline_ir(*a, **k)
 icc.InlineWorker.inline_ir = counted
-gp = guidance_params("alos", {"k_alpha": 0.1, "k_beta": 0.1, "k_ct": 1.0, "k_cu": 1.0}, 2.0)
+gp = guidance_record("alos", GUIDANCE["alos"].spec(type="alos", k_alpha=0.1, k_beta=0.1), 2.0)
 fn = numba.njit(cache=False)(guide.py_func)
 fn(gp, *([0.1] * 14))
 print(jit_inline.install(), len(calls))

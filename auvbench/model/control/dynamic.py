@@ -5,11 +5,9 @@ from __future__ import annotations
 import math
 
 from auvbench.core.jit import kernel
+from auvbench.model.registry import SGN_SIGN, SGN_TANH, SGN_VARIANTS  # variant `sgn` of SPEC §5
 
-SGN_TANH = 0
-SGN_SIGN = 1
-#: Variant `sgn` of SPEC §5: names used in method files -> engine codes.
-SGN_VARIANTS = {"tanh": SGN_TANH, "sign": SGN_SIGN}
+__all__ = ["SGN_SIGN", "SGN_TANH", "SGN_VARIANTS"]
 
 
 @kernel

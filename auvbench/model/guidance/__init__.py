@@ -1,16 +1,12 @@
 """Guidance laws: desired pitch and yaw from the path errors (eqs 11, 12, 16; LOS and ILOS of SPEC §3).
 
-This module is the registry of the laws. :data:`GUIDANCE` names each one with its engine code, the
-parameters a method file may give it (with SPEC §6's defaults) and a description; :func:`guidance_params`
-turns a method's resolved parameters into the engine's record, and :func:`guide` evaluates the law a
-record names. A new law is one file with its equations and one entry here: its spec, its gains in
-:class:`GuidanceParams` and :func:`guidance_params`, and its branch in :func:`guide`.
+The laws are declared in :mod:`auvbench.model.registry` (:data:`GUIDANCE`: each one's engine code and its
+parameters, a pydantic model with SPEC §6's defaults, from which the engine record :data:`GuidanceParams` is
+generated); :func:`guide` evaluates the law a record names. A new law is one file with its equations, its
+class and entry in the registry, and its branch in :func:`guide`.
 """
 
 from __future__ import annotations
-
-import math
-from typing import NamedTuple
 
 from auvbench.core.jit import kernel
 from auvbench.model.guidance.alos import (
@@ -23,45 +19,9 @@ from auvbench.model.guidance.alos import (
 )
 from auvbench.model.guidance.ilos import ilos_desired_angles, ilos_integral_rates
 from auvbench.model.guidance.los import los_desired_angles, plain_error_angles
-from auvbench.model.registry import ALOS, GUIDANCE, ILOS, LOS, NONE, GuidanceLaw
+from auvbench.model.registry import ALOS, GUIDANCE, ILOS, LOS, NONE, GuidanceLaw, GuidanceParams, guidance_record
 
-__all__ = ["ALOS", "GUIDANCE", "ILOS", "LOS", "NONE", "GuidanceLaw"]
-
-
-class GuidanceParams(NamedTuple):
-    """What the engine needs of a guidance law, as a code and floats (m, rad)."""
-
-    code: int
-    l: float  # ALOS look-ahead unit of eq. (12): the vehicle length L
-    k_alpha: float
-    k_beta: float
-    k_ct: float
-    k_cu: float
-    alos_bound: float  # projection bound of the ALOS estimates [rad]; inf = eq. (16) as printed
-    leakage: float  # sigma-modification of the ALOS estimates [1/s]; 0 = eq. (16) as printed
-    freeze: float  # 1.0: conditional integration of the ALOS estimates while their input saturates; 0.0: off
-    delta: float  # LOS/ILOS constant look-ahead [m]
-    sigma_y: float
-    sigma_z: float
-
-
-def guidance_params(name: str, params: dict, length: float) -> GuidanceParams:
-    """The engine record of a law from its resolved method-file parameters; look-aheads scale by L."""
-    g = {k: float(v) for k, v in params.items() if v is not None}
-    return GuidanceParams(
-        code=GUIDANCE[name].code,
-        l=length,
-        k_alpha=g.get("k_alpha", 0.0),
-        k_beta=g.get("k_beta", 0.0),
-        k_ct=g.get("k_ct", 0.0),
-        k_cu=g.get("k_cu", 0.0),
-        alos_bound=g.get("projection", math.inf),  # None (off) was dropped above
-        leakage=g.get("leakage", 0.0),
-        freeze=g.get("freeze_on_saturation", 0.0),
-        delta=g.get("lookahead", 2.5) * length,
-        sigma_y=g.get("sigma_y", 0.0),
-        sigma_z=g.get("sigma_z", 0.0),
-    )
+__all__ = ["ALOS", "GUIDANCE", "ILOS", "LOS", "NONE", "GuidanceLaw", "GuidanceParams", "guidance_record"]
 
 
 @kernel
