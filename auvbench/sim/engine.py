@@ -1,12 +1,13 @@
 """Fixed-step classical RK4 over one augmented state: plant, virtual target, estimator, filter and actuator
 states.
 
-The fixed-step loop is written once, :func:`fixed_step_loop`: metrics accumulate at every step, the
+The fixed-step loop is written once, :func:`march`, for the scalar engine here and the lanes engine
+(:mod:`auvbench.sim.lanes`), which run it with hooks of their own: metrics accumulate at every step, the
 trajectory is stored every ``every`` steps, and a step that fails the checks of SPEC §8 ends the run. It
 integrates whatever its ``STAGE`` evaluates, and calls ``SAMPLE`` before each step (sampled control: the
-discrete update, measurement and control of a sample); :func:`specialise` makes a copy of it around other
-hooks (the sampled closed loop here,
-the user-law loops of :mod:`auvbench.sim.external`). The closed loop itself is :mod:`auvbench.sim.closed_loop`.
+discrete update, measurement and control of a sample); :func:`specialise` makes a copy of the scalar run
+around other hooks (the sampled closed loop here, the user-law loops of :mod:`auvbench.sim.external`). The
+closed loop itself is :mod:`auvbench.sim.closed_loop`.
 """
 
 from __future__ import annotations
@@ -257,76 +258,134 @@ def no_sample(n: int, X, E, sig, pr, ctx) -> None:
     """Continuous control: nothing happens between steps."""
 
 
-STAGE = closed_loop_stage  # what fixed_step_loop integrates at each stage
+class Workspace(NamedTuple):
+    """What one engine's steps work on (1-D arrays for one run, rows of lanes for the lanes engine): the RK4
+    stage derivatives K, the stage state Xs, the environment E, the signals of stage 0 and of the others, and
+    the records the book-keeping fills (its counters in ``count``: rows stored and failure code, or lanes
+    still running; ``t_fail``: the failure time)."""
+
+    K: np.ndarray
+    Xs: np.ndarray
+    E: np.ndarray
+    sig0: np.ndarray
+    sig: np.ndarray
+    T: np.ndarray
+    XS: np.ndarray
+    SIG: np.ndarray
+    acc: np.ndarray
+    count: np.ndarray
+    t_fail: np.ndarray
+    every: int
+    n_steps: int
+    n_window: int
+
+
+@kernel
+def environment(tab: env.ScheduleTable, piece, t: float, ws: Workspace) -> None:
+    """The schedules' values at t (their pieces chosen) into the workspace."""
+    env.evaluate_pieces(tab, piece, t, ws.E)
+
+
+@kernel
+def book(n: int, t: float, X, ws: Workspace, pr: Problem) -> bool:
+    """Step n's checks and book-keeping (on X and stage 0's signals): store, accumulate, stop on a failure."""
+    status = failure(X, ws.sig0, pr)
+    ws.count[0] = record_step(
+        n, t, X, ws.sig0, ws.E, status, ws.every, ws.n_steps, ws.n_window, ws.T, ws.XS, ws.SIG, ws.acc,
+        ws.count[0], pr,
+    )  # fmt: skip
+    ws.count[1] = status
+    if status != FAIL_NONE:
+        ws.t_fail[0] = t
+    return status != FAIL_NONE
+
+
+@kernel
+def advance(X, K, h: float, ws: Workspace) -> None:
+    """The state after a step, in place."""
+    rk_final_state(X, K, h, X)
+
+
+#: The hooks of :func:`march` (each engine sets its own): the environment, the sample before a step, the RK4
+#: stage state, the stage, the book-keeping of a step and the step's end.
+ENVIRONMENT = environment
 SAMPLE = no_sample  # called at the start of each step, on its state (sampled control: update, measure, control)
+RK_STAGE = rk_stage_state
+STAGE = closed_loop_stage  # what the loop integrates at each stage
+BOOK = book
+ADVANCE = advance
 
 
-def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
-    """Integrate from t = 0 over n_steps of dt; store every ``every`` steps (and the last); accumulate metrics.
+def march(X, dt: float, n_steps: int, tab: env.ScheduleTable, piece, ws: Workspace, pr, ctx) -> None:
+    """The fixed-step RK4 loop, written once for every engine: from t = 0 over n_steps of dt.
 
     Each step first calls ``SAMPLE(n, X, E, sig0, problem, ctx)``; each stage of it then calls
-    ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative dX and the signals.
-    Metrics are accumulated at every step n >= n_window, both ends included, from the signals of the first
-    RK4 stage (which is f at the step's own point). A step whose state or signals fail the checks of SPEC §8
-    ends the run. The schedules' pieces are those in force
-    at a step's midpoint (no step straddles a switch), and the environment is evaluated once per distinct
-    stage time.
+    ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative dX and the signals. After
+    the first stage (f at the step's own point) ``BOOK`` checks the step (SPEC §8), stores its row when due and
+    accumulates its metrics; a failure ends the run. The schedules' pieces are those in force at a step's
+    midpoint (no step straddles a switch), and the environment is evaluated once per distinct stage time.
+    The scalar engine runs it with the hooks above; the lanes engine (:mod:`auvbench.sim.lanes`) with hooks
+    that do the same on every lane of a block.
     """
-    X0, dt, n_steps, every, pr, tab = inp.X0, inp.dt, inp.n_steps, inp.every, inp.problem, inp.schedules
-    n_all = X0.shape[0]
-    n_out = n_steps // every + 2
-    T = np.zeros(n_out)
-    XS = np.zeros((n_out, n_all))
-    SIG = np.zeros((n_out, N_SIGNALS))
-    acc = np.zeros(N_ACC)
     n_stages = RK4_B.shape[0]
-    K = np.zeros((n_stages, n_all))
-    Xs = np.zeros(n_all)
-    sig0 = np.zeros(N_SIGNALS)
-    sig = np.zeros(N_SIGNALS)
-    E = np.zeros(env.N_CHANNELS)
-    E0 = np.zeros(env.N_CHANNELS)
-    piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
-    X = X0.copy()
-    stored = 0
-    status = FAIL_NONE
-    t_fail = math.nan
     for n in range(n_steps + 1):
         t = n * dt
         # E still holds the environment at the end of the previous step; it is the same at t unless a piece
         # switches here (the previous step used the pieces at t - dt/2).
         if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
             env.select_pieces(tab, t + 0.5 * dt, piece)
-            env.evaluate_pieces(tab, piece, t, E)
-        E0[:] = E
-        SAMPLE(n, X, E, sig0, pr, ctx)
+            ENVIRONMENT(tab, piece, t, ws)
+        SAMPLE(n, X, ws.E, ws.sig0, pr, ctx)
         for i in range(1 if n == n_steps else n_stages):  # the last step needs only its signals
             if i > 0 and RK4_C[i] != RK4_C[i - 1]:
-                env.evaluate_pieces(tab, piece, t + RK4_C[i] * dt, E)
-            rk_stage_state(X, K, i, dt, Xs)
-            STAGE(t + RK4_C[i] * dt, Xs, E, K[i], sig0 if i == 0 else sig, pr, ctx)
-        status = failure(X, sig0, pr)
-        stored = record_step(n, t, X, sig0, E0, status, every, n_steps, inp.n_window, T, XS, SIG, acc, stored, pr)
-        if status != FAIL_NONE:
-            t_fail = t
-            break
+                ENVIRONMENT(tab, piece, t + RK4_C[i] * dt, ws)
+            RK_STAGE(X, ws.K, i, dt, ws.Xs)
+            STAGE(t + RK4_C[i] * dt, ws.Xs, ws.E, ws.K[i], ws.sig0 if i == 0 else ws.sig, pr, ctx)
+            if i == 0 and BOOK(n, t, X, ws, pr):
+                return
         if n == n_steps:
-            break
-        rk_final_state(X, K, dt, X)
-    return EngineOutput(T, XS, SIG, acc, stored, status, t_fail)
+            return
+        ADVANCE(X, ws.K, dt, ws)
+
+
+def hooked(fn, hooks: dict, name: str):
+    """A copy of ``fn`` (:func:`march`, or a loop calling it) whose global hooks are ``hooks`` ({global
+    name: function}), named ``name`` (so that numba's on-disk cache keeps each copy apart)."""
+    new = types.FunctionType(fn.__code__, {**fn.__globals__, **hooks}, name, fn.__defaults__)
+    new.__qualname__ = name
+    new.__doc__ = fn.__doc__
+    return new
+
+
+MARCH = march  # the loop fixed_step_loop runs (specialise sets each copy's own)
+
+
+def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
+    """One run of :func:`march` on the scalar engine: store every ``every`` steps (and the last), accumulate
+    metrics at every step n >= n_window, both ends included."""
+    X0, dt, n_steps, every, pr, tab = inp.X0, inp.dt, inp.n_steps, inp.every, inp.problem, inp.schedules
+    n_all = X0.shape[0]
+    n_out = n_steps // every + 2
+    ws = Workspace(
+        np.zeros((RK4_B.shape[0], n_all)), np.zeros(n_all), np.zeros(env.N_CHANNELS), np.zeros(N_SIGNALS),
+        np.zeros(N_SIGNALS), np.zeros(n_out), np.zeros((n_out, n_all)), np.zeros((n_out, N_SIGNALS)),
+        np.zeros(N_ACC), np.zeros(2, dtype=np.int64), np.full(1, math.nan), every, n_steps, inp.n_window,
+    )  # fmt: skip
+    piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
+    X = X0.copy()
+    MARCH(X, dt, n_steps, tab, piece, ws, pr, ctx)
+    return EngineOutput(ws.T, ws.XS, ws.SIG, ws.acc, int(ws.count[0]), int(ws.count[1]), float(ws.t_fail[0]))
 
 
 def specialise(stage, name: str, compiled: bool = True, cache: bool = False, sample=no_sample):
     """A copy of :func:`fixed_step_loop` whose stages call ``stage`` (and whose steps ``sample``): compiled
     with numba (cached on disk if ``cache``) when the engine is, else plain Python (which may call compiled
     stages)."""
-    if not compiled:  # plain Python calls the hooks with Python objects: take their Python form
+    if not compiled:  # plain Python calls the sample with Python objects: take its Python form
         sample = getattr(sample, "py_func", sample)
-    glb = dict(fixed_step_loop.__globals__)
-    glb["STAGE"], glb["SAMPLE"] = stage, sample
-    fn = types.FunctionType(fixed_step_loop.__code__, glb, name)
-    fn.__qualname__ = name  # its own name, so that numba's on-disk cache keeps it apart
-    fn.__doc__ = fixed_step_loop.__doc__
+    loop = hooked(march, {"STAGE": stage, "SAMPLE": sample}, f"{name}_march")
+    loop = kernel(loop) if compiled else loop
+    fn = hooked(fixed_step_loop, {"MARCH": loop}, name)
     return jit.compile_loop(fn, cache) if compiled else fn
 
 

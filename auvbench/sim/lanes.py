@@ -43,13 +43,12 @@ from auvbench.model.guidance import GuidanceParams
 from auvbench.model.plants import TABLE1
 from auvbench.model.vehicle import Vehicle
 from auvbench.sim import closed_loop as cl
-from auvbench.sim import vecmath
+from auvbench.sim import engine, vecmath
 from auvbench.sim.engine import (
     FAIL_NONE,
     FAIL_NONFINITE,
     RK4_A,
     RK4_B,
-    RK4_C,
     EngineInputs,
     EngineOutput,
     limit_failure,
@@ -231,66 +230,110 @@ def book_lanes(n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, st
     return failed
 
 
-# ----------------------------------------------------------------------------------------- the loop
+# ------------------------------------------------------------------------- the loop, with the lanes' hooks
+
+
+class LaneWorkspace(NamedTuple):
+    """:class:`auvbench.sim.engine.Workspace` of a block of lanes: the stage state, environment and signals
+    are row ranges of one workspace block W, and each lane has its own records (T, XS, SIG, acc: one per lane),
+    counts, failure codes and times; ``count[0]``: the lanes still running."""
+
+    K: np.ndarray  # (n_stages, n_all, WIDTH)
+    Xs: np.ndarray  # W's state rows
+    E: np.ndarray  # W
+    sig0: np.ndarray  # W
+    sig: np.ndarray  # W
+    T: np.ndarray  # (WIDTH, n_out)
+    XS: np.ndarray
+    SIG: np.ndarray
+    acc: np.ndarray  # (WIDTH, N_ACC)
+    count: np.ndarray
+    t_fail: np.ndarray  # (WIDTH,)
+    every: int
+    n_steps: int
+    n_window: int
+    W: np.ndarray
+    terms: LaneTerms
+    stored: np.ndarray
+    status: np.ndarray
+    active: np.ndarray
+    Xn: np.ndarray
+
+
+@kernel
+def environment_lanes(tab: env.ScheduleTable, piece, t: float, ws: LaneWorkspace) -> None:
+    """:func:`auvbench.sim.engine.environment` on every lane."""
+    evaluate_lanes(tab, ws.terms, piece, t, ws.W)
+
+
+@kernel
+def stage_lanes(t, Xs, W, Ki, sig, pr, mp) -> None:
+    """One RK4 stage of every lane (``Xs`` is W's state rows): the closed loop, its derivatives into Ki."""
+    closed_loop_lanes(W, pr, mp)
+    Ki[:, :] = W[OFF_DX : OFF_DX + Ki.shape[0]]
+
+
+@kernel
+def book_step_lanes(n: int, t: float, X, ws: LaneWorkspace, pr) -> bool:
+    """:func:`auvbench.sim.engine.book` on every lane still running; True when none is."""
+    ws.count[0] -= book_lanes(
+        n, t, X, ws.W, ws.every, ws.n_steps, ws.n_window, ws.T, ws.XS, ws.SIG, ws.acc, ws.stored, ws.status,
+        ws.t_fail, ws.active, pr,
+    )  # fmt: skip
+    return ws.count[0] == 0
+
+
+@kernel
+def advance_lanes(X, K, h: float, ws: LaneWorkspace) -> None:
+    """:func:`auvbench.sim.engine.advance` on every lane still running (a failed lane's state stays)."""
+    rk_final_lanes(X, K, h, ws.Xn)
+    for j in range(X.shape[0]):
+        for l in range(WIDTH):  # noqa: E741
+            X[j, l] = ws.Xn[j, l] if ws.active[l] else X[j, l]
+
+
+#: The scalar engine's loop with the lanes' hooks: one loop for both engines.
+march_lanes = kernel(
+    engine.hooked(
+        engine.march,
+        {
+            "ENVIRONMENT": environment_lanes,
+            "SAMPLE": engine.no_sample,
+            "RK_STAGE": rk_stage_lanes,
+            "STAGE": stage_lanes,
+            "BOOK": book_step_lanes,
+            "ADVANCE": advance_lanes,
+        },
+        "march_lanes",
+    )
+)
 
 
 def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
-    """:func:`auvbench.sim.engine.fixed_step_loop` on a block of WIDTH lanes (continuous control).
+    """:func:`auvbench.sim.engine.march` on a block of WIDTH lanes (continuous control).
 
-    X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; G (27, WIDTH) their methods' gains; tab the
-    schedule table of the first lane (its pieces and terms are every lane's) and terms the lanes' term
-    values; mp the method without its gains (:func:`method_shape`). Returns per lane the stored times
-    (WIDTH, n_out), states (WIDTH, n_out, N_STATES), signals, accumulators (WIDTH, N_ACC), stored counts,
-    failure codes and times. The failure checks and book-keeping are the scalar loop's, lane by lane
-    (:func:`book_lanes`); the stages run in :func:`closed_loop_lanes`.
+    X0 is (N_STATES, WIDTH); P (26, WIDTH) the lanes' vehicles; G their methods' gains (GUIDANCE_GAINS, then
+    CONTROL_GAINS); tab the schedule table of the first lane (its pieces and terms are every lane's) and
+    terms the lanes' term values; mp the method without its gains (:func:`method_shape`). Returns per lane
+    the stored times (WIDTH, n_out), states (WIDTH, n_out, N_STATES), signals, accumulators (WIDTH, N_ACC),
+    stored counts, failure codes and times. The failure checks and book-keeping are the scalar loop's, lane
+    by lane (:func:`book_lanes`); the stages run in :func:`closed_loop_lanes`.
     """
     n_all = X0.shape[0]
     L = WIDTH
     n_out = n_steps // every + 2
-    T = np.zeros((L, n_out))
-    XS = np.zeros((L, n_out, n_all))
-    SIG = np.zeros((L, n_out, N_SIGNALS))
-    ACC = np.zeros((L, N_ACC))
-    stored = np.zeros(L, dtype=np.int64)
-    status = np.zeros(L, dtype=np.int64)
-    t_fail = np.full(L, math.nan)
-    active = np.ones(L, dtype=np.bool_)
-    n_stages = RK4_B.shape[0]
-    K = np.zeros((n_stages, n_all, L))
     W = np.zeros((ROWS, L))
     W[OFF_P : OFF_P + P.shape[0], :] = P
     W[OFF_G : OFF_G + G.shape[0], :] = G
-    Xs = W[OFF_X : OFF_X + n_all]
+    ws = LaneWorkspace(
+        np.zeros((RK4_B.shape[0], n_all, L)), W[OFF_X : OFF_X + n_all], W, W, W, np.zeros((L, n_out)),
+        np.zeros((L, n_out, n_all)), np.zeros((L, n_out, N_SIGNALS)), np.zeros((L, N_ACC)), np.full(1, L),
+        np.full(L, math.nan), every, n_steps, n_window, W, terms, np.zeros(L, dtype=np.int64),
+        np.zeros(L, dtype=np.int64), np.ones(L, dtype=np.bool_), np.zeros((n_all, L)),
+    )  # fmt: skip
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
-    X = X0.copy()
-    Xn = np.zeros((n_all, L))
-    n_active = L
-    for n in range(n_steps + 1):
-        t = n * dt
-        # as in the scalar loop: the environment at the end of the previous step is the one at t unless a
-        # piece switches here
-        if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
-            env.select_pieces(tab, t + 0.5 * dt, piece)
-            evaluate_lanes(tab, terms, piece, t, W)
-        for i in range(1 if n == n_steps else n_stages):  # the last step needs only its signals
-            if i > 0 and RK4_C[i] != RK4_C[i - 1]:
-                evaluate_lanes(tab, terms, piece, t + RK4_C[i] * dt, W)
-            rk_stage_lanes(X, K, i, dt, Xs)
-            closed_loop_lanes(W, pr, mp)
-            K[i, :, :] = W[OFF_DX : OFF_DX + n_all]
-            if i == 0:  # the step's checks and metrics: on X and the first stage's signals, as the scalar loop
-                n_active -= book_lanes(
-                    n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, status, t_fail, active, pr
-                )
-                if n_active == 0:
-                    break
-        if n == n_steps or n_active == 0:
-            break
-        rk_final_lanes(X, K, dt, Xn)
-        for j in range(n_all):
-            for l in range(L):  # noqa: E741
-                X[j, l] = Xn[j, l] if active[l] else X[j, l]
-    return T, XS, SIG, ACC, stored, status, t_fail
+    march_lanes(X0.copy(), dt, n_steps, tab, piece, ws, pr, mp)
+    return ws.T, ws.XS, ws.SIG, ws.acc, ws.stored, ws.status, ws.t_fail
 
 
 #: What a lanes configuration swaps: libm for vecmath, and each generic piece for the one it takes.

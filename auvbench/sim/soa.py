@@ -58,7 +58,6 @@ def values(view, n: int, start: int = 0) -> tuple:
 if jit.ENABLED:
     from llvmlite import ir
     from numba.core import types
-    from numba.cpython.unsafe.tuple import tuple_setitem
     from numba.extending import (
         intrinsic,
         make_attribute_wrapper,
@@ -121,16 +120,18 @@ if jit.ENABLED:
         tuple_type = types.UniTuple(view.dtype, size)
 
         def codegen(context, builder, signature, args):
-            def impl(view, n, start, out):
-                for j in range(n):  # a constant trip count: unrolled into n loads
-                    out = tuple_setitem(out, j, view[start + j])
-                return out
-
-            inner = tuple_type(view, types.intp, types.intp, tuple_type)
+            # one load per value, as v[j] would (the loads stay plain, so a loop over lanes still vectorises)
+            model = context.data_model_manager[signature.args[0]]
+            data = builder.extract_value(args[0], model.get_field_position("data"))
+            stride = builder.extract_value(args[0], model.get_field_position("stride"))
+            lane_index = builder.extract_value(args[0], model.get_field_position("l"))
             begin = context.cast(builder, args[2], signature.args[2], types.intp)
-            undefined = context.get_constant_undef(tuple_type)
-            count = context.get_constant(types.intp, size)
-            return context.compile_internal(builder, impl, inner, [args[0], count, begin, undefined])
+            out = context.get_constant_undef(tuple_type)
+            for j in range(size):
+                row = builder.add(begin, context.get_constant(types.intp, j))
+                where = builder.add(builder.mul(row, stride), lane_index)
+                out = builder.insert_value(out, builder.load(builder.gep(data, [where])), j)
+            return out
 
         return tuple_type(view, n, start), codegen
 
