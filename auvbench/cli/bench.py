@@ -38,7 +38,7 @@ from auvbench._version import __version__
 from auvbench.config import load_method, load_scenario, load_study
 from auvbench.core import jit
 from auvbench.core.io import write_json
-from auvbench.core.layout import IPS, IX, IY, N_STATES, PLANT_STATES
+from auvbench.core.layout import N_STATES, PLANT_STATES, ix
 from auvbench.core.metrics import from_accumulators
 from auvbench.model.paper import PAPER_METHODS
 from auvbench.runs.runner import prepare
@@ -177,9 +177,9 @@ def _perturbed_inputs(i: int, seed: int, duration: float = 300.0, method: str = 
     X0 = np.zeros(N_STATES)
     for j, name in enumerate(PLANT_STATES):
         X0[j] = sc.initial[name]
-    X0[IX] += rng.normal(0.0, 1.0)
-    X0[IY] += rng.normal(0.0, 1.0)
-    X0[IPS] += rng.uniform(-0.2, 0.2)
+    X0[ix.x] += rng.normal(0.0, 1.0)
+    X0[ix.y] += rng.normal(0.0, 1.0)
+    X0[ix.psi] += rng.uniform(-0.2, 0.2)
     engine.initialise(X0, inp.problem, tab, inp.method)
     return inp._replace(X0=X0, schedules=tab, n_window=0)
 

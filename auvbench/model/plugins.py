@@ -40,8 +40,8 @@ __all__ = ["CompiledLaw", "PluginError", "check_methods", "entry_point_methods",
 class CompiledLaw:
     """What a factory returns to run compiled: a numba-jitted ``fn(t, x, sig, z, p, out)`` that writes
     X, M, N into out[0:3] and dz into out[3:]; x is the augmented state (auvbench.core.layout.STATES), sig the
-    signal array (auvbench.core.layout.S_* indices: S_YE, S_THD, S_PSD, ...), z the law's states, p its
-    parameters."""
+    signal array (indexed by name with auvbench.core.layout.sx: sig[sx.y_e], sig[sx.psi_d], ...; the flat
+    S_YE, S_PSD, ... still work), z the law's states, p its parameters."""
 
     fn: Any
     params: Any  # sequence of floats, passed as a float64 array p

@@ -25,15 +25,15 @@ import math
 
 import numpy as np
 
-from auvbench.core.layout import IPS, IQ, IR, ITH, IU, IV, IW, IX, IY, IZ, PLANT_STATES
+from auvbench.core.layout import PLANT_STATES, ix
 
 GROUPS = {
-    "position": (IX, IY),
-    "depth": (IZ,),
-    "pitch": (ITH,),
-    "yaw": (IPS,),
-    "rates": (IQ, IR),
-    "velocity": (IU, IV, IW),
+    "position": (ix.x, ix.y),
+    "depth": (ix.z,),
+    "pitch": (ix.theta,),
+    "yaw": (ix.psi,),
+    "rates": (ix.q, ix.r),
+    "velocity": (ix.u_r, ix.v_r, ix.w_r),
 }
 SALT = 0x5E45  # keeps the sensors' random stream apart from a study's draws of the same (seed, run)
 N_MEASURED = len(PLANT_STATES)

@@ -18,22 +18,15 @@ from auvbench.config import PLANT_DRAW_KEYS, Method, Scenario, config_hash
 from auvbench.config.method import incompatibility
 from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.layout import (
-    IP,
-    IPHI,
     N_ALL_STATES,
     N_BASE_SIGNALS,
     N_FIN_STATES,
     N_STATES,
     PLANT_STATES,
-    S_K,
-    S_MEAS,
-    S_SATR,
-    S_UG,
-    S_VG,
-    S_WG,
-    S_Y,
     SIGNALS,
     STATES,
+    ix,
+    sx,
 )
 from auvbench.core.metrics import (
     A_N,
@@ -174,8 +167,8 @@ def prepare(
     for i, name in enumerate(PLANT_STATES):
         X0[i] = scenario.initial[name] + offsets.get(name, 0.0)
     if scenario.plant_model != "table1":  # roll, where the plant has it
-        X0[IPHI] = scenario.initial.get("phi", 0.0) + offsets.get("phi", 0.0)
-        X0[IP] = scenario.initial.get("p", 0.0) + offsets.get("p", 0.0)
+        X0[ix.phi] = scenario.initial.get("phi", 0.0) + offsets.get("phi", 0.0)
+        X0[ix.p] = scenario.initial.get("p", 0.0) + offsets.get("p", 0.0)
     engine.initialise(X0, pr, tab, mp, scenario.control_every * scenario.dt)
     every = round(scenario.output_interval / scenario.dt) if store else scenario.n_steps
     n_window = round(scenario.window_start / scenario.dt)
@@ -210,11 +203,11 @@ def signal_columns(scenario: Scenario) -> list[int]:
     """The signals a run stores: every run's, then the actuators' (vehicle), then the measurements (sampled)."""
     cols = list(range(N_BASE_SIGNALS))
     if scenario.actuation == "vehicle":
-        cols += list(range(S_Y, S_SATR + 1))
+        cols += list(range(sx.Y_tau, sx.sat_rudder + 1))
     if scenario.control_every:
-        cols += list(range(S_MEAS, S_MEAS + len(PLANT_STATES)))
+        cols += list(range(sx.meas_x, sx.meas_x + len(PLANT_STATES)))
     if scenario.plant_model != "table1":
-        cols += [S_UG, S_VG, S_WG, S_K]
+        cols += [sx.u, sx.v, sx.w, sx.K_tau]
     return cols
 
 

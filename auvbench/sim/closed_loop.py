@@ -25,94 +25,7 @@ import numpy as np
 
 from auvbench.core.angles import wrap
 from auvbench.core.jit import kernel
-from auvbench.core.layout import (
-    IAH,
-    IBH,
-    ID1,
-    ID2,
-    ID3,
-    IDR,
-    IDS,
-    IMA,
-    IN_PROP,
-    INA,
-    IP,
-    IPHI,
-    IPS,
-    IQ,
-    IR,
-    IS,
-    ITH,
-    IU,
-    IV,
-    IW,
-    IX,
-    IXA,
-    IXPS,
-    IXQ,
-    IXR,
-    IXTH,
-    IY,
-    IYI,
-    IZ,
-    IZ1,
-    IZ2,
-    IZ3,
-    IZI,
-    S_AL,
-    S_BE,
-    S_CU,
-    S_CV,
-    S_CW,
-    S_DPS,
-    S_DRC,
-    S_DRD,
-    S_DSC,
-    S_DSD,
-    S_DTH,
-    S_K,
-    S_M,
-    S_MC,
-    S_MEAS,
-    S_N,
-    S_NC,
-    S_NCMD,
-    S_PSD,
-    S_PSDD,
-    S_PSE,
-    S_PSF,
-    S_QD,
-    S_QDD,
-    S_RD,
-    S_RDD,
-    S_SATN,
-    S_SATR,
-    S_SATS,
-    S_THD,
-    S_THDD,
-    S_THE,
-    S_THF,
-    S_THQ,
-    S_THR,
-    S_THU,
-    S_TQ,
-    S_TR,
-    S_TU,
-    S_TV,
-    S_TW,
-    S_UF,
-    S_UG,
-    S_UR,
-    S_VG,
-    S_WG,
-    S_X,
-    S_XC,
-    S_XE,
-    S_Y,
-    S_YE,
-    S_Z,
-    S_ZE,
-)
+from auvbench.core.layout import ix, sx
 from auvbench.model import environment as env
 from auvbench.model.actuators import FINS
 from auvbench.model.actuators.fins import FinsModel, achieved_forces, allocate, rpm_rate, servo_rate
@@ -187,60 +100,74 @@ def controller(y, X, E, dX, sig, pr: Problem, mp: MethodParams, T: float):
     dX and the controller's signals into sig; returns the saturated commands (X, M, N) and the nominal model
     terms f1, f2, f3 the observer needs. T is the control period (0: continuous control), which sets the
     filters' and observer's gains (:mod:`auvbench.model.control.discrete`)."""
-    th, ps = y[ITH], y[IPS]
-    u, v, w, q, r = y[IU], y[IV], y[IW], y[IQ], y[IR]
+    th, ps = y[ix.theta], y[ix.psi]
+    u, v, w, q, r = y[ix.u_r], y[ix.v_r], y[ix.w_r], y[ix.q], y[ix.r]
     gp, cp, md = mp.guidance, mp.control, pr.model
 
-    xe, ye, ze, theta_f, psi_f, c_f, c_u, speed = path_frame(pr, mp.frame, y[IX], y[IY], y[IZ], X[IS])
+    xe, ye, ze, theta_f, psi_f, c_f, c_u, speed = path_frame(pr, mp.frame, y[ix.x], y[ix.y], y[ix.z], X[ix.s])
     theta_d, psi_d, theta_e, psi_e, d_theta, d_psi, a_dot, b_dot, yi_dot, zi_dot = guide(
-        gp, th, ps, theta_f, psi_f, c_f, c_u, pr.cf_max, pr.cu_max, ye, ze, X[IAH], X[IBH], X[IYI], X[IZI]
+        gp,
+        th,
+        ps,
+        theta_f,
+        psi_f,
+        c_f,
+        c_u,
+        pr.cf_max,
+        pr.cu_max,
+        ye,
+        ze,
+        X[ix.alpha_hat],
+        X[ix.beta_hat],
+        X[ix.y_i],
+        X[ix.z_i],
     )
 
     # Kinematic control, eq. (15), with the command filters of SPEC §4.
     U_r = relative_speed(u, v, w)
     u_F = virtual_target_speed(cp.k_b, cp.k_1, U_r, psi_e, theta_e, xe)
-    theta_d_dot = filter_rate(theta_d - X[IXTH], cp.T_f, T)
-    psi_d_dot = filter_rate(wrap(psi_d - X[IXPS]), cp.T_f, T)
+    theta_d_dot = filter_rate(theta_d - X[ix.xi_theta], cp.T_f, T)
+    psi_d_dot = filter_rate(wrap(psi_d - X[ix.xi_psi]), cp.T_f, T)
     q_d, r_d = virtual_rates(cp.k_theta, cp.k_psi, th, th - theta_d, wrap(ps - psi_d), theta_d_dot, psi_d_dot)
-    q_d_dot = filter_rate(q_d - X[IXQ], cp.T_f, T)
-    r_d_dot = filter_rate(r_d - X[IXR], cp.T_f, T)
+    q_d_dot = filter_rate(q_d - X[ix.xi_q], cp.T_f, T)
+    r_d_dot = filter_rate(r_d - X[ix.xi_r], cp.T_f, T)
 
     # Dynamic control and observer estimates, eqs (20)-(35), on the controller's nominal model.
     f1, f2, f3 = model_terms(md, th, u, v, w, q, r)
     tau_hat_u = tau_hat_q = tau_hat_r = 0.0
     if cp.observer:
-        tau_hat_u = ndo_estimate(X[IZ1], zoh_gain(cp.h_1, T), u)
-        tau_hat_q = ndo_estimate(X[IZ2], zoh_gain(cp.h_2, T), q)
-        tau_hat_r = ndo_estimate(X[IZ3], zoh_gain(cp.h_3, T), r)
+        tau_hat_u = ndo_estimate(X[ix.z_1], zoh_gain(cp.h_1, T), u)
+        tau_hat_q = ndo_estimate(X[ix.z_2], zoh_gain(cp.h_2, T), q)
+        tau_hat_r = ndo_estimate(X[ix.z_3], zoh_gain(cp.h_3, T), r)
     u_e, q_e, r_e = u - cp.u_d, q - q_d, r - r_d
     Xt, Mt, Nt = dynamic_inputs(
-        cp, md, f1, f2, f3, X[ID1], X[ID2], X[ID3], u_e, q_e, r_e, tau_hat_u, tau_hat_q, tau_hat_r,
-        q_d_dot, r_d_dot, E[env.THR_X], E[env.THR_M], E[env.THR_N],
+        cp, md, f1, f2, f3, X[ix.delta_hat_1], X[ix.delta_hat_2], X[ix.delta_hat_3], u_e, q_e, r_e,
+        tau_hat_u, tau_hat_q, tau_hat_r, q_d_dot, r_d_dot, E[env.THR_X], E[env.THR_M], E[env.THR_N],
     )  # fmt: skip
     ap = mp.actuators
     Xc, Mc, Nc = saturate(Xt, ap.X_max), saturate(Mt, ap.M_max), saturate(Nt, ap.N_max)
     # which commands are at their limit (the vehicle's allocation overwrites these with its own)
-    sig[S_SATN] = 1.0 if Xc != Xt else 0.0
-    sig[S_SATS] = 1.0 if Mc != Mt else 0.0
-    sig[S_SATR] = 1.0 if Nc != Nt else 0.0
+    sig[sx.sat_prop] = 1.0 if Xc != Xt else 0.0
+    sig[sx.sat_stern] = 1.0 if Mc != Mt else 0.0
+    sig[sx.sat_rudder] = 1.0 if Nc != Nt else 0.0
 
-    dX[IS] = u_F / speed
-    dX[IAH], dX[IBH], dX[IYI], dX[IZI] = a_dot, b_dot, yi_dot, zi_dot
-    dX[IXTH], dX[IXPS], dX[IXQ], dX[IXR] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
+    dX[ix.s] = u_F / speed
+    dX[ix.alpha_hat], dX[ix.beta_hat], dX[ix.y_i], dX[ix.z_i] = a_dot, b_dot, yi_dot, zi_dot
+    dX[ix.xi_theta], dX[ix.xi_psi], dX[ix.xi_q], dX[ix.xi_r] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
     if cp.code == BACKSTEPPING:  # the adaptive bounds of eqs (24), (29), (34)
-        dX[ID1] = adaptive_bound_rate(cp.k_delta_1, u_e)
-        dX[ID2] = adaptive_bound_rate(cp.k_delta_2, q_e)
-        dX[ID3] = adaptive_bound_rate(cp.k_delta_3, r_e)
+        dX[ix.delta_hat_1] = adaptive_bound_rate(cp.k_delta_1, u_e)
+        dX[ix.delta_hat_2] = adaptive_bound_rate(cp.k_delta_2, q_e)
+        dX[ix.delta_hat_3] = adaptive_bound_rate(cp.k_delta_3, r_e)
     else:
-        dX[ID1] = dX[ID2] = dX[ID3] = 0.0
+        dX[ix.delta_hat_1] = dX[ix.delta_hat_2] = dX[ix.delta_hat_3] = 0.0
 
-    sig[S_XE], sig[S_YE], sig[S_ZE] = xe, ye, ze
-    sig[S_THF], sig[S_PSF], sig[S_THD], sig[S_PSD] = theta_f, psi_f, theta_d, psi_d
-    sig[S_THE], sig[S_PSE], sig[S_DTH], sig[S_DPS] = theta_e, psi_e, d_theta, d_psi
-    sig[S_UR], sig[S_UF], sig[S_QD], sig[S_RD] = U_r, u_F, q_d, r_d
-    sig[S_THDD], sig[S_PSDD], sig[S_QDD], sig[S_RDD] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
-    sig[S_THU], sig[S_THQ], sig[S_THR] = tau_hat_u, tau_hat_q, tau_hat_r
-    sig[S_XC], sig[S_MC], sig[S_NC] = Xc, Mc, Nc
+    sig[sx.x_e], sig[sx.y_e], sig[sx.z_e] = xe, ye, ze
+    sig[sx.theta_f], sig[sx.psi_f], sig[sx.theta_d], sig[sx.psi_d] = theta_f, psi_f, theta_d, psi_d
+    sig[sx.theta_e], sig[sx.psi_e], sig[sx.delta_theta], sig[sx.delta_psi] = theta_e, psi_e, d_theta, d_psi
+    sig[sx.U_r], sig[sx.u_F], sig[sx.q_d], sig[sx.r_d] = U_r, u_F, q_d, r_d
+    sig[sx.theta_d_dot], sig[sx.psi_d_dot], sig[sx.q_d_dot], sig[sx.r_d_dot] = theta_d_dot, psi_d_dot, q_d_dot, r_d_dot
+    sig[sx.tau_hat_u], sig[sx.tau_hat_q], sig[sx.tau_hat_r] = tau_hat_u, tau_hat_q, tau_hat_r
+    sig[sx.X_cmd], sig[sx.M_cmd], sig[sx.N_cmd] = Xc, Mc, Nc
     return Xc, Mc, Nc, f1, f2, f3
 
 
@@ -248,8 +175,8 @@ def controller(y, X, E, dX, sig, pr: Problem, mp: MethodParams, T: float):
 def freeze_adaptation(dX, sig, gp: GuidanceParams) -> None:
     """Conditional integration of the ALOS estimates (variant freeze_on_saturation): alpha_hat holds while
     the pitch input (the stern planes) is at its limit, beta_hat while the yaw input (the rudder) is."""
-    dX[IAH] = conditional_integration(dX[IAH], sig[S_SATS], gp.freeze)
-    dX[IBH] = conditional_integration(dX[IBH], sig[S_SATR], gp.freeze)
+    dX[ix.alpha_hat] = conditional_integration(dX[ix.alpha_hat], sig[sx.sat_stern], gp.freeze)
+    dX[ix.beta_hat] = conditional_integration(dX[ix.beta_hat], sig[sx.sat_rudder], gp.freeze)
 
 
 @kernel
@@ -257,11 +184,11 @@ def observer_rates(y, X, dX, f1, f2, f3, tX, tM, tN, cp: ControlParams, md: Vehi
     """The NDO's internal-state rates, eqs (22)/(27)/(32), fed the inputs (tX, tM, tN) the plant received (with
     the gains of control period T, :mod:`auvbench.model.control.discrete`; T = 0: continuous)."""
     if cp.observer:
-        dX[IZ1] = ndo_rate(X[IZ1], zoh_gain(cp.h_1, T), y[IU], f1, tX, md.m1)
-        dX[IZ2] = ndo_rate(X[IZ2], zoh_gain(cp.h_2, T), y[IQ], f2, tM, md.m4)
-        dX[IZ3] = ndo_rate(X[IZ3], zoh_gain(cp.h_3, T), y[IR], f3, tN, md.m5)
+        dX[ix.z_1] = ndo_rate(X[ix.z_1], zoh_gain(cp.h_1, T), y[ix.u_r], f1, tX, md.m1)
+        dX[ix.z_2] = ndo_rate(X[ix.z_2], zoh_gain(cp.h_2, T), y[ix.q], f2, tM, md.m4)
+        dX[ix.z_3] = ndo_rate(X[ix.z_3], zoh_gain(cp.h_3, T), y[ix.r], f3, tN, md.m5)
     else:
-        dX[IZ1] = dX[IZ2] = dX[IZ3] = 0.0
+        dX[ix.z_1] = dX[ix.z_2] = dX[ix.z_3] = 0.0
 
 
 @kernel
@@ -284,9 +211,9 @@ def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
         sat_s = 1.0 if ds != Mc else 0.0
         sat_r = 1.0 if dr != Nc else 0.0
     else:
-        n, ds, dr, sat_n, sat_s, sat_r = allocate(pr.fins, Xc, Mc, Nc, y[IU], y[IV], y[IW])
-    sig[S_NCMD], sig[S_DSC], sig[S_DRC] = n, ds, dr
-    sig[S_SATN], sig[S_SATS], sig[S_SATR] = sat_n, sat_s, sat_r
+        n, ds, dr, sat_n, sat_s, sat_r = allocate(pr.fins, Xc, Mc, Nc, y[ix.u_r], y[ix.v_r], y[ix.w_r])
+    sig[sx.n_cmd], sig[sx.delta_s_cmd], sig[sx.delta_r_cmd] = n, ds, dr
+    sig[sx.sat_prop], sig[sx.sat_stern], sig[sx.sat_rudder] = sat_n, sat_s, sat_r
     return n, ds, dr
 
 
@@ -294,11 +221,11 @@ def actuator_commands(Xc, Mc, Nc, y, sig, pr: Problem, mp: MethodParams):
 def ideal_actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
     """Ideal actuators: the commands (c1, c2, c3) as (X, Y, Z, M, N), or the rate-limited actuator states."""
     if ap.rate_limited:
-        dX[IXA] = rate_limited_rate(c1, X[IXA], ap.act_T, ap.X_rate)
-        dX[IMA] = rate_limited_rate(c2, X[IMA], ap.act_T, ap.M_rate)
-        dX[INA] = rate_limited_rate(c3, X[INA], ap.act_T, ap.N_rate)
-        return X[IXA], 0.0, 0.0, X[IMA], X[INA]
-    dX[IXA] = dX[IMA] = dX[INA] = 0.0
+        dX[ix.X_act] = rate_limited_rate(c1, X[ix.X_act], ap.act_T, ap.X_rate)
+        dX[ix.M_act] = rate_limited_rate(c2, X[ix.M_act], ap.act_T, ap.M_rate)
+        dX[ix.N_act] = rate_limited_rate(c3, X[ix.N_act], ap.act_T, ap.N_rate)
+        return X[ix.X_act], 0.0, 0.0, X[ix.M_act], X[ix.N_act]
+    dX[ix.X_act] = dX[ix.M_act] = dX[ix.N_act] = 0.0
     return c1, 0.0, 0.0, c2, c3
 
 
@@ -308,12 +235,12 @@ def actuate(X, dX, sig, c1, c2, c3, pr: Problem, ap: ActuatorParams):
     apply to the plant in its true flow. Ideal: the commands, or the rate-limited actuator states."""
     if pr.actuation == FINS:
         a = pr.fins
-        dX[IN_PROP] = rpm_rate(c1, X[IN_PROP], a.t_prop)
-        dX[IDS] = servo_rate(c2, X[IDS], a.t_s, a.rate_s)
-        dX[IDR] = servo_rate(c3, X[IDR], a.t_r, a.rate_r)
-        dX[IXA] = dX[IMA] = dX[INA] = 0.0
-        sig[S_DSD], sig[S_DRD] = dX[IDS], dX[IDR]
-        return achieved_forces(a, X[IN_PROP], X[IDS], X[IDR], X[IU], X[IV], X[IW])
+        dX[ix.n_prop] = rpm_rate(c1, X[ix.n_prop], a.t_prop)
+        dX[ix.delta_s] = servo_rate(c2, X[ix.delta_s], a.t_s, a.rate_s)
+        dX[ix.delta_r] = servo_rate(c3, X[ix.delta_r], a.t_r, a.rate_r)
+        dX[ix.X_act] = dX[ix.M_act] = dX[ix.N_act] = 0.0
+        sig[sx.delta_s_dot], sig[sx.delta_r_dot] = dX[ix.delta_s], dX[ix.delta_r]
+        return achieved_forces(a, X[ix.n_prop], X[ix.delta_s], X[ix.delta_r], X[ix.u_r], X[ix.v_r], X[ix.w_r])
     return ideal_actuate(X, dX, sig, c1, c2, c3, pr, ap)
 
 
@@ -332,7 +259,9 @@ def observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr: Problem, mp: MethodParams):
     if mp.observer_input == OBSERVER_COMMANDED:
         return Xc, Mc, Nc
     if pr.actuation == FINS:
-        aX, _, _, aM, aN = achieved_forces(pr.fins, X[IN_PROP], X[IDS], X[IDR], y[IU], y[IV], y[IW])
+        aX, _, _, aM, aN = achieved_forces(
+            pr.fins, X[ix.n_prop], X[ix.delta_s], X[ix.delta_r], y[ix.u_r], y[ix.v_r], y[ix.w_r]
+        )
         return aX, aM, aN
     return ideal_observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr, mp)
 
@@ -343,14 +272,15 @@ def remus_plant_rates(X, E, dX, sig, pr: Problem) -> None:
     cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
     dist = (E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R])
     deta, dnu, tau = remus_rates(
-        pr.remus, pr.fins, (X[IX], X[IY], X[IZ], X[IPHI], X[ITH], X[IPS]),
-        (X[IU], X[IV], X[IW], X[IP], X[IQ], X[IR]), (X[IN_PROP], X[IDS], X[IDR]), (cu, cv, cw), dist,
+        pr.remus, pr.fins, (X[ix.x], X[ix.y], X[ix.z], X[ix.phi], X[ix.theta], X[ix.psi]),
+        (X[ix.u_r], X[ix.v_r], X[ix.w_r], X[ix.p], X[ix.q], X[ix.r]),
+        (X[ix.n_prop], X[ix.delta_s], X[ix.delta_r]), (cu, cv, cw), dist,
     )  # fmt: skip
-    dX[IX], dX[IY], dX[IZ], dX[IPHI], dX[ITH], dX[IPS] = deta
-    dX[IU], dX[IV], dX[IW], dX[IP], dX[IQ], dX[IR] = dnu
-    sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = dist
-    sig[S_X], sig[S_Y], sig[S_Z], sig[S_K], sig[S_M], sig[S_N] = tau
-    sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
+    dX[ix.x], dX[ix.y], dX[ix.z], dX[ix.phi], dX[ix.theta], dX[ix.psi] = deta
+    dX[ix.u_r], dX[ix.v_r], dX[ix.w_r], dX[ix.p], dX[ix.q], dX[ix.r] = dnu
+    sig[sx.tau_u], sig[sx.tau_v], sig[sx.tau_w], sig[sx.tau_q], sig[sx.tau_r] = dist
+    sig[sx.X_tau], sig[sx.Y_tau], sig[sx.Z_tau], sig[sx.K_tau], sig[sx.M_tau], sig[sx.N_tau] = tau
+    sig[sx.current_u], sig[sx.current_v], sig[sx.current_w] = cu, cv, cw
 
 
 @kernel
@@ -366,17 +296,17 @@ def plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
 @kernel
 def table1_plant_rates(X, E, dX, sig, pr: Problem, fX, fY, fZ, fM, fN) -> None:
     """The 5-DOF plant's state rates, eqs (3)-(4), under the forces (fX, fY, fZ, fM, fN) and environment E."""
-    th, ps = X[ITH], X[IPS]
-    u, v, w, q, r = X[IU], X[IV], X[IW], X[IQ], X[IR]
+    th, ps = X[ix.theta], X[ix.psi]
+    u, v, w, q, r = X[ix.u_r], X[ix.v_r], X[ix.w_r], X[ix.q], X[ix.r]
     cu, cv, cw = E[env.CUR_U], E[env.CUR_V], E[env.CUR_W]
     tdu, tdv, tdw, tdq, tdr = E[env.DIST_U], E[env.DIST_V], E[env.DIST_W], E[env.DIST_Q], E[env.DIST_R]
-    dX[IX], dX[IY], dX[IZ], dX[ITH], dX[IPS] = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
-    dX[IU], dX[IV], dX[IW], dX[IQ], dX[IR] = kinetics(
+    dX[ix.x], dX[ix.y], dX[ix.z], dX[ix.theta], dX[ix.psi] = kinematics(th, ps, u, v, w, q, r, cu, cv, cw)
+    dX[ix.u_r], dX[ix.v_r], dX[ix.w_r], dX[ix.q], dX[ix.r] = kinetics(
         pr.plant, th, u, v, w, q, r, fX, fY, fZ, fM, fN, tdu, tdv, tdw, tdq, tdr
     )
-    sig[S_TU], sig[S_TV], sig[S_TW], sig[S_TQ], sig[S_TR] = tdu, tdv, tdw, tdq, tdr
-    sig[S_X], sig[S_M], sig[S_N], sig[S_Y], sig[S_Z] = fX, fM, fN, fY, fZ
-    sig[S_CU], sig[S_CV], sig[S_CW] = cu, cv, cw
+    sig[sx.tau_u], sig[sx.tau_v], sig[sx.tau_w], sig[sx.tau_q], sig[sx.tau_r] = tdu, tdv, tdw, tdq, tdr
+    sig[sx.X_tau], sig[sx.M_tau], sig[sx.N_tau], sig[sx.Y_tau], sig[sx.Z_tau] = fX, fM, fN, fY, fZ
+    sig[sx.current_u], sig[sx.current_v], sig[sx.current_w] = cu, cv, cw
 
 
 # ------------------------------------------------------------------------------ continuous control
@@ -407,11 +337,11 @@ def flow_signals(X, E, sig, pr: Problem):
     """The true angle of attack and crab angle of eq. (7) into sig (for stored rows only); for a 6-DOF plant
     also its velocity over ground in the body frame."""
     if pr.plant_kind == REMUS100:
-        uc, vc, wc = current_body(X[IPHI], X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
-        sig[S_UG], sig[S_VG], sig[S_WG] = X[IU] + uc, X[IV] + vc, X[IW] + wc
+        uc, vc, wc = current_body(X[ix.phi], X[ix.theta], X[ix.psi], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+        sig[sx.u], sig[sx.v], sig[sx.w] = X[ix.u_r] + uc, X[ix.v_r] + vc, X[ix.w_r] + wc
     else:
-        uc, vc, wc = current_in_body(X[ITH], X[IPS], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
-    sig[S_AL], sig[S_BE] = flow_angles(X[IU] + uc, X[IV] + vc, X[IW] + wc)
+        uc, vc, wc = current_in_body(X[ix.theta], X[ix.psi], E[env.CUR_U], E[env.CUR_V], E[env.CUR_W])
+    sig[sx.alpha], sig[sx.beta] = flow_angles(X[ix.u_r] + uc, X[ix.v_r] + vc, X[ix.w_r] + wc)
 
 
 # -------------------------------------------------------------------------------- sampled control
@@ -440,17 +370,17 @@ def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
         return
     mp, y, rates = ctx.method, ctx.y, ctx.rates
     if n > 0:  # (1) the update of the period that ends here (the virtual target s was integrated over it)
-        for j in range(IAH, ID3 + 1):
+        for j in range(ix.alpha_hat, ix.delta_hat_3 + 1):
             X[j] += ctx.T * rates[j]
     k = n // ctx.every
     for j in range(y.shape[0]):  # (2)
         y[j] = X[j] + ctx.sensors[k, j]
-        sig[S_MEAS + j] = y[j]
+        sig[sx.meas_x + j] = y[j]
     Xc, Mc, Nc, f1, f2, f3 = controller(y, X, E, rates, sig, pr, mp, ctx.T)  # (3)
     ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr, mp)  # (4)
     freeze_adaptation(rates, sig, mp.guidance)
     if mp.actuators.rate_limited:  # what ideal actuators apply now: their states, or the command itself
-        fX, fM, fN = X[IXA], X[IMA], X[INA]
+        fX, fM, fN = X[ix.X_act], X[ix.M_act], X[ix.N_act]
     else:
         fX, fM, fN = Xc, Mc, Nc
     tX, tM, tN = observed_input(X, y, fX, fM, fN, Xc, Mc, Nc, pr, mp)
@@ -463,10 +393,10 @@ def plant_stage(t, X, E, dX, sig, pr: Problem, ctx: Sampled) -> None:
     target at its held speed; the other controller states are held (their update is discrete); the errors for
     the metrics come from the true position and the moving target."""
     mp = ctx.method
-    dX[IS] = ctx.rates[IS]
-    for j in range(IAH, ID3 + 1):
+    dX[ix.s] = ctx.rates[ix.s]
+    for j in range(ix.alpha_hat, ix.delta_hat_3 + 1):
         dX[j] = 0.0
     fX, fY, fZ, fM, fN = actuate(X, dX, sig, ctx.hold[0], ctx.hold[1], ctx.hold[2], pr, mp.actuators)
     plant_rates(X, E, dX, sig, pr, fX, fY, fZ, fM, fN)
-    xe, ye, ze, _, _, _, _, _ = path_frame(pr, mp.frame, X[IX], X[IY], X[IZ], X[IS])
-    sig[S_XE], sig[S_YE], sig[S_ZE] = xe, ye, ze  # the true errors: the metrics' (the controller saw others)
+    xe, ye, ze, _, _, _, _, _ = path_frame(pr, mp.frame, X[ix.x], X[ix.y], X[ix.z], X[ix.s])
+    sig[sx.x_e], sig[sx.y_e], sig[sx.z_e] = xe, ye, ze  # the true errors: the metrics' (the controller saw others)

@@ -20,44 +20,7 @@ import numpy as np
 
 from auvbench.core import jit
 from auvbench.core.jit import kernel
-from auvbench.core.layout import (
-    IDR,
-    IDS,
-    IMA,
-    INA,
-    IQ,
-    IR,
-    ITH,
-    IU,
-    IXA,
-    IXPS,
-    IXQ,
-    IXR,
-    IXTH,
-    IZ1,
-    IZ2,
-    IZ3,
-    N_SIGNALS,
-    PLANT_STATES,
-    S_DRD,
-    S_DSD,
-    S_M,
-    S_MC,
-    S_N,
-    S_NC,
-    S_PSD,
-    S_QD,
-    S_RD,
-    S_SATN,
-    S_SATR,
-    S_SATS,
-    S_THD,
-    S_X,
-    S_XC,
-    S_XE,
-    S_YE,
-    S_ZE,
-)
+from auvbench.core.layout import N_SIGNALS, PLANT_STATES, ix, sx
 from auvbench.core.metrics import (
     A_ABS_RUDDER,
     A_ABS_STERN,
@@ -187,11 +150,11 @@ def failure(X, sig, pr: Problem) -> int:
 @kernel
 def limit_failure(X, sig, pr: Problem) -> int:
     """The limits of SPEC §8 on finite values: FAIL_NONE, or which limit the step broke."""
-    if abs(X[ITH]) >= pr.theta_max:
+    if abs(X[ix.theta]) >= pr.theta_max:
         return FAIL_PITCH
-    if abs(sig[S_YE]) > pr.y_max:
+    if abs(sig[sx.y_e]) > pr.y_max:
         return FAIL_CROSS_TRACK
-    if abs(sig[S_ZE]) > pr.z_max:
+    if abs(sig[sx.z_e]) > pr.z_max:
         return FAIL_VERTICAL
     return FAIL_NONE
 
@@ -200,29 +163,29 @@ def limit_failure(X, sig, pr: Problem) -> int:
 def accumulate(acc, sig) -> None:
     """Add one step's signals to the metric accumulators (metrics.ACC; SPEC §8)."""
     acc[A_N] += 1.0
-    for a_abs, a_sq, s in ((A_XE_ABS, A_XE_SQ, S_XE), (A_YE_ABS, A_YE_SQ, S_YE), (A_ZE_ABS, A_ZE_SQ, S_ZE)):
+    for a_abs, a_sq, s in ((A_XE_ABS, A_XE_SQ, sx.x_e), (A_YE_ABS, A_YE_SQ, sx.y_e), (A_ZE_ABS, A_ZE_SQ, sx.z_e)):
         acc[a_abs] += abs(sig[s])
         acc[a_sq] += sig[s] * sig[s]
-    for a, s in ((A_PEAK_X, S_X), (A_PEAK_M, S_M), (A_PEAK_N, S_N)):
+    for a, s in ((A_PEAK_X, sx.X_tau), (A_PEAK_M, sx.M_tau), (A_PEAK_N, sx.N_tau)):
         acc[a] = max(acc[a], abs(sig[s]))
 
 
 @kernel
 def accumulate_actuators(acc, X, sig) -> None:
     """The vehicle's actuators: steps at a limit, fin travel |delta'| (times dt later), |delta| (metrics.ACC)."""
-    acc[A_SAT_PROP] += sig[S_SATN]
-    acc[A_SAT_STERN] += sig[S_SATS]
-    acc[A_SAT_RUDDER] += sig[S_SATR]
-    acc[A_TRAVEL_STERN] += abs(sig[S_DSD])
-    acc[A_TRAVEL_RUDDER] += abs(sig[S_DRD])
-    acc[A_ABS_STERN] += abs(X[IDS])
-    acc[A_ABS_RUDDER] += abs(X[IDR])
+    acc[A_SAT_PROP] += sig[sx.sat_prop]
+    acc[A_SAT_STERN] += sig[sx.sat_stern]
+    acc[A_SAT_RUDDER] += sig[sx.sat_rudder]
+    acc[A_TRAVEL_STERN] += abs(sig[sx.delta_s_dot])
+    acc[A_TRAVEL_RUDDER] += abs(sig[sx.delta_r_dot])
+    acc[A_ABS_STERN] += abs(X[ix.delta_s])
+    acc[A_ABS_RUDDER] += abs(X[ix.delta_r])
 
 
 @kernel
 def track_targets(acc, sig, n: int) -> None:
     """Mark step n in each fixed target's accumulator when the path error is outside it (metrics.TARGETS)."""
-    err = max(abs(sig[S_YE]), abs(sig[S_ZE]))
+    err = max(abs(sig[sx.y_e]), abs(sig[sx.z_e]))
     for k in range(len(TARGETS)):
         if err > TARGETS[k]:
             acc[A_OUT[k]] = n + 1.0
@@ -421,15 +384,19 @@ def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: flo
         return simulate(EngineInputs(X0, 1.0, 0, 1, 0, unlimited, tab, mp)).signals[0]  # continuous, one stage
 
     sig = signals_at_zero()
-    X0[IXTH], X0[IXPS] = sig[S_THD], sig[S_PSD]
+    X0[ix.xi_theta], X0[ix.xi_psi] = sig[sx.theta_d], sig[sx.psi_d]
     sig = signals_at_zero()  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones
-    X0[IXQ], X0[IXR] = sig[S_QD], sig[S_RD]
+    X0[ix.xi_q], X0[ix.xi_r] = sig[sx.q_d], sig[sx.r_d]
     cp = mp.control
-    X0[IZ1], X0[IZ2], X0[IZ3] = (
-        -zoh_gain(cp.h_1, T) * X0[IU],
-        -zoh_gain(cp.h_2, T) * X0[IQ],
-        -zoh_gain(cp.h_3, T) * X0[IR],
+    X0[ix.z_1], X0[ix.z_2], X0[ix.z_3] = (
+        -zoh_gain(cp.h_1, T) * X0[ix.u_r],
+        -zoh_gain(cp.h_2, T) * X0[ix.q],
+        -zoh_gain(cp.h_3, T) * X0[ix.r],
     )
     sig = signals_at_zero()  # every filter at rest: the t = 0 commands
-    X0[IXA], X0[IMA], X0[INA] = sig[S_XC], sig[S_MC], sig[S_NC]  # rate-limited actuators start there
+    X0[ix.X_act], X0[ix.M_act], X0[ix.N_act] = (
+        sig[sx.X_cmd],
+        sig[sx.M_cmd],
+        sig[sx.N_cmd],
+    )  # rate-limited actuators start there
     # the vehicle's own actuators start at rest: the propeller stopped, the fins centred (X0's zeros)

@@ -157,7 +157,8 @@ def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W)
 @kernel
 def rk_stage_lanes(X, K, i, h, Xs):
     """:func:`auvbench.sim.engine.rk_stage_state` on every lane: each lane's sum in the same order, the lanes
-    innermost (so that they vectorise)."""
+    innermost (so that they vectorise). Written apart from it for that loop order alone (the tableau RK4_A,
+    B, C is the one of the engine; tests/unit/test_lanes.py checks each lane bit for bit against a run alone)."""
     for j in range(X.shape[0]):
         for l in range(WIDTH):  # noqa: E741
             Xs[j, l] = X[j, l]

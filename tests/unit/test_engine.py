@@ -8,6 +8,7 @@ from scipy.integrate import solve_ivp
 
 from auvbench.config import load_method, load_scenario
 from auvbench.core import layout
+from auvbench.core.layout import ix, sx
 from auvbench.core.metrics import mae, rmse
 from auvbench.model import environment as env
 from auvbench.runs.runner import prepare, run
@@ -101,7 +102,7 @@ def test_initial_state_starts_filters_and_observer_at_rest():
     for name in ("theta_d_dot", "psi_d_dot", "q_d_dot", "r_d_dot", "tau_hat_u", "tau_hat_q", "tau_hat_r"):
         assert sig[layout.SIGNALS.index(name)] == pytest.approx(0.0, abs=1e-12), name
     assert X0[:10].tolist() == [2.0, 5.0, 0.0, 0.0, 0.2, 0.15, 0.0, 0.0, 0.0, 0.0]
-    assert X0[layout.IS] == 0.0 and X0[layout.IAH] == 0.0 and X0[layout.IBH] == 0.0
+    assert X0[ix.s] == 0.0 and X0[ix.alpha_hat] == 0.0 and X0[ix.beta_hat] == 0.0
 
 
 def test_streaming_metrics_equal_the_stored_trajectory_when_every_step_is_stored():
@@ -136,7 +137,7 @@ def test_a_run_past_its_limits_is_recorded_as_failed_with_its_time():
 
 def test_a_non_finite_state_is_a_failure_not_a_crash():
     inp = _setup()
-    inp.X0[layout.IU] = math.nan
+    inp.X0[ix.u_r] = math.nan
     out = _simulate(inp, 0.01, 100, 10)
     assert out.status == engine.FAIL_NONFINITE and out.t_fail == 0.0
 
@@ -158,7 +159,7 @@ def test_state_and_signal_tables_are_consistent():
     assert len(layout.STATES) == layout.N_ALL_STATES == 33  # + roll, for 6-DOF plants
     assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_ALL_STATES + layout.N_SIGNALS
     assert layout.N_BASE_SIGNALS == 38
-    assert layout.STATES[layout.ID3] == "delta_hat_3" and layout.SIGNALS[layout.S_BE] == "beta"
+    assert layout.STATES[ix.delta_hat_3] == "delta_hat_3" and layout.SIGNALS[sx.beta] == "beta"
     for table in (layout.STATE_TABLE, layout.SIGNAL_TABLE):  # every entry has a unit and a meaning
         assert all(len(row) == 3 and row[1] and row[2] for row in table)
 

@@ -2,8 +2,10 @@
 
 The engine integrates one flat float64 vector X (:data:`STATE_TABLE`: name, unit, meaning; the index is the
 position) and, with every evaluation of the closed loop, writes the signals (:data:`SIGNAL_TABLE`) into a
-second vector. The index constants are derived from the names (so they check themselves) and cost the
-compiled code nothing. trajectory.csv stores the time, then the states, then the signals, with these names.
+second vector. The indices are named by the tables' names in two namespaces, :mod:`auvbench.core.layout.ix`
+(``X[ix.theta]``) and :mod:`auvbench.core.layout.sx` (``sig[sx.y_e]``), derived from the names (so they check
+themselves) and free to the compiled code. trajectory.csv stores the time, then the states, then the
+signals, with these names.
 """
 
 from __future__ import annotations
@@ -54,6 +56,8 @@ N_ALL_STATES = len(STATES)
 #: The plant's own states (the rest belong to guidance, filters, observer and actuators).
 PLANT_STATES = STATES[: STATES.index("r") + 1]
 
+# The flat names of earlier versions (IX, ..., S_YE, ...), kept for the user laws written against them
+# (README, "Compare your own law"); auvbench itself reads ix and sx.
 IX = STATES.index("x")
 IY = STATES.index("y")
 IZ = STATES.index("z")
