@@ -83,22 +83,32 @@ def plot(result: RunResult, kind: str = "errors", ctx: dict[str, Any] | None = N
 # ------------------------------------------------------------------------------ what the commands do
 
 
-def warm_up(notify=None) -> bool:
-    """Compile the engine before the first timed run if its on-disk cache is empty; ``notify`` says so first.
+def warm_up(notify=None, scenarios=None) -> bool:
+    """Compile the loops the runs of ``scenarios`` need (default: every loop), those whose on-disk cache is
+    empty, before the first timed run; ``notify`` says so first.
 
     Returns whether it compiled. Afterwards every run's wall time is its own, without the compile.
     """
     from auvbench.core import jit
+    from auvbench.runs.runner import build_problem, prepare
+    from auvbench.sim import engine
 
-    if jit.engine_is_compiled():
+    if scenarios is None:  # continuous control on an ideal and on a fin vehicle, and sampled control
+        scenarios = [load_scenario(name) for name in ("case2", "realistic-case2")]
+    need: dict[str, object] = {}
+    for sc in scenarios:
+        for loop in engine.loops_of(build_problem(sc), sc.control_every):
+            if not jit.loop_is_compiled(loop):
+                need.setdefault(loop, sc)
+    if not need:
         return False
     if notify is not None:
-        notify("compiling the engine, once per install or upgrade (about a minute on two cores) ...")
-    from auvbench.runs.runner import run as run_one
-
-    short = {"duration": 0.01, "output_interval": 0.01}
-    for scenario in ("case2", "realistic-case2"):  # continuous and sampled control: the two compiled loops
-        run_one(load_scenario(scenario, short), load_method("ndo-absc"))
+        notify(f"compiling the engine's {', '.join(need)}, once per install or upgrade (under a minute each on two "
+               "cores) ...")  # fmt: skip
+    method = load_method("ndo-absc")
+    for sc in {id(sc): sc for sc in need.values()}.values():  # its start compiles the continuous loop, a step the rest
+        inp = prepare(sc, method)
+        engine.simulate(inp._replace(n_steps=1, every=1, n_window=0))
     return True
 
 

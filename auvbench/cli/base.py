@@ -174,15 +174,15 @@ def echo_pool(record: dict, simulations: str) -> None:
     )
 
 
-def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar") -> None:
+def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar", scenarios=None) -> None:
     """--out checked before any work (with every place under it the command writes: ``writes``, relative
-    paths), every write then confined to it; then the engine (and the lanes engine if a study uses it)
-    compiled, once per install, before any timed run."""
+    paths), every write then confined to it; then the engine's loops the runs of ``scenarios`` need (None:
+    all; and the lanes engine if a study uses it) compiled, once per install, before any timed run."""
     from auvbench import api
     from auvbench.core.io import check_destination
 
     check_destination(out, writes=tuple(writes))
     if warm:
-        api.warm_up(lambda text: typer.echo(text, err=True))
+        api.warm_up(lambda text: typer.echo(text, err=True), scenarios)
         if engine != "scalar":
             api.warm_up_lanes(lambda text: typer.echo(text, err=True))

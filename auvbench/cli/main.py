@@ -56,7 +56,7 @@ def run(
 
     n_jobs = _jobs(jobs)
     scenarios, methods, overrides = api.resolve_runs(cases, method, set_)  # everything validated: nothing written
-    _destination(out, [f"{sc.name}/{m.name}" for sc in scenarios for m in methods])
+    _destination(out, [f"{sc.name}/{m.name}" for sc in scenarios for m in methods], scenarios=scenarios)
 
     from tqdm import tqdm
 
@@ -176,7 +176,7 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)  # a wrong address is told before the engine compiles
-    _destination(out, [f"studies/{study.name}"], engine=ex.engine)
+    _destination(out, [f"studies/{study.name}"], engine=ex.engine, scenarios=[study.scenario])
     result = api.study(study, out, kind, grid, ex)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
@@ -272,7 +272,7 @@ def tune(
     _searchable(meths)
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
-    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine)
+    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine, scenarios=[st.scenario])
     try:
         summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:
@@ -321,7 +321,7 @@ def calibrate(
     if sorted(sc.name for sc in scenarios) != sorted(PAPER_CASES):
         names = ", ".join(sc.name for sc in scenarios) or "none"
         raise UsageError(f"--cases: expected the paper's two cases (scenarios named case1 and case2), got {names}")
-    _destination(out, ["calibrated", "calibration.json", "calibration.md"], engine=engine)
+    _destination(out, ["calibrated", "calibration.json", "calibration.md"], engine=engine, scenarios=scenarios)
     try:
         s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs, engine)
     except ValueError as exc:

@@ -70,7 +70,9 @@ def suite(
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)
-    _destination(out, [f"suites/{chosen.name}"], engine=ex.engine)
+    _destination(
+        out, [f"suites/{chosen.name}"], engine=ex.engine, scenarios=[f.study.scenario for f in chosen.families]
+    )
     result = api.suite(chosen, out, ex)
     rec = result.record
     echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")

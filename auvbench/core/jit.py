@@ -179,10 +179,7 @@ def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict |
     return new
 
 
-#: The compiled loops a first run may need (continuous and sampled control).
-LOOPS = ("simulate_closed_loop", "simulate_sampled_loop")
-
-
-def engine_is_compiled() -> bool:
-    """Whether the compiled loops are in the on-disk cache already (else the first runs compile them)."""
-    return not ENABLED or all(any(cache_dir().rglob(f"engine.{name}-*.nbi")) for name in LOOPS)
+def loop_is_compiled(name: str) -> bool:
+    """Whether the engine's compiled loop ``name`` (auvbench.sim.engine: CLOSED_LOOP, IDEAL_LOOP,
+    SAMPLED_LOOP) is in the on-disk cache already (else its first run compiles it)."""
+    return not ENABLED or any(cache_dir().rglob(f"engine.{name}-*.nbi"))

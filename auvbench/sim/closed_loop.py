@@ -27,6 +27,7 @@ from auvbench.core.angles import wrap
 from auvbench.core.jit import kernel
 from auvbench.core.layout import ix, sx
 from auvbench.model import environment as env
+from auvbench.model import paths
 from auvbench.model.actuators import FINS
 from auvbench.model.actuators.fins import FinsModel, achieved_forces, allocate, rpm_rate, servo_rate
 from auvbench.model.actuators.forces import ActuatorParams, rate_limited_rate, saturate
@@ -324,6 +325,18 @@ def closed_loop(X, E, dX, sig, pr: Problem, mp: MethodParams):
     tX, tM, tN = observed_input(X, X, fX, fM, fN, Xc, Mc, Nc, pr, mp)
     observer_rates(X, X, dX, f1, f2, f3, tX, tM, tN, mp.control, pr.model, 0.0)
     plant_rates(X, E, dX, sig, pr, fX, fY, fZ, fM, fN)
+
+
+#: The pieces an ideal run takes of the closed loop's generic ones (ideal actuators, the Table 1 plant, a path
+#: given by a formula): each generic piece's own branch for it. The scalar engine compiles such runs with
+#: these in place (a loop without the branches it never runs) and the lanes engine, which runs only them, too.
+IDEAL_PIECES = {
+    actuator_commands: ideal_commands,
+    actuate: ideal_actuate,
+    observed_input: ideal_observed_input,
+    plant_rates: table1_plant_rates,
+    paths.path_point: paths.formula_point,
+}
 
 
 @kernel

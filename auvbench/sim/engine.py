@@ -44,9 +44,12 @@ from auvbench.core.metrics import (
     TARGETS,
 )
 from auvbench.model import environment as env
-from auvbench.model.actuators import FINS
+from auvbench.model import paths
+from auvbench.model.actuators import FINS, IDEAL
 from auvbench.model.control.discrete import zoh_gain
+from auvbench.model.plants import TABLE1
 from auvbench.sim.closed_loop import (
+    IDEAL_PIECES,
     MethodParams,
     Problem,
     Sampled,
@@ -352,8 +355,34 @@ def specialise(stage, name: str, compiled: bool = True, cache: bool = False, sam
     return jit.compile_loop(fn, cache) if compiled else fn
 
 
-_simulate = specialise(closed_loop_stage, "simulate_closed_loop", cache=True)
-_simulate_sampled = specialise(plant_stage, "simulate_sampled_loop", cache=True, sample=control_sample)
+def not_ideal(pr: Problem) -> str:
+    """What keeps a problem from being an ideal one (closed_loop.IDEAL_PIECES), or '' if it is one."""
+    if pr.actuation != IDEAL:
+        return "the vehicle's own actuators"
+    if pr.plant_kind != TABLE1:
+        return "a 6-DOF plant"
+    if pr.path_kind == paths.WAYPOINTS:
+        return "a waypoint path"
+    return ""
+
+
+#: The compiled loops, by name: continuous control in general and on an ideal problem, and sampled control.
+CLOSED_LOOP, IDEAL_LOOP, SAMPLED_LOOP = "simulate_closed_loop", "simulate_ideal_loop", "simulate_sampled_loop"
+
+_simulate = specialise(closed_loop_stage, CLOSED_LOOP, cache=True)
+_simulate_ideal = specialise(
+    kernel(jit.variant(closed_loop_stage, IDEAL_PIECES, "_ideal")) if jit.ENABLED else closed_loop_stage,
+    IDEAL_LOOP,
+    cache=True,
+)
+_simulate_sampled = specialise(plant_stage, SAMPLED_LOOP, cache=True, sample=control_sample)
+
+
+def loops_of(pr: Problem, control_every: int) -> tuple[str, ...]:
+    """The compiled loops a run needs: its continuous one (which its initial state needs too), and under
+    sampled control the sampled one."""
+    continuous = CLOSED_LOOP if not_ideal(pr) else IDEAL_LOOP
+    return (continuous, SAMPLED_LOOP) if control_every else (continuous,)
 
 
 def sampled_context(inp: EngineInputs) -> Sampled:
@@ -368,7 +397,9 @@ def simulate(inp: EngineInputs) -> EngineOutput:
     the commands of the last sample."""
     if inp.control_every > 0:
         return _simulate_sampled(inp, sampled_context(inp))
-    return _simulate(inp, inp.method)
+    if not_ideal(inp.problem):
+        return _simulate(inp, inp.method)
+    return _simulate_ideal(inp, inp.method)
 
 
 def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: float = 0.0) -> None:

@@ -37,10 +37,8 @@ from auvbench.core.layout import N_SIGNALS, N_STATES
 from auvbench.core.metrics import N_ACC
 from auvbench.model import environment as env
 from auvbench.model import paths
-from auvbench.model.actuators import IDEAL
 from auvbench.model.control import ControlParams
 from auvbench.model.guidance import GuidanceParams
-from auvbench.model.plants import TABLE1
 from auvbench.model.vehicle import Vehicle
 from auvbench.sim import closed_loop as cl
 from auvbench.sim import engine, vecmath
@@ -338,15 +336,7 @@ def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
 
 
 #: What a lanes configuration swaps: libm for vecmath, and each generic piece for the one it takes.
-REPLACE = {
-    math: vecmath.MATH,
-    angles.wrap: vecmath.wrap,
-    cl.actuator_commands: cl.ideal_commands,
-    cl.actuate: cl.ideal_actuate,
-    cl.observed_input: cl.ideal_observed_input,
-    cl.plant_rates: cl.table1_plant_rates,
-    paths.path_point: paths.formula_point,
-}
+REPLACE = {math: vecmath.MATH, angles.wrap: vecmath.wrap, **cl.IDEAL_PIECES}
 
 
 def build(replace: dict, suffix: str):
@@ -367,15 +357,11 @@ _lanes_loop = build(REPLACE, _SUFFIX)
 
 def unsupported(inp: EngineInputs) -> str:
     """Why a run cannot go on lanes ('' if it can)."""
-    pr = inp.problem
     if inp.control_every:
         return "sampled control runs on the scalar engine"
-    if pr.actuation != IDEAL:
-        return "the vehicle's own actuators run on the scalar engine"
-    if pr.plant_kind != TABLE1:
-        return "a 6-DOF plant runs on the scalar engine"
-    if pr.path_kind == paths.WAYPOINTS:
-        return "a waypoint path runs on the scalar engine"
+    why = engine.not_ideal(inp.problem)
+    if why:
+        return f"{why} runs on the scalar engine"
     if inp.X0.shape[0] != N_STATES:
         return "a run with states of its own runs on the scalar engine"
     tab = inp.schedules

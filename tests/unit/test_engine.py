@@ -233,3 +233,24 @@ def test_target_times_by_hand():
     t = target_times(acc, 0.01, 1000, failed=False)
     assert list(t.values()) == [0.0, 2.5, math.inf]
     assert set(target_times(acc, 0.01, 1000, failed=True).values()) == {math.inf}
+
+
+@pytest.mark.parametrize("method", ["alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"])
+def test_the_ideal_loop_is_the_generic_one_bit_for_bit(method):
+    """An ideal run (ideal actuators, Table 1 plant, a formula path) goes to the loop compiled with
+    closed_loop.IDEAL_PIECES; it gives the generic loop's every stored value and accumulator exactly."""
+    inp = _setup("case2", method, {"duration": 60.0, "output_interval": 0.5})
+    assert engine.loops_of(inp.problem, inp.control_every) == (engine.IDEAL_LOOP,)
+    ideal, generic = engine.simulate(inp), engine._simulate(inp, inp.method)
+    for a, b in zip(ideal, generic, strict=True):
+        assert np.array_equal(a, b, equal_nan=True)
+
+
+def test_each_configuration_names_the_loops_it_needs():
+    def loops(name):
+        sc = load_scenario(name)
+        return engine.loops_of(_setup(name).problem, sc.control_every)
+
+    assert loops("case1") == (engine.IDEAL_LOOP,)
+    assert loops("realistic-case2") == (engine.CLOSED_LOOP, engine.SAMPLED_LOOP)  # fins; its start: continuous
+    assert loops("remus-case2")[0] == engine.CLOSED_LOOP  # a 6-DOF plant
