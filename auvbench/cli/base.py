@@ -81,10 +81,11 @@ EngineOption = Annotated[
     str,
     typer.Option(
         "--engine",
-        help="scalar: one run at a time (the reference); lanes: 8 runs of a method side by side where the lanes "
-        "engine can run them (ideal actuators, continuous control, the 5-DOF plant, no waypoints; about 2x the "
-        "runs/s, after a one-time compile of ~1.5 min; metrics equal to ~1e-13); auto: lanes for chunks of >= 4 "
-        "such runs (tune and calibrate: always lanes, a generation holds 16 points).",
+        help="auto (the default): 8 runs of a method side by side on the lanes engine where it can run them "
+        "(ideal actuators, continuous control, the 5-DOF plant, no waypoints; chunks of >= 4 such runs; tune and "
+        "calibrate: always, a generation holds 16 points; about 2x the runs/s after a one-time compile of "
+        "~1.5 min; metrics equal to the scalar engine's to ~1e-13); lanes: every such run on lanes; scalar: one "
+        "run at a time, the reference engine.",
     ),
 ]
 TimeoutOption = Annotated[

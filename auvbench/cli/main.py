@@ -199,7 +199,7 @@ def montecarlo(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
-    engine: EngineOption = "scalar",
+    engine: EngineOption = "auto",
 ) -> None:
     """Run every method on the same N random conditions; write per-run metrics, a summary and figures."""
     _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "montecarlo", engine=engine)
@@ -217,7 +217,7 @@ def sweep(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
-    engine: EngineOption = "scalar",
+    engine: EngineOption = "auto",
 ) -> None:
     """Metrics against swept parameters, one line per method (a band where the study draws conditions)."""
     _study_command(study, n, seed, out, jobs, scheduler, connect_timeout, "sweep", param, engine)
@@ -248,7 +248,7 @@ def tune(
     heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
-    engine: EngineOption = "scalar",
+    engine: EngineOption = "auto",
 ) -> None:
     """Tune each method with the same simulation budget on training draws; judge it on held-out draws."""
     from auvbench import api
@@ -296,7 +296,7 @@ def calibrate(
     cases: Annotated[str, typer.Option("--cases", help="The two scenarios, comma-separated.")] = "case1,case2",
     out: OutOption = Path("results"),
     jobs: JobsOption = None,
-    engine: EngineOption = "scalar",
+    engine: EngineOption = "auto",
 ) -> None:
     """Gains that bring each method's 8 metrics closest to the paper's Tables 2-3 (a fidelity probe)."""
     from auvbench import api

@@ -39,7 +39,7 @@ def suite(
     jobs: JobsOption = None,
     scheduler: SchedulerOption = None,
     connect_timeout: TimeoutOption = 10.0,
-    engine: EngineOption = "scalar",
+    engine: EngineOption = "auto",
     compare: Annotated[
         tuple[Path, Path] | None,
         typer.Option(

@@ -29,7 +29,8 @@ from auvbench.config import PLANT_DRAW_KEYS, Study, config_hash
 from auvbench.core.errors import ResultsError
 from auvbench.core.io import atomic_write_bytes, atomic_write_text, read_text, remove_stale_temporaries, write_json
 from auvbench.core.metrics import METRIC_KEYS
-from auvbench.runs.runner import NonPhysicalPlant, outcome, prepare, simulate, simulate_many
+from auvbench.runs.runner import NonPhysicalPlant, build_problem, outcome, prepare, simulate, simulate_many
+from auvbench.sim import engine as sim_engine
 from auvbench.sim import lanes
 from auvbench.studies import batch
 from auvbench.studies.execution import ONE_WORKER, Execution
@@ -179,6 +180,17 @@ def plan(study: Study, grid: dict[str, tuple[float, float, int]], engine: str = 
         for first in range(0, study.runs, study.chunk_size):
             tasks.append(Task(study, p, values, first, min(study.runs, first + study.chunk_size), engine))
     return tasks
+
+
+def effective_engine(study: Study, engine: str) -> str:
+    """The engine a study's runs take under ``engine``: 'scalar' where none of them can go on lanes (sampled
+    control, the vehicle's actuators, a 6-DOF plant, waypoints, only python laws: lanes.unsupported), so that
+    such a study has one folder whatever --engine says; else ``engine``."""
+    if engine == "scalar" or study.scenario.control_every:
+        return "scalar"
+    if sim_engine.not_ideal(build_problem(study.scenario)) or not any(map(lanes.method_supported, study.methods)):
+        return "scalar"
+    return engine
 
 
 def study_folder(out: Path, study: Study, kind: str, grid, engine: str = "scalar") -> Path:
@@ -388,8 +400,9 @@ def run_study(
     """Plan, execute (resuming), collect and summarise one study; writes its data files."""
     from tqdm import tqdm
 
-    folder = study_folder(out, study, kind, grid, execution.engine)
-    tasks = plan(study, grid, execution.engine)
+    engine = effective_engine(study, execution.engine)
+    folder = study_folder(out, study, kind, grid, engine)
+    tasks = plan(study, grid, engine)
     progress_bar = execution.progress_bar
     total = sum(t.last - t.first for t in tasks) * len(study.methods)
     start = time.perf_counter()

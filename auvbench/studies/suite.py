@@ -19,7 +19,7 @@ from auvbench.config import Suite
 from auvbench.core.io import atomic_write_text, write_json
 from auvbench.studies import scoreboard
 from auvbench.studies.execution import ONE_WORKER, Execution
-from auvbench.studies.study import collect_study, plan, run_chunks, study_folder
+from auvbench.studies.study import collect_study, effective_engine, plan, run_chunks, study_folder
 
 KIND = "suite"  # the kind of the families' study folders
 
@@ -44,9 +44,9 @@ def run_suite(
     from tqdm import tqdm
 
     folder = suite_folder(out, suite)
-    engine = execution.engine
-    folders = {f.name: study_folder(folder, f.study, KIND, {}, engine) for f in suite.families}
-    tasks = {f.name: plan(f.study, {}, engine) for f in suite.families}
+    engine = {f.name: effective_engine(f.study, execution.engine) for f in suite.families}
+    folders = {f.name: study_folder(folder, f.study, KIND, {}, engine[f.name]) for f in suite.families}
+    tasks = {f.name: plan(f.study, {}, engine[f.name]) for f in suite.families}
     every = [t for f in suite.families for t in tasks[f.name]]
     total = sum((t.last - t.first) * len(t.study.methods) for t in every)
     start = time.perf_counter()
@@ -75,7 +75,7 @@ def run_suite(
         "chunks_damaged": [{"chunk": k, "why": w} for k, w in info["damaged"]],
         "simulations_computed": computed,
         "executor": info["executor"],
-        "engine": engine,
+        "engine": execution.engine if any(e != "scalar" for e in engine.values()) else "scalar",
         "wall_time_s": wall,
         "simulations_per_s": (computed / wall) if computed > 0 and wall > 0 else None,
         "cores": os.cpu_count(),

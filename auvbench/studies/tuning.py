@@ -32,7 +32,7 @@ from auvbench.model import paper
 from auvbench.runs.runner import outcome, prepare, simulate_many
 from auvbench.studies import batch
 from auvbench.studies.execution import Execution
-from auvbench.studies.study import draw_conditions, simulate_items
+from auvbench.studies.study import draw_conditions, effective_engine, simulate_items
 
 POPULATION = 16
 #: The tuning cache: the point's exact hex floats -> its objective (inf when it failed).
@@ -281,6 +281,7 @@ def tune(
     """Tune one method on the study's training draws; writes <out>/tuned/<method>.yaml."""
     if not method.search:
         raise ValueError(f"{method.name}: its method file declares no search space")
+    engine = effective_engine(study, engine)  # scalar where no run of the study can go on lanes
     folder = Path(out) / "tuned"
     checkpoint = _checkpoint(folder, method, engine, study.resolved, budget, seed)
     func = TuningObjective(study, method, engine)
@@ -384,6 +385,7 @@ def tune_all(
     if heldout_runs > 0 and heldout_seed == study.seed:
         raise ValueError("the held-out seed must differ from the training seed")
     generations_of(budget, study.runs)
+    engine = effective_engine(study, engine)
     records = [tune(study, m, budget, seed, out, jobs, engine) for m in methods]
     summary: dict[str, Any] = {
         "study": study.name, "budget": budget, "seed": seed, "engine": search_engine(engine), "tuned": records

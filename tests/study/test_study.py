@@ -82,6 +82,7 @@ def test_resume_after_a_killed_study_equals_an_uninterrupted_one(tmp_path, seria
     study_path = _short_study(tmp_path, runs=200, chunk=1, duration=20.0)
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "auvbench.cli", "montecarlo", study_path, "--out", str(out), "--jobs", "1"]
+    cmd += ["--engine", "scalar"]  # resumed below by the library call, whose default is the scalar engine
     study = load_study(study_path)
     chunks = study_folder(out, study, "montecarlo", {}) / "chunks"
     done = kill_part_way(cmd, lambda: len(list(chunks.glob("*.csv"))))

@@ -102,7 +102,7 @@ def test_a_killed_suite_resumes_to_the_same_scoreboard(tmp_path, serial):
     tmp, _, _ = serial
     path = _suite(tmp_path, runs=60, chunk=1, families=None)
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "auvbench.cli", "suite", path, "--out", str(out), "--jobs", "1"]
+    cmd = [sys.executable, "-m", "auvbench.cli", "suite", path, "--out", str(out), "--jobs", "1", "--engine", "scalar"]
     root = out / "suites" / "mini" / "studies"
     done = kill_part_way(cmd, lambda: len(list(root.glob("*/*/chunks/*.csv"))))
     assert 3 <= done < 120, "the suite should have been killed part-way"

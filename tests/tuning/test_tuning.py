@@ -121,7 +121,7 @@ def test_tune_and_calibrate_end_to_end(tmp_path):
     assert sum(cal["within"].values()) >= 0 and cal["within"]["10%"] <= cal["within"]["25%"]
     assert (out / "calibrated" / "ndo-absc.yaml").is_file()
     assert "Within 10 / 15 / 25 %" in (out / "calibration.md").read_text()
-    assert "engine" not in (out / "calibration.md").read_text()  # the scalar engine, the reference, goes unsaid
+    assert "on the lanes engine" in (out / "calibration.md").read_text()  # the default: a search on lanes
 
 
 @pytest.mark.parametrize(

@@ -252,3 +252,22 @@ def test_the_anti_windup_remedies_match_the_scalar_engine(name):
     assert (got.status, got.n_stored) == (ref.status, ref.n_stored)
     assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), name)
     assert np.any(ref.signals[: ref.n_stored, SIGNALS.index("sat_rudder")] == 1.0) or name != "ndo-absc-conditional"
+
+
+def test_studies_take_lanes_by_default_where_their_runs_can(tmp_path):
+    """The study commands default to --engine auto; a study none of whose runs can go on lanes (sampled
+    control, fins) keeps the scalar engine's folder whatever --engine says."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from auvbench.cli import app
+    from auvbench.studies.study import effective_engine
+
+    assert effective_engine(load_study("robustness-case2"), "auto") == "auto"
+    assert effective_engine(load_study("realism-case2"), "auto") == "scalar"
+    assert effective_engine(load_study("robustness-case2"), "scalar") == "scalar"
+    res = CliRunner().invoke(app, ["montecarlo", "robustness-case2", "--n", "4", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    (record,) = [json.loads(p.read_text()) for p in (tmp_path / "studies").rglob("study.json")]
+    assert record["engine"] == "auto"
