@@ -49,14 +49,14 @@ provenance:
   training_draws: 4
   training_seed: 11
   search_seed: 0
-  engine: scalar
+  engine: lanes
   budget: 1024
   simulations: 1024
   objective:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 2.01365259596637
-  default_objective_value: 17.481426634280968
+  objective_value: 2.0136525959665073
+  default_objective_value: 17.48142663428091
   gains_at_bounds: [k_beta]
   auvbench_version: 0.1.0

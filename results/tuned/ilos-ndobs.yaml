@@ -54,14 +54,14 @@ provenance:
   training_draws: 4
   training_seed: 11
   search_seed: 0
-  engine: scalar
+  engine: lanes
   budget: 1024
   simulations: 1024
   objective:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 1.4440189366610152
-  default_objective_value: 13.325219893411944
+  objective_value: 1.4440189366615417
+  default_objective_value: 13.325219893411909
   gains_at_bounds: [k_r]
   auvbench_version: 0.1.0

@@ -49,14 +49,14 @@ provenance:
   training_draws: 4
   training_seed: 11
   search_seed: 0
-  engine: scalar
+  engine: lanes
   budget: 1024
   simulations: 1024
   objective:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 1.402514844628367
-  default_objective_value: 13.25350831357613
+  objective_value: 1.4025148446282658
+  default_objective_value: 13.253508313576182
   gains_at_bounds: [k_r]
   auvbench_version: 0.1.0
