@@ -4,7 +4,7 @@ A law (a guidance law, a controller) declares its parameters once, as a pydantic
 (:mod:`auvbench.model.registry`): each field a method file may give, its type, bounds and default. A field
 the engine reads is marked ``Annotated[float, To(...)]``; from those marks :func:`record_type` makes the
 engine's record (one NamedTuple per kind of law, the union of its laws' fields, which numba compiles) and
-:func:`record_of` fills it from a validated spec. The lanes engine packs the fields :func:`lane_fields`
+:func:`record_of` fills it from a validated spec. The lanes engine packs the fields a record's ``lanes``
 names. The path of a gain is then: method file -> its law's spec (validated, defaults filled) -> the record.
 """
 
@@ -123,8 +123,7 @@ def record_type(name: str, header: tuple[str, ...], lane_header: tuple[str, ...]
     shared = [k for k in order if marks[k].shared]
     cls = namedtuple(name, [*header, *shared, *lane_header, *order[len(shared) :]], module=module)
     cls.marks = {k: marks[k] for k in order}
-    cls.header = (*header, *lane_header)
-    cls.lanes = (*lane_header, *order[len(shared) :])
+    cls.lanes = (*lane_header, *order[len(shared) :])  # what may differ between the lanes of a block
     return cls
 
 
@@ -133,10 +132,10 @@ def record_of(record, spec: LawSpec, header: dict[str, Any], length: float = 1.0
     lengths -> metres, bools -> 0/1 floats unless shared), the fields of other laws at their ``absent``
     value."""
     values = dict(header)
-    own = {mark.name or field: (field, mark) for field, mark in _marks(type(spec)).items()}
+    own = {mark.name or field: field for field, mark in _marks(type(spec)).items()}  # record name -> field
     for key, mark in record.marks.items():
         if key in own:
-            value = getattr(spec, own[key][0])
+            value = getattr(spec, own[key])
             value = mark.off if value is None else value
         else:
             value = mark.absent
@@ -146,9 +145,3 @@ def record_of(record, spec: LawSpec, header: dict[str, Any], length: float = 1.0
             value = float(value)
             values[key] = value * length if mark.per_length else value
     return record(**values)
-
-
-def lane_fields(record) -> tuple[str, ...]:
-    """The fields of a record that may differ between the lanes of a block, in record order (its last
-    fields): the per-run header and every marked field not ``shared``."""
-    return record.lanes
