@@ -92,6 +92,13 @@ if ENABLED:
         """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``)."""
         return numba.njit(cache=cache, nogil=True, error_model="numpy")(fn)
 
+    def compile_march(fn, cache: bool):
+        """Compile a step loop (:func:`auvbench.sim.engine.march` with its hooks) without numba's reference
+        counting: it allocates nothing and only borrows its arrays, and with counting on, every array handed
+        down its inlined calls costs an atomic increment and decrement (~140 per RK4 step of the scalar engine,
+        ~160 per step of a block of lanes), each a barrier to the processor's reordering of memory accesses."""
+        return numba.njit(cache=cache, nogil=True, error_model="numpy", _nrt=False)(fn)
+
     from numba.core import types as _nbt
     from numba.extending import intrinsic
 
@@ -119,6 +126,10 @@ else:
         """Interpreted mode: return fn unchanged."""
         return fn
 
+    def compile_march(fn, cache: bool):
+        """Interpreted mode: return fn unchanged."""
+        return fn
+
     def pow2(k: int) -> float:
         """2.0**k for an integer -1022 <= k <= 1023."""
         return math.ldexp(1.0, k)
@@ -128,6 +139,16 @@ def _is_kernel(value) -> bool:
     """A function of this package compiled (or, interpreted, meant to be compiled) by :func:`kernel`."""
     fn = getattr(value, "py_func", value)
     return isinstance(fn, types.FunctionType) and fn.__module__.startswith("auvbench.")
+
+
+def _recompiled(original, copy):
+    """``copy`` compiled as ``original`` was: inlined (a kernel), or a function of its own with the same options
+    (a step loop of :func:`compile_march`), cached on disk."""
+    options = dict(getattr(original, "targetoptions", {}))
+    if options.get("inline", "never") == "always":
+        return kernel(copy)
+    options.pop("nopython", None)
+    return numba.njit(cache=True, **options)(copy)
 
 
 def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict | None = None):
@@ -157,7 +178,7 @@ def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict |
             return proxy
         if _is_kernel(value) and (hasattr(value, "py_func") or not (compiled and ENABLED)):
             out = variant(value, replace, suffix, compiled, memo)
-            out = kernel(out) if compiled and ENABLED else out
+            out = _recompiled(value, out) if compiled and ENABLED else out
             memo[id(value)] = out
             return out
         return value

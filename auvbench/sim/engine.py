@@ -343,14 +343,16 @@ def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
     return EngineOutput(ws.T, ws.XS, ws.SIG, ws.acc, int(ws.count[0]), int(ws.count[1]), float(ws.t_fail[0]))
 
 
-def specialise(stage, name: str, compiled: bool = True, cache: bool = False, sample=no_sample):
+def specialise(stage, name: str, compiled: bool = True, cache: bool = False, sample=no_sample, counted=False):
     """A copy of :func:`fixed_step_loop` whose stages call ``stage`` (and whose steps ``sample``): compiled
     with numba (cached on disk if ``cache``) when the engine is, else plain Python (which may call compiled
-    stages)."""
+    stages). Its step loop is compiled without reference counting (:func:`auvbench.core.jit.compile_march`),
+    but ``counted`` (a user's law, which may allocate arrays): inlined into the loop with counting on."""
     if not compiled:  # plain Python calls the sample with Python objects: take its Python form
         sample = getattr(sample, "py_func", sample)
     loop = hooked(march, {"STAGE": stage, "SAMPLE": sample}, f"{name}_march")
-    loop = kernel(loop) if compiled else loop
+    if compiled:
+        loop = kernel(loop) if counted else jit.compile_march(loop, cache)
     fn = hooked(fixed_step_loop, {"MARCH": loop}, name)
     return jit.compile_loop(fn, cache) if compiled else fn
 

@@ -165,7 +165,7 @@ def simulate_compiled(law, inp: engine.EngineInputs) -> engine.EngineOutput:
     """Run a law that follows the compiled contract (auvbench.model.plugins.CompiledLaw) in the compiled loop."""
     global _compiled_loop
     if _compiled_loop is None:  # built on first use: importing this module compiles nothing
-        _compiled_loop = engine.specialise(compiled_law_stage, "simulate_compiled_law")
+        _compiled_loop = engine.specialise(compiled_law_stage, "simulate_compiled_law", counted=True)
     z0 = np.asarray(law.initial_state, dtype=float).reshape(-1)
     p = np.asarray(law.params, dtype=float).reshape(-1)
     ctx = CompiledContext(inp.method, inp.X0.shape[0], law.fn, p, np.zeros(env.N_CHANNELS), np.zeros(3 + z0.shape[0]))
