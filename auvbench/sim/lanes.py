@@ -52,7 +52,7 @@ from auvbench.sim.engine import (
     limit_failure,
     record_step,
 )
-from auvbench.sim.soa import WIDTH, lane, values
+from auvbench.sim.soa import WIDTH, flat, lane, values
 
 #: A chunk runs on lanes (``--engine auto``) when it holds at least this many runs of one method.
 MIN_RUNS = 4
@@ -138,15 +138,36 @@ def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W)
     scalar one, term by term in the same order."""
     for channel in range(piece.shape[0]):
         k = piece[channel]
-        row = OFF_E + channel
-        for l in range(WIDTH):  # noqa: E741
-            W[row, l] = 0.0
+        for l in range(WIDTH):  # noqa: E741  (rows OFF_TERM: the term's a, omega, phi and the channel's sum)
+            W[OFF_TERM + 3, l] = 0.0
         for i in range(tab.term_ptr[k], tab.term_ptr[k + 1]):
             kind, first = tab.term_kind[i], tab.term_first[i]
+            if kind == env.TERM_GM:  # a series of each lane's own: lane by lane
+                for l in range(WIDTH):  # noqa: E741
+                    W[OFF_TERM + 3, l] += env.term_value(
+                        kind, terms.a[i, l], terms.omega[i, l], terms.phi[i, l], first, lane(terms.samples, l), t
+                    )
+                continue
             for l in range(WIDTH):  # noqa: E741
-                W[row, l] += env.term_value(
-                    kind, terms.a[i, l], terms.omega[i, l], terms.phi[i, l], first, lane(terms.samples, l), t
-                )
+                W[OFF_TERM, l], W[OFF_TERM + 1, l] = terms.a[i, l], terms.omega[i, l]
+                W[OFF_TERM + 2, l] = terms.phi[i, l]
+            none = lane(terms.samples, 0)  # (a series' samples: not read by these kinds)
+            # one loop per kind (the kind a constant inside it), on lane views of W (rows the compiler can tell
+            # apart): branch-free, it vectorises
+            if kind == env.TERM_SIN:
+                for l in range(WIDTH):  # noqa: E741
+                    v = lane(W, l, OFF_TERM, 4)
+                    v[3] += env.term_value(env.TERM_SIN, v[0], v[1], v[2], first, none, t)
+            elif kind == env.TERM_COS:
+                for l in range(WIDTH):  # noqa: E741
+                    v = lane(W, l, OFF_TERM, 4)
+                    v[3] += env.term_value(env.TERM_COS, v[0], v[1], v[2], first, none, t)
+            else:
+                for l in range(WIDTH):  # noqa: E741
+                    v = lane(W, l, OFF_TERM, 4)
+                    v[3] += env.term_value(env.TERM_CONST, v[0], v[1], v[2], first, none, t)
+        for l in range(WIDTH):  # noqa: E741
+            W[OFF_E + channel, l] = W[OFF_TERM + 3, l]
 
 
 # ---------------------------------------------------------------------------------------- RK4 on lanes
@@ -154,28 +175,33 @@ def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W)
 
 @kernel
 def rk_stage_lanes(X, K, i, h, Xs):
-    """:func:`auvbench.sim.engine.rk_stage_state` on every lane: each lane's sum in the same order, the lanes
-    innermost (so that they vectorise). Written apart from it for that loop order alone (the tableau RK4_A,
-    B, C is the one of the engine; tests/unit/test_lanes.py checks each lane bit for bit against a run alone)."""
-    for j in range(X.shape[0]):
-        for l in range(WIDTH):  # noqa: E741
-            Xs[j, l] = X[j, l]
-        for k in range(i):
-            c = h * RK4_A[i, k]
-            for l in range(WIDTH):  # noqa: E741
-                Xs[j, l] += c * K[k, j, l]
+    """:func:`auvbench.sim.engine.rk_stage_state` on every lane: each lane's sum in the same order, over the
+    block as one flat loop (lanes innermost), which vectorises. Written apart from it for that loop order alone
+    (the tableau RK4_A, B, C is the one of the engine; tests/unit/test_lanes.py checks each lane bit for bit
+    against a run alone)."""
+    x, xs = flat(X), flat(Xs)
+    n = x.shape[0]
+    for m in range(n):
+        xs[m] = x[m]
+    for k in range(i):
+        c = h * RK4_A[i, k]
+        kk = flat(K[k])
+        for m in range(n):
+            xs[m] += c * kk[m]
 
 
 @kernel
 def rk_final_lanes(X, K, h, out):
-    """:func:`auvbench.sim.engine.rk_final_state` on every lane, likewise."""
-    for j in range(X.shape[0]):
-        for l in range(WIDTH):  # noqa: E741
-            out[j, l] = X[j, l]
-        for k in range(K.shape[0]):
-            c = h * RK4_B[k]
-            for l in range(WIDTH):  # noqa: E741
-                out[j, l] += c * K[k, j, l]
+    """:func:`auvbench.sim.engine.rk_final_state` on every lane, likewise (``out`` may be X)."""
+    x, o = flat(X), flat(out)
+    n = x.shape[0]
+    for m in range(n):
+        o[m] = x[m]
+    for k in range(K.shape[0]):
+        c = h * RK4_B[k]
+        kk = flat(K[k])
+        for m in range(n):
+            o[m] += c * kk[m]
 
 
 # The workspace of one stage: every lane view the closed loop gets is a row range of one block, at an offset
@@ -188,7 +214,8 @@ OFF_DX = OFF_E + env.N_CHANNELS
 OFF_SIG = OFF_DX + N_STATES
 OFF_P = OFF_SIG + N_SIGNALS
 OFF_G = OFF_P + len(Vehicle._fields)
-ROWS = OFF_G + len(GUIDANCE_GAINS) + len(CONTROL_GAINS)
+OFF_TERM = OFF_G + len(GUIDANCE_GAINS) + len(CONTROL_GAINS)  # one schedule term's a, omega, phi; their sum
+ROWS = OFF_TERM + 4
 
 
 def closed_loop_lanes(W, pr, mp) -> None:
@@ -201,11 +228,12 @@ def closed_loop_lanes(W, pr, mp) -> None:
         )  # fmt: skip
 
 
-def book_lanes(n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, status, t_fail, active, pr):
+def book_lanes(n, t, X, W, every, n_steps, n_window, T, XS, SIG, ACC, stored, status, t_fail, active, probe, pr):
     """The scalar loop's failure check and book-keeping of step n, lane by lane (the active ones), on the
     state X and the signals and environment of the step's first stage (in the workspace); returns how many
     lanes failed at this step. Compiled as a function of its own."""
-    probe = np.zeros(WIDTH)  # engine.failure's finiteness probe, every lane at once
+    for l in range(WIDTH):  # noqa: E741  (engine.failure's finiteness probe, every lane at once)
+        probe[l] = 0.0
     for j in range(X.shape[0]):
         for l in range(WIDTH):  # noqa: E741
             probe[l] += X[j, l] * 0.0
@@ -257,6 +285,7 @@ class LaneWorkspace(NamedTuple):
     status: np.ndarray
     active: np.ndarray
     Xn: np.ndarray
+    probe: np.ndarray  # (WIDTH,): book_lanes' scratch
 
 
 @kernel
@@ -269,7 +298,9 @@ def environment_lanes(tab: env.ScheduleTable, piece, t: float, ws: LaneWorkspace
 def stage_lanes(t, Xs, W, Ki, sig, pr, mp) -> None:
     """One RK4 stage of every lane (``Xs`` is W's state rows): the closed loop, its derivatives into Ki."""
     closed_loop_lanes(W, pr, mp)
-    Ki[:, :] = W[OFF_DX : OFF_DX + Ki.shape[0]]
+    ki, dx = flat(Ki), flat(W[OFF_DX : OFF_DX + Ki.shape[0]])
+    for m in range(ki.shape[0]):
+        ki[m] = dx[m]
 
 
 @kernel
@@ -277,7 +308,7 @@ def book_step_lanes(n: int, t: float, X, ws: LaneWorkspace, pr) -> bool:
     """:func:`auvbench.sim.engine.book` on every lane still running; True when none is."""
     ws.count[0] -= book_lanes(
         n, t, X, ws.W, ws.every, ws.n_steps, ws.n_window, ws.T, ws.XS, ws.SIG, ws.acc, ws.stored, ws.status,
-        ws.t_fail, ws.active, pr,
+        ws.t_fail, ws.active, ws.probe, pr,
     )  # fmt: skip
     return ws.count[0] == 0
 
@@ -285,14 +316,18 @@ def book_step_lanes(n: int, t: float, X, ws: LaneWorkspace, pr) -> bool:
 @kernel
 def advance_lanes(X, K, h: float, ws: LaneWorkspace) -> None:
     """:func:`auvbench.sim.engine.advance` on every lane still running (a failed lane's state stays)."""
+    if ws.count[0] == WIDTH:  # every lane running: in place
+        rk_final_lanes(X, K, h, X)
+        return
     rk_final_lanes(X, K, h, ws.Xn)
     for j in range(X.shape[0]):
         for l in range(WIDTH):  # noqa: E741
             X[j, l] = ws.Xn[j, l] if ws.active[l] else X[j, l]
 
 
-#: The scalar engine's loop with the lanes' hooks: one loop for both engines.
-march_lanes = kernel(
+#: The scalar engine's loop with the lanes' hooks: one loop for both engines (without reference counting, as
+#: the scalar one: :func:`auvbench.core.jit.compile_march`).
+march_lanes = jit.compile_march(
     engine.hooked(
         engine.march,
         {
@@ -304,7 +339,8 @@ march_lanes = kernel(
             "ADVANCE": advance_lanes,
         },
         "march_lanes",
-    )
+    ),
+    cache=True,
 )
 
 
@@ -328,7 +364,7 @@ def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
         np.zeros((RK4_B.shape[0], n_all, L)), W[OFF_X : OFF_X + n_all], W, W, W, np.zeros((L, n_out)),
         np.zeros((L, n_out, n_all)), np.zeros((L, n_out, N_SIGNALS)), np.zeros((L, N_ACC)), np.full(1, L),
         np.full(L, math.nan), every, n_steps, n_window, W, terms, np.zeros(L, dtype=np.int64),
-        np.zeros(L, dtype=np.int64), np.ones(L, dtype=np.bool_), np.zeros((n_all, L)),
+        np.zeros(L, dtype=np.int64), np.ones(L, dtype=np.bool_), np.zeros((n_all, L)), np.zeros(L),
     )  # fmt: skip
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     march_lanes(X0.copy(), dt, n_steps, tab, piece, ws, pr, mp)
@@ -341,7 +377,7 @@ REPLACE = {math: vecmath.MATH, angles.wrap: vecmath.wrap, **cl.IDEAL_PIECES}
 
 def build(replace: dict, suffix: str):
     """The lanes loop compiled with ``replace`` (its stage and book-keeping functions of their own)."""
-    stage = jit.compile_loop(jit.variant(closed_loop_lanes, replace, suffix), cache=True)
+    stage = kernel(jit.variant(closed_loop_lanes, replace, suffix))
     book = jit.compile_loop(jit.variant(book_lanes, replace, suffix), cache=True)
     return jit.compile_loop(
         jit.variant(lanes_loop, {**replace, closed_loop_lanes: stage, book_lanes: book}, suffix), True

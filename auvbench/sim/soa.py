@@ -55,6 +55,13 @@ def values(view, n: int, start: int = 0) -> tuple:
     return tuple(view[start + j] for j in range(n))
 
 
+def flat(block):
+    """A C-contiguous array as one flat vector, without a copy (a loop over it vectorises where a loop nest over
+    (rows, WIDTH) does not: WIDTH iterations are too few for the compiler's run-time overlap checks). Compiled,
+    it is made in place, not by numba's reshape, which calls into its C helpers every time."""
+    return block.reshape(-1)
+
+
 if jit.ENABLED:
     from llvmlite import ir
     from numba.core import types
@@ -138,6 +145,30 @@ if jit.ENABLED:
     @overload(values)
     def _values_overload(view, n, start=0):
         return lambda view, n, start=0: _values(view, n, start)
+
+    @intrinsic
+    def _flat(typingctx, block):
+        if not (isinstance(block, types.Array) and block.layout == "C"):
+            return None
+        flat_type = block.copy(ndim=1, layout="C")
+
+        def codegen(context, builder, signature, args):
+            from numba.np.arrayobj import make_array, populate_array
+
+            src = make_array(signature.args[0])(context, builder, args[0])
+            out = make_array(flat_type)(context, builder)
+            populate_array(
+                out, data=src.data, shape=[src.nitems], strides=[src.itemsize], itemsize=src.itemsize,
+                meminfo=src.meminfo, parent=src.parent,
+            )  # fmt: skip
+            value = out._getvalue()
+            if context.enable_nrt:  # a new reference to the block's memory, as a view would be
+                context.nrt.incref(builder, flat_type, value)
+            return value
+
+        return flat_type(block), codegen
+
+    flat = _flat  # noqa: F811  (called as it is: an overload's wrapper may not return a view without counting)
 
     @overload(operator.getitem)
     def _getitem(view, j):

@@ -271,3 +271,15 @@ def test_studies_take_lanes_by_default_where_their_runs_can(tmp_path):
     assert res.exit_code == 0, res.output
     (record,) = [json.loads(p.read_text()) for p in (tmp_path / "studies").rglob("study.json")]
     assert record["engine"] == "auto"
+
+
+@pytest.mark.parametrize("case", ["gauss-markov-case2", "helix-dive"])
+def test_every_kind_of_schedule_term_matches_the_scalar_engine(case):
+    """Each kind of schedule term (a Gauss-Markov series lane by lane, sinusoids and constants in their own
+    vectorised loops) gives each lane the scalar engine's environment."""
+    inp = prepare(load_scenario(case, {"duration": 20.0}), load_method("ndo-absc"))
+    ref, got = engine.simulate(inp), lanes.simulate_lanes([inp])[0]
+    assert (got.status, got.n_stored) == (ref.status, ref.n_stored)
+    assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), case)
+    n = ref.n_stored
+    np.testing.assert_allclose(got.signals[:n], ref.signals[:n], rtol=RTOL, atol=1e-9)

@@ -10,7 +10,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from auvbench.core import angles, jit
-from auvbench.sim import vecmath
+from auvbench.sim import soa, vecmath
+from auvbench.sim.soa import flat
 
 BOUND_ULP = 2.0  # the issue's bound against libm
 
@@ -99,3 +100,29 @@ def test_a_lane_loop_of_them_is_vectorised():
     loop(B)
     packed = re.findall(r"\bv(?:mul|add|sub|div)pd\b", loop.inspect_asm(loop.signatures[0]))
     assert len(packed) > 50  # the loop body works on vectors of lanes
+
+
+@jit.kernel
+def _axpy(X, K, c):
+    x, k = flat(X), flat(K)
+    for m in range(x.shape[0]):
+        x[m] += c * k[m]
+
+
+def _flat_loop(X, K, c):
+    _axpy(X, K, c)
+
+
+def test_a_flat_view_reads_and_writes_its_block_and_vectorises():
+    """soa.flat: the block's own memory as one vector (no copy, no call into numba's reshape), usable in a loop
+    compiled without reference counting, and a loop over it is packed."""
+    loop = jit.compile_march(_flat_loop, cache=False)
+    X = np.arange(3.0 * soa.WIDTH).reshape(3, soa.WIDTH)
+    K = np.ones((3, soa.WIDTH))
+    expected = X + 0.5 * K
+    loop(X, K, 0.5)
+    np.testing.assert_array_equal(X, expected)
+    if jit.ENABLED:
+        sig = loop.signatures[0]
+        assert re.findall(r"\bv(?:mul|add|fmadd\d*)pd\b", loop.inspect_asm(sig))  # packed
+        assert "NRT_incref" not in loop.inspect_llvm(sig) and "attempt_nocopy_reshape" not in loop.inspect_llvm(sig)
