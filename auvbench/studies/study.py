@@ -174,11 +174,22 @@ def sweep_points(grid: dict[str, tuple[float, float, int]]) -> list[tuple[tuple[
     return [tuple(p) for p in itertools.product(*axes)]
 
 
+def chunk_draws(study: Study, engine: str) -> int:
+    """Draws per chunk: the study's ``chunk_size``; on lanes, one of WIDTH or more is rounded down to a multiple
+    of WIDTH, so that each method's runs of a chunk fill whole blocks (the default 10 would make a block of 8
+    and one of 2 padded to 8: 62 % of the lanes doing work). A smaller one is kept: fine checkpoints were
+    asked for. A run's result does not depend on its chunk."""
+    if engine == "scalar" or study.chunk_size < lanes.WIDTH:
+        return study.chunk_size
+    return study.chunk_size // lanes.WIDTH * lanes.WIDTH
+
+
 def plan(study: Study, grid: dict[str, tuple[float, float, int]], engine: str = "scalar") -> list[Task]:
     tasks = []
+    size = chunk_draws(study, engine)
     for p, values in enumerate(sweep_points(grid)):
-        for first in range(0, study.runs, study.chunk_size):
-            tasks.append(Task(study, p, values, first, min(study.runs, first + study.chunk_size), engine))
+        for first in range(0, study.runs, size):
+            tasks.append(Task(study, p, values, first, min(study.runs, first + size), engine))
     return tasks
 
 

@@ -283,3 +283,19 @@ def test_every_kind_of_schedule_term_matches_the_scalar_engine(case):
     assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), case)
     n = ref.n_stored
     np.testing.assert_allclose(got.signals[:n], ref.signals[:n], rtol=RTOL, atol=1e-9)
+
+
+def test_a_chunk_on_lanes_fills_whole_blocks():
+    """On lanes a chunk of WIDTH draws or more is a multiple of WIDTH (whole blocks); a smaller one, and every
+    chunk of the scalar engine, is the study's own."""
+    from auvbench.studies.study import chunk_draws, plan
+
+    st = load_study("robustness-case2", runs=200)
+    assert st.chunk_size == 10
+    assert chunk_draws(st, "auto") == chunk_draws(st, "lanes") == lanes.WIDTH * (10 // lanes.WIDTH)
+    assert chunk_draws(st, "scalar") == 10
+    small = dataclasses.replace(st, chunk_size=3)
+    assert chunk_draws(small, "auto") == 3
+    tasks = plan(st, {}, "auto")
+    assert [t.first for t in tasks] == list(range(0, 200, chunk_draws(st, "auto")))
+    assert tasks[-1].last == 200
