@@ -7,6 +7,7 @@ the built-in controllers or a user law; :func:`run` makes a :class:`~auvbench.ru
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from typing import Any
@@ -63,12 +64,34 @@ def method_params(method: Method, vehicle) -> engine.MethodParams:
     )
 
 
+def _key(value):
+    """A hashable form of a path's parameters (lists of waypoints as tuples)."""
+    if isinstance(value, dict):
+        return tuple(sorted((k, _key(v)) for k, v in value.items()))
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return tuple(_key(v) for v in value)
+    return value
+
+
+@functools.lru_cache(maxsize=64)
+def _max_rates(path_type: str, params: tuple, s_range: tuple) -> tuple[float, float]:
+    """:func:`auvbench.model.paths.max_rates` of a path, once per path (20001 samples; every run of a study
+    shares its path)."""
+    prm = path_tuple(path_type, {k: _plain(v) for k, v in params})
+    return max_rates(PATH_TYPES[path_type].code, prm, *s_range)
+
+
+def _plain(value):
+    """The inverse of :func:`_key` for one parameter: tuples back to lists."""
+    return [_plain(v) for v in value] if isinstance(value, tuple) else value
+
+
 def build_problem(scenario: Scenario, plant=None, authority: float = 1.0) -> engine.Problem:
     """The engine form of a scenario (with another simulated vehicle if ``plant`` is given, and its fin areas
     times ``authority``)."""
     ptype = PATH_TYPES[scenario.path_type]
     prm = path_tuple(scenario.path_type, scenario.path_params)
-    cf_max, cu_max = max_rates(ptype.code, prm, *scenario.s_range)
+    cf_max, cu_max = _max_rates(scenario.path_type, _key(scenario.path_params), tuple(scenario.s_range))
     return engine.Problem(
         plant=scenario.plant if plant is None else plant,
         model=scenario.vehicle,
