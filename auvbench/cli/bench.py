@@ -24,6 +24,7 @@ import functools
 import json
 import os
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -126,6 +127,59 @@ def quick_suite(repeats: int, n: int | None = None) -> dict[str, float]:
     with tempfile.TemporaryDirectory() as tmp:
         _wall([exe, "suite", "quick", *extra, "--out", f"{tmp}/warm"])
         return stats([_wall([exe, "suite", "quick", *extra, "--out", f"{tmp}/{i}"]) for i in range(repeats)])
+
+
+def robustness_study(repeats: int, n: int = 200) -> dict[str, float]:
+    """`auvbench montecarlo robustness-case2 --n N` as a user types it (the default engine, all cores, warm
+    cache, each repeat into an empty folder): simulations per second as the command reports them (its
+    simulation stage), with the command's wall time beside."""
+    exe = shutil.which("auvbench") or "auvbench"
+    rates, walls = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(repeats + 1):  # the first warms the cache
+            t0 = time.perf_counter()
+            out = subprocess.run(
+                [exe, "montecarlo", "robustness-case2", "--n", str(n), "--out", f"{tmp}/{i}"],
+                check=False, capture_output=True, text=True,
+            )  # fmt: skip
+            wall = time.perf_counter() - t0
+            m = re.search(r"(\d+) simulations in ([\d.]+) s", out.stdout + out.stderr)
+            if m is None:
+                raise SystemExit(f"bench: montecarlo robustness-case2 printed no rate: {out.stderr[-500:]}")
+            if i:
+                rates.append(int(m.group(1)) / float(m.group(2)))
+                walls.append(wall)
+    result = stats(rates)
+    result["wall_s_median"] = float(np.median(walls))
+    result["simulations"] = int(m.group(1))
+    return result
+
+
+#: What issue 27 asks of each figure (`make bench` prints each beside its target; never asserted in a test).
+TARGETS = {
+    "us_per_rk4_step": ("<=", 1.3, "us per RK4 step, ideal case-2 run, each paper method"),
+    "study_8_runs_s": ("<=", 1.5, "s, auvbench run all --method all end to end"),
+    "cold_compile_s": ("<=", 20.0, "s of compile, first auvbench run case2 after an install"),
+    "cold_compile_lanes_s": ("<=", 40.0, "s of compile, first study on lanes"),
+    "robustness_study": (">=", 150.0, "simulations/s, auvbench montecarlo robustness-case2 --n 200"),
+}
+
+
+def against_targets(doc: dict) -> dict[str, dict]:
+    """Each measured figure of :data:`TARGETS` with its target and whether it is met (worst method for the
+    per-step figure)."""
+    out = {}
+    for key, (sense, target, what) in TARGETS.items():
+        if key not in doc:
+            continue
+        value = doc[key]
+        if key == "us_per_rk4_step":
+            value = max(v["median"] for v in value.values())
+        elif isinstance(value, dict):
+            value = value["median"]
+        met = value <= target if sense == "<=" else value >= target
+        out[key] = {"value": float(value), "target": f"{sense} {target:g}", "met": bool(met), "what": what}
+    return out
 
 
 _ONE_RUN = (
@@ -397,6 +451,10 @@ def main(argv=None) -> None:
         f"  a tune generation ({g['lanes']['simulations']} simulations): scalar {g['scalar']['median']:.1f}, "
         f"lanes {g['lanes']['median']:.1f} simulations/s ({g['lanes']['speedup']:.2f}x)"
     )
+    doc["robustness_study"] = robustness_study(1 if args.quick else reps, 8 if args.quick else 200)
+    r = doc["robustness_study"]
+    print(f"  auvbench montecarlo robustness-case2: {r['median']:.1f} simulations/s ({r['simulations']} simulations, "
+          f"{r['wall_s_median']:.1f} s end to end)")  # fmt: skip
     doc["vecmath_worst_ulp"] = vecmath.accuracy()
     print("  own math, worst error against libm (ulp): " + str(doc["vecmath_worst_ulp"]))
     doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)
@@ -409,6 +467,10 @@ def main(argv=None) -> None:
     doc["startup_s"] = startup(reps)
     for cmd, s in doc["startup_s"].items():
         print(f"  auvbench {cmd}: {s['median']:.2f} s")
+    doc["targets"] = against_targets(doc)
+    print("  against the targets of issue 27:")
+    for t in doc["targets"].values():
+        print(f"    {'met    ' if t['met'] else 'NOT met'} {t['value']:8.2f} (target {t['target']}) {t['what']}")
     path = args.out / ("bench-quick.json" if args.quick else "bench.json")
     write_json(path, doc)
     print(f"wrote {path}")

@@ -36,6 +36,8 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
         "batch_lanes",
         "search_generation_sims_per_s",
         "vecmath_worst_ulp",
+        "robustness_study",
+        "targets",
     ):
         assert key in doc
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
@@ -45,4 +47,23 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
     assert search["scalar"]["simulations"] == search["lanes"]["simulations"] == 16 * 4
     assert search["lanes"]["median"] > 0 and search["scalar"]["median"] > 0
     assert doc["memory"]["stored_rows"] == 3001
-    assert "us/RK4 step" in capsys.readouterr().out
+    assert doc["robustness_study"]["simulations"] == 4 * 8 and doc["robustness_study"]["median"] > 0
+    targets = doc["targets"]  # each figure beside its target (the quick mode has no cold compile)
+    assert {"us_per_rk4_step", "study_8_runs_s", "robustness_study"} <= set(targets)
+    assert all(isinstance(t["met"], bool) and t["target"][:2] in ("<=", ">=") for t in targets.values())
+    printed = capsys.readouterr().out
+    assert "us/RK4 step" in printed and "against the targets" in printed
+
+
+def test_a_figure_is_met_on_the_right_side_of_its_target():
+    from auvbench.cli.bench import against_targets
+
+    doc = {
+        "us_per_rk4_step": {"a": {"median": 1.2}, "b": {"median": 1.4}},  # the worst method counts
+        "study_8_runs_s": {"median": 1.5},
+        "robustness_study": {"median": 151.0},
+    }
+    t = against_targets(doc)
+    assert t["us_per_rk4_step"] == {**t["us_per_rk4_step"], "value": 1.4, "met": False}
+    assert t["study_8_runs_s"]["met"] and t["robustness_study"]["met"]
+    assert "cold_compile_s" not in t  # not measured: not shown
