@@ -76,15 +76,21 @@ def compile_lock(name: str):
 
 
 def warm_up(lanes: bool = False) -> None:
-    """Compile the scalar engine (then, with ``lanes``, the lanes engine, which uses it) or load it from the
-    cache, each under its lock: the one warm-up of the main process and of the background compile."""
+    """Compile the scalar engine's loops, or with ``lanes`` its ideal loop (which the lanes engine uses: the
+    initial state of a run) and then the lanes engine, or load them from the cache, each under its lock: the
+    one warm-up of the main process and of the background compile. The ideal loop comes first in both, so the
+    lanes engine compiles on the second core while the main process compiles the other scalar loops."""
     from auvbench import api
+    from auvbench.config import load_scenario
 
-    with compile_lock("engine"):
-        api.warm_up()
+    with compile_lock("ideal"):
+        api.warm_up(scenarios=[load_scenario("case2")])
     if lanes:
         with compile_lock("lanes"):
             api.warm_up_lanes()
+        return
+    with compile_lock("engine"):
+        api.warm_up()
 
 
 @pytest.fixture(scope="session", autouse=True)
@@ -96,7 +102,7 @@ def engine_compiled(lanes_warm_up):
 
 class _Warmer:
     """A background compile of the lanes engine (or nothing, when its cache is there). It waits for the
-    scalar engine's compile (which it uses) and holds the lanes lock while it compiles, so that under
+    scalar engine's ideal loop (which it uses) and holds the lanes lock while it compiles, so that under
     pytest-xdist one worker's warmer compiles and the other's then finds the cache."""
 
     CODE = "from tests.conftest import warm_up; warm_up(lanes=True)"
