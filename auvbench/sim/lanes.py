@@ -132,6 +132,16 @@ class LaneTerms(NamedTuple):
 
 
 @kernel
+def add_term_lanes(W, kind: int, samples, t: float) -> None:
+    """The term in rows OFF_TERM..+2 of W (a, omega, phi; a kind other than a series, whose ``samples`` are
+    then not read) added to the sum in row OFF_TERM + 3, every lane: lane views of W, rows the compiler can
+    tell apart, so the loop vectorises."""
+    for l in range(WIDTH):  # noqa: E741
+        v = lane(W, l, OFF_TERM, 4)
+        v[3] += env.term_value(kind, v[0], v[1], v[2], 0, samples, t)
+
+
+@kernel
 def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W) -> None:
     """:func:`auvbench.model.environment.evaluate_pieces` on every lane, into the workspace rows OFF_E: the pieces
     (``piece``, selected on ``tab``) are shared, each lane has its own term values; each lane's sum is the
@@ -151,21 +161,13 @@ def evaluate_lanes(tab: env.ScheduleTable, terms: LaneTerms, piece, t: float, W)
             for l in range(WIDTH):  # noqa: E741
                 W[OFF_TERM, l], W[OFF_TERM + 1, l] = terms.a[i, l], terms.omega[i, l]
                 W[OFF_TERM + 2, l] = terms.phi[i, l]
-            none = lane(terms.samples, 0)  # (a series' samples: not read by these kinds)
-            # one loop per kind (the kind a constant inside it), on lane views of W (rows the compiler can tell
-            # apart): branch-free, it vectorises
+            # one loop per kind, the kind a constant in it: branch-free, it vectorises
             if kind == env.TERM_SIN:
-                for l in range(WIDTH):  # noqa: E741
-                    v = lane(W, l, OFF_TERM, 4)
-                    v[3] += env.term_value(env.TERM_SIN, v[0], v[1], v[2], first, none, t)
+                add_term_lanes(W, env.TERM_SIN, lane(terms.samples, 0), t)
             elif kind == env.TERM_COS:
-                for l in range(WIDTH):  # noqa: E741
-                    v = lane(W, l, OFF_TERM, 4)
-                    v[3] += env.term_value(env.TERM_COS, v[0], v[1], v[2], first, none, t)
+                add_term_lanes(W, env.TERM_COS, lane(terms.samples, 0), t)
             else:
-                for l in range(WIDTH):  # noqa: E741
-                    v = lane(W, l, OFF_TERM, 4)
-                    v[3] += env.term_value(env.TERM_CONST, v[0], v[1], v[2], first, none, t)
+                add_term_lanes(W, env.TERM_CONST, lane(terms.samples, 0), t)
         for l in range(WIDTH):  # noqa: E741
             W[OFF_E + channel, l] = W[OFF_TERM + 3, l]
 
