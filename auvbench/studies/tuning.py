@@ -152,11 +152,14 @@ class CachedMap:
     """The `workers` of differential_evolution: evaluates a generation on a pool, caching every value.
 
     The cache (x as exact hex floats -> value) is saved atomically after each generation, so rerunning the
-    deterministic search replays cached generations instantly.
+    deterministic search replays cached generations instantly. ``objective`` is the function the search
+    minimises: scipy calls the map with a wrapper of its own around it, which hides :meth:`many` (and the engine),
+    so the map evaluates ``objective`` itself — on lanes, a worker's share of a generation at once.
     """
 
-    def __init__(self, path: Path, jobs: int, processes: bool, bar=None, sims_per_eval: int = 1):
+    def __init__(self, path: Path, jobs: int, processes: bool, bar=None, sims_per_eval: int = 1, objective=None):
         self.path, self.jobs, self.processes, self.bar, self.sims_per_eval = path, jobs, processes, bar, sims_per_eval
+        self.objective = objective
         self.cache: dict[str, float] = {}
         if path.exists():
             self.cache = read_json(path, CACHE_SCHEMA, "tuning cache", allow_nan=True)
@@ -169,6 +172,7 @@ class CachedMap:
         return ",".join(float(v).hex() for v in x)
 
     def __call__(self, func, iterable):
+        func = func if self.objective is None else self.objective
         xs = [np.asarray(x, dtype=float) for x in iterable]
         missing = [x for x in xs if self.key(x) not in self.cache]
         if missing:
@@ -220,7 +224,7 @@ def run_search(
     init = qmc.scale(qmc.LatinHypercube(d=len(bounds), seed=seed).random(POPULATION), lo, hi)
     used = generations * POPULATION * sims_per_eval
     with tqdm(total=used, desc=desc, unit="sim", disable=None) as bar:
-        mapper = CachedMap(checkpoint, jobs, batch.needs_processes([method]), bar, sims_per_eval)
+        mapper = CachedMap(checkpoint, jobs, batch.needs_processes([method]), bar, sims_per_eval, func)
         try:
             res = differential_evolution(
                 func,

@@ -10,7 +10,15 @@ from typer.testing import CliRunner
 
 from auvbench.cli import app
 from auvbench.config import ConfigError, load_method, load_scenario, load_study
-from auvbench.studies.tuning import POPULATION, decode, log_ratio_loss, objective_value, search_bounds, tune
+from auvbench.studies.tuning import (
+    POPULATION,
+    decode,
+    log_ratio_loss,
+    objective_value,
+    run_search,
+    search_bounds,
+    tune,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 OBJ = {"metrics": ["y_e_rmse", "z_e_rmse"], "divergence_penalty": 10.0, "torque_penalty": 1.0}
@@ -71,6 +79,32 @@ def test_same_seed_same_gains_and_exact_budget(tmp_path):
     assert c["values"] != a["values"]
     with pytest.raises(ValueError, match="below one generation"):
         tune(study, m, POPULATION * study.runs - 1, 7, tmp_path / "d", jobs=1)
+
+
+class _Bowl:
+    """A stand-in objective on lanes: a bowl, recording how many points each call of :meth:`many` gets."""
+
+    engine = "lanes"
+
+    def __init__(self):
+        self.calls = []
+
+    def __call__(self, x):
+        return self.many([x])[0]
+
+    def many(self, xs):
+        self.calls.append(len(xs))
+        return [float(sum((v - 1.0) ** 2 for v in x)) for x in xs]
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_generation_on_lanes_is_evaluated_in_whole_shares(tmp_path, jobs):
+    # scipy hands the map a wrapper of its own around the objective; the map must still evaluate each worker's
+    # share of a generation in one call (on lanes: the runs of its points side by side), not point by point
+    bowl = _Bowl()
+    run_search(bowl, load_method("los-ndobs"), 3 * POPULATION, 1, 0, tmp_path / "ckpt.json", jobs, "bowl")
+    assert sum(bowl.calls) == 3 * POPULATION
+    assert bowl.calls == [POPULATION // jobs] * (3 * jobs)
 
 
 def test_tuning_resumes_from_its_checkpoint(tmp_path):
