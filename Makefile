@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run tune suite test test-fast regen lint bench
+.PHONY: install run tune calibrate suite test test-fast regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
@@ -43,6 +43,12 @@ tune: install
 	auvbench tune all --study tuning-case2 --budget 1024 --heldout 200
 	auvbench tune all --study tuning-realistic-case2 --budget 1024 --heldout 200 --out results/realism
 	auvbench tune all --study tuning-remus-case2 --budget 1024 --heldout 200 --out results/remus
+	auvbench report
+
+# Calibration to the paper's Tables 2-3 (a fidelity probe): 16000 simulations per method on the lanes engine,
+# about 12 minutes on two cores; rewrites the committed results/calibration.{md,json} and results/calibrated/.
+calibrate: install
+	auvbench calibrate all --to paper --budget 16000
 	auvbench report
 
 # The standard suite (9 scenario families x 50 paired draws) for the four and IV with a bounded ALOS; rewrites

@@ -2,14 +2,16 @@
 description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
   observer -- calibrated to the paper''s Tables 2-3'
 name: alos-bs-calibrated
-guidance: {type: alos, k_alpha: 0.05022404468124479, k_beta: 0.7888557295234441, k_ct: 1.0,
-  k_cu: 1.0}
-controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 1.4371530150171739,
-  k_psi: 0.9955531547463887, k_u: 1.0, k_q: 0.36740869781797175, k_r: 2.349026631772434,
-  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.009755721332324005, k_delta_2: 0.009755721332324005,
-  k_delta_3: 0.009755721332324005, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+guidance: {type: alos, k_alpha: 0.05000000000004077, k_beta: 0.798087373486936, k_ct: 1.0,
+  k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
+controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 2.557971619176393,
+  k_psi: 1.055660098466222, k_u: 1.0, k_q: 0.20000000000009974, k_r: 9.999999999979792,
+  h_1: 5.0, h_2: 5.0, h_3: 5.0, k_delta_1: 0.004153549566436745, k_delta_2: 0.004153549566436745,
+  k_delta_3: 0.004153549566436745, epsilon: 0.05, T_f: 0.05, u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   k_alpha:
     keys: [guidance.k_alpha]
@@ -42,10 +44,11 @@ search:
 provenance:
   made_by: auvbench calibrate --to paper
   calibrated_from: alos-bs
-  budget: 1600
-  simulations: 1600
+  engine: lanes
+  budget: 16000
+  simulations: 16000
   search_seed: 0
-  loss: 0.04885777392812094
+  loss: 0.026563172521576146
   scenarios: [case1, case2]
-  gains_at_bounds: [k_alpha]
+  gains_at_bounds: [k_alpha, k_q, k_r]
   auvbench_version: 0.1.0

@@ -2,15 +2,17 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- calibrated to the paper''s Tables 2-3'
 name: ilos-ndobs-calibrated
-guidance: {type: ilos, lookahead: 1.5487535212608181, sigma_y: 0.06518680186489247,
-  sigma_z: 0.06518680186489247}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9024860199172516,
-  k_psi: 1.4438999447989387, k_u: 1.0, k_q: 1.5662526859467574, k_r: 3.7850147629470463,
-  h_1: 0.567763504098166, h_2: 0.567763504098166, h_3: 0.567763504098166, k_delta_1: 0.00021288044200587372,
-  k_delta_2: 0.00021288044200587372, k_delta_3: 0.00021288044200587372, epsilon: 0.05,
-  T_f: 0.05, u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+guidance: {type: ilos, lookahead: 1.5942896471085495, sigma_y: 0.08340475796027533,
+  sigma_z: 0.08340475796027533}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.5000217796061119,
+  k_psi: 1.1545111472436096, k_u: 1.0, k_q: 0.20003621066745134, k_r: 6.488794812384938,
+  h_1: 0.5000187575683318, h_2: 0.5000187575683318, h_3: 0.5000187575683318, k_delta_1: 0.04246801847165543,
+  k_delta_2: 0.04246801847165543, k_delta_3: 0.04246801847165543, epsilon: 0.05, T_f: 0.05,
+  u_d: 1.8}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   lookahead:
     keys: [guidance.lookahead]
@@ -47,10 +49,11 @@ search:
 provenance:
   made_by: auvbench calibrate --to paper
   calibrated_from: ilos-ndobs
-  budget: 1600
-  simulations: 1600
+  engine: lanes
+  budget: 16000
+  simulations: 16000
   search_seed: 0
-  loss: 0.0901711501303328
+  loss: 0.0183638423459096
   scenarios: [case1, case2]
-  gains_at_bounds: []
+  gains_at_bounds: [k_theta, k_q, h]
   auvbench_version: 0.1.0

@@ -2,14 +2,16 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- calibrated to the paper''s Tables 2-3'
 name: los-ndobs-calibrated
-guidance: {type: los, lookahead: 2.213028100403925}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9078480471411607,
-  k_psi: 2.256686321268013, k_u: 1.0, k_q: 0.7707381920447248, k_r: 1.5926818232242606,
-  h_1: 0.6896653584806028, h_2: 0.6896653584806028, h_3: 0.6896653584806028, k_delta_1: 0.00010140961345422942,
-  k_delta_2: 0.00010140961345422942, k_delta_3: 0.00010140961345422942, epsilon: 0.05,
+guidance: {type: los, lookahead: 2.193459685466359}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.7846544808148547,
+  k_psi: 1.6808867837725252, k_u: 1.0, k_q: 0.8250500748419822, k_r: 1.8252249894323909,
+  h_1: 0.7325140940469334, h_2: 0.7325140940469334, h_3: 0.7325140940469334, k_delta_1: 0.00010000000000144385,
+  k_delta_2: 0.00010000000000144385, k_delta_3: 0.00010000000000144385, epsilon: 0.05,
   T_f: 0.05, u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   lookahead:
     keys: [guidance.lookahead]
@@ -42,10 +44,11 @@ search:
 provenance:
   made_by: auvbench calibrate --to paper
   calibrated_from: los-ndobs
-  budget: 1600
-  simulations: 1600
+  engine: lanes
+  budget: 16000
+  simulations: 16000
   search_seed: 0
-  loss: 0.5252621613279709
+  loss: 0.5237592262517643
   scenarios: [case1, case2]
   gains_at_bounds: [k_delta]
   auvbench_version: 0.1.0

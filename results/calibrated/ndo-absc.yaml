@@ -2,15 +2,17 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- calibrated to the paper''s Tables 2-3'
 name: ndo-absc-calibrated
-guidance: {type: alos, k_alpha: 0.16523651058628197, k_beta: 0.6084742307558854, k_ct: 1.0,
-  k_cu: 1.0}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.6746515161901743,
-  k_psi: 7.920210391256258, k_u: 1.0, k_q: 0.22729174457826742, k_r: 8.461919778622724,
-  h_1: 0.5111274586927466, h_2: 0.5111274586927466, h_3: 0.5111274586927466, k_delta_1: 0.32899350831757085,
-  k_delta_2: 0.32899350831757085, k_delta_3: 0.32899350831757085, epsilon: 0.05, T_f: 0.05,
+guidance: {type: alos, k_alpha: 0.38889184786954584, k_beta: 0.6064209872897928, k_ct: 1.0,
+  k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.500000000001765,
+  k_psi: 7.999999999914804, k_u: 1.0, k_q: 0.20000000000042478, k_r: 9.999999999803913,
+  h_1: 0.5000000000105815, h_2: 0.5000000000105815, h_3: 0.5000000000105815, k_delta_1: 0.1008288112821419,
+  k_delta_2: 0.1008288112821419, k_delta_3: 0.1008288112821419, epsilon: 0.05, T_f: 0.05,
   u_d: 1.8}
-variants: {frame: standard, sgn: tanh}
+variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
+thrust_rates: {X: null, M: null, N: null}
+actuator_time_constant: 0.05
 search:
   k_alpha:
     keys: [guidance.k_alpha]
@@ -47,10 +49,11 @@ search:
 provenance:
   made_by: auvbench calibrate --to paper
   calibrated_from: ndo-absc
-  budget: 1600
-  simulations: 1600
+  engine: lanes
+  budget: 16000
+  simulations: 16000
   search_seed: 0
-  loss: 0.3676132899678624
+  loss: 0.27671035364220303
   scenarios: [case1, case2]
-  gains_at_bounds: [k_psi, h]
+  gains_at_bounds: [k_theta, k_psi, k_q, k_r, h]
   auvbench_version: 0.1.0
