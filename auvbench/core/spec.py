@@ -64,9 +64,11 @@ class To:
     """Marks a law's field as one the engine reads, and how it reaches the record.
 
     ``name``: the record field (default: the field's own name; laws sharing a meaning share a name);
-    ``per_length``: the value is in vehicle lengths, the record holds metres; ``off``: the record's value
-    when the field is None (the feature off); ``absent``: its value for a law that does not declare it;
-    ``shared``: a switch every lane of a block has alike (not a gain the lanes engine packs per lane).
+    ``per_length``: the value is in vehicle lengths, the record holds metres; ``scale``: the record holds the
+    value times this (a file's degrees as the engine's radians); ``choices``: a word of the file as its index in
+    this tuple (a variant's name as the engine's switch); ``off``: the record's value when the field is
+    None (the feature off); ``absent``: its value for a law that does not declare it; ``shared``: a switch
+    every lane of a block has alike (not a gain the lanes engine packs per lane).
     """
 
     name: str | None = None
@@ -74,6 +76,8 @@ class To:
     off: float | None = None
     absent: float | bool = 0.0
     shared: bool = False
+    scale: float = 1.0
+    choices: tuple[str, ...] = ()
 
 
 GAIN = To()
@@ -103,11 +107,13 @@ def record_fields(specs: list[type[LawSpec]]) -> dict[str, To]:
         for name, mark in _marks(spec).items():
             key = mark.name or name
             seen = out.setdefault(key, mark)
-            if (seen.per_length, seen.off, seen.absent, seen.shared) != (
+            if (seen.per_length, seen.off, seen.absent, seen.shared, seen.scale, seen.choices) != (
                 mark.per_length,
                 mark.off,
                 mark.absent,
                 mark.shared,
+                mark.scale,
+                mark.choices,
             ):
                 raise TypeError(f"{spec.__name__}.{name}: record field {key!r} is declared two ways")
     return out
@@ -129,14 +135,15 @@ def record_type(name: str, header: tuple[str, ...], lane_header: tuple[str, ...]
 
 def record_of(record, spec: LawSpec, header: dict[str, Any], length: float = 1.0):
     """The engine record of one law from its validated spec: its marked fields converted (None -> ``off``,
-    lengths -> metres, bools -> 0/1 floats unless shared), the fields of other laws at their ``absent``
-    value."""
+    lengths -> metres, times ``scale``, bools -> 0/1 floats unless shared), the fields of other laws at their
+    ``absent`` value."""
     values = dict(header)
     own = {mark.name or field: field for field, mark in _marks(type(spec)).items()}  # record name -> field
     for key, mark in record.marks.items():
         if key in own:
             value = getattr(spec, own[key])
-            value = mark.off if value is None else value
+            value = mark.off if value is None else value * mark.scale if mark.scale != 1.0 else value
+            value = mark.choices.index(value) if mark.choices else value
         else:
             value = mark.absent
         if mark.shared:

@@ -43,6 +43,7 @@ NONE = 0
 LOS = 1
 ILOS = 2
 ALOS = 3
+ALOS3D = 4
 
 #: LOS/ILOS constant look-ahead: vehicle lengths in the file, metres in the record (2.5 L where a law has none:
 #: the look-ahead signal a run without one reports)
@@ -87,6 +88,27 @@ class AlosGuidance(LawSpec):
     freeze_on_saturation: Annotated[bool, To("freeze")] = False
 
 
+#: The projections of alos3d, by engine index: the paper's smooth one, MSS's freeze at the bound.
+PROJECTIONS = ("smooth", "freeze")
+
+
+class Alos3dGuidance(LawSpec):
+    """adaptive LOS of Fossen & Aguiar (2024), MSS ALOS3D.m: constant look-aheads, projected adaptation"""
+
+    # MSS's REMUS 100 demo (CRAFT/AUV/SIMremus100.m): Delta = 20 m, gamma = 0.001, M_theta = 20 deg
+    type: Literal["alos3d"]
+    delta_h: Annotated[Positive, To("a3_delta_h", absent=1.0)] = 20.0  # m, horizontal look-ahead
+    delta_v: Annotated[Positive, To("a3_delta_v", absent=1.0)] = 20.0  # m, vertical look-ahead
+    gamma_h: Annotated[NonNegative, To("a3_gamma_h")] = 0.001  # adaptation gains (1/(m s))
+    gamma_v: Annotated[NonNegative, To("a3_gamma_v")] = 0.001
+    bound_deg: Annotated[Positive, To("a3_bound", scale=math.pi / 180.0, absent=1.0)] = 20.0  # M_theta
+    # the paper's smooth projection fades the rate across [M, M + width]; MSS's stops it at M
+    projection: Annotated[Literal["smooth", "freeze"], To("a3_freeze", shared=True, absent=0, choices=PROJECTIONS)] = (
+        "smooth"
+    )
+    width_deg: Annotated[Positive, To("a3_width", scale=math.pi / 180.0, absent=1.0)] = math.degrees(0.001)  # MSS eps
+
+
 @dataclass(frozen=True)
 class Law:
     """A registered guidance law or controller: its engine code and its declaration (parameters, defaults,
@@ -111,6 +133,7 @@ GUIDANCE: dict[str, GuidanceLaw] = {
     "los": GuidanceLaw(LOS, LosGuidance),
     "ilos": GuidanceLaw(ILOS, IlosGuidance),
     "alos": GuidanceLaw(ALOS, AlosGuidance),
+    "alos3d": GuidanceLaw(ALOS3D, Alos3dGuidance),
 }
 
 #: What the engine needs of a guidance law (m, rad): its code, the vehicle length L (the ALOS look-ahead unit

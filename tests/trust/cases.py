@@ -1122,3 +1122,4 @@ def _factors_out(sb):
 
 
 from tests.trust import cases_third  # noqa: E402,F401 - the third round's cases, registered in CASES
+from tests.trust import cases_contenders  # noqa: E402,F401 - the contenders' method files (issue 28)

@@ -166,7 +166,7 @@ def test_method_errors(tmp_path):
         "m.yaml: guidance.k_alpha: not a parameter of 'los' (it takes: lookahead)"
     )
     bad = {**base, "guidance": {"type": "pursuit"}}
-    assert "m.yaml: guidance.type: expected one of none, los, ilos, alos, got 'pursuit'" == _error(
+    assert "m.yaml: guidance.type: expected one of none, los, ilos, alos, alos3d, got 'pursuit'" == _error(
         load_method, _write(tmp_path, "m.yaml", bad)
     )
     bad = {**base, "variants": {"frame": "paper"}}

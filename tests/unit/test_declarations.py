@@ -51,13 +51,16 @@ def test_every_marked_parameter_reaches_the_engine_record_with_its_value(section
     record, make = (GuidanceParams, guidance_record) if section == "guidance" else (ControlParams, control_record)
     other = "tanh" if section == "controller" else 2.0
     marks = _marked(law.spec)
-    given = {k: (True if law.spec.model_fields[k].annotation is bool else 0.37 + 0.01 * i)
-             for i, k in enumerate(marks)}  # fmt: skip
+    given = {k: (True if law.spec.model_fields[k].annotation is bool else mark.choices[-1] if mark.choices
+                 else 0.37 + 0.01 * i) for i, (k, mark) in enumerate(marks.items())}  # fmt: skip
     rec = make(name, law.spec(type=name, **given), other)
     assert {mark.name or k for k, mark in marks.items()} <= set(record.marks)
     assert rec._fields[len(rec._fields) - len(record.lanes) :] == record.lanes  # the lanes' gains come last
     for key, mark in marks.items():
-        value = float(given[key]) * (2.0 if mark.per_length else 1.0)
+        if mark.choices:  # a word of the file: its index among the choices
+            assert getattr(rec, mark.name or key) == len(mark.choices) - 1, key
+            continue
+        value = float(given[key]) * (2.0 if mark.per_length else 1.0) * mark.scale
         got = getattr(rec, mark.name or key)
         assert got == (given[key] if mark.shared else value), key
     assert rec.code == law.code

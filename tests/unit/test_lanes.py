@@ -10,7 +10,7 @@ import pytest
 
 from auvbench.config import load_method, load_scenario, load_study
 from auvbench.core import jit
-from auvbench.core.layout import SIGNALS
+from auvbench.core.layout import SIGNALS, STATES
 from auvbench.model.paper import PAPER_CASES, PAPER_METHODS
 from auvbench.runs.runner import outcome, prepare
 from auvbench.sim import engine, lanes
@@ -252,6 +252,20 @@ def test_the_anti_windup_remedies_match_the_scalar_engine(name):
     assert (got.status, got.n_stored) == (ref.status, ref.n_stored)
     assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), name)
     assert np.any(ref.signals[: ref.n_stored, SIGNALS.index("sat_rudder")] == 1.0) or name != "ndo-absc-conditional"
+
+
+@pytest.mark.parametrize("projection", ["smooth", "freeze"])
+def test_the_2024_alos_matches_the_scalar_engine_at_its_bound(projection):
+    """alos3d-bs with a bound of 2 deg, which the case-2 estimates reach: both projections (issue 28)."""
+    guidance = {**load_method("alos3d-bs").resolved["guidance"], "bound_deg": 2.0, "projection": projection}
+    method = load_method("alos3d-bs", {"guidance": guidance})
+    inp = prepare(load_scenario("case2", {"duration": 100.0}), method)
+    ref, got = engine.simulate(inp), lanes.simulate_lanes([inp])[0]
+    assert (got.status, got.n_stored) == (ref.status, ref.n_stored)
+    assert_same_outcome(outcome(ref, inp=inp), outcome(got, inp=inp), projection)
+    n, b = ref.n_stored, STATES.index("beta_hat")
+    np.testing.assert_allclose(got.states[:n], ref.states[:n], rtol=RTOL, atol=1e-9)
+    assert np.max(np.abs(ref.states[:n, b])) > math.radians(2.0)  # the projection acted
 
 
 def test_studies_take_lanes_by_default_where_their_runs_can(tmp_path):

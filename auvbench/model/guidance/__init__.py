@@ -17,11 +17,22 @@ from auvbench.model.guidance.alos import (
     lookahead_distance,
     projection,
 )
+from auvbench.model.guidance.alos3d import alos3d_rate
 from auvbench.model.guidance.ilos import ilos_desired_angles, ilos_integral_rates
 from auvbench.model.guidance.los import los_desired_angles, plain_error_angles
-from auvbench.model.registry import ALOS, GUIDANCE, ILOS, LOS, NONE, GuidanceLaw, GuidanceParams, guidance_record
+from auvbench.model.registry import (
+    ALOS,
+    ALOS3D,
+    GUIDANCE,
+    ILOS,
+    LOS,
+    NONE,
+    GuidanceLaw,
+    GuidanceParams,
+    guidance_record,
+)
 
-__all__ = ["ALOS", "GUIDANCE", "ILOS", "LOS", "NONE", "GuidanceLaw", "GuidanceParams", "guidance_record"]
+__all__ = ["ALOS", "ALOS3D", "GUIDANCE", "ILOS", "LOS", "NONE", "GuidanceLaw", "GuidanceParams", "guidance_record"]
 
 
 @kernel
@@ -40,6 +51,12 @@ def guide(gp: GuidanceParams, theta, psi, theta_f, psi_f, c_f, c_u, cf_max, cu_m
         a_dot, b_dot = alos_adaptation(ye, ze, d_theta, d_psi, theta_e, gp.k_alpha, gp.k_beta)
         a_dot = projection(a_hat, leakage(a_hat, a_dot, gp.leakage), gp.alos_bound)
         b_dot = projection(b_hat, leakage(b_hat, b_dot, gp.leakage), gp.alos_bound)
+    elif gp.code == ALOS3D:  # Fossen & Aguiar (2024): constant look-aheads, projected adaptation
+        d_theta, d_psi = gp.a3_delta_v, gp.a3_delta_h
+        theta_d, psi_d = alos_desired_angles(theta_f, psi_f, ye, ze, d_theta, d_psi, a_hat, b_hat)
+        theta_e, psi_e = alos_error_angles(theta, psi, theta_f, psi_f, a_hat, b_hat)
+        a_dot = alos3d_rate(gp.a3_gamma_v, d_theta, ze, a_hat, gp.a3_bound, gp.a3_width, gp.a3_freeze)
+        b_dot = alos3d_rate(gp.a3_gamma_h, d_psi, ye, b_hat, gp.a3_bound, gp.a3_width, gp.a3_freeze)
     elif gp.code == ILOS:
         theta_d, psi_d = ilos_desired_angles(theta_f, psi_f, ye, ze, yi, zi, gp.delta, gp.sigma_y, gp.sigma_z)
         theta_e, psi_e = plain_error_angles(theta, psi, theta_f, psi_f)
