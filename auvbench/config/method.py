@@ -20,7 +20,7 @@ from auvbench.config.schema import MethodFile
 from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.io import atomic_write_text, dump_yaml
 from auvbench.core.spec import LawSpec
-from auvbench.model.registry import CONTROLLERS, GUIDANCE, SCHEDULE_FIELDS
+from auvbench.model.registry import CONTROLLERS, FIN_CONTROLLERS, GUIDANCE, SCHEDULE_FIELDS, LosObserverSpec
 
 if TYPE_CHECKING:
     from auvbench.model import environment as env
@@ -49,6 +49,12 @@ class Method:
     observer_input: str = "achieved"  # variant: what the NDO is told the plant received
     direct: bool = False  # open loop on a fin vehicle: the thrust channels carry rpm and fin angles
     provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
+    los_observer: LosObserverSpec | None = None  # the LOS observer between guidance and control (None: none)
+
+    @property
+    def fins(self) -> bool:
+        """Whether the method commands the vehicle's rpm and fins itself (open-loop commands, an autopilot)."""
+        return self.direct or self.controller in FIN_CONTROLLERS
 
     @property
     def guidance_params(self) -> dict[str, Any]:
@@ -74,6 +80,8 @@ class Method:
         }
         if any(v is not None for v in self.thrust_rates.values()):
             out.update(thrust_rates=self.thrust_rates, actuator_time_constant=self.actuator_time_constant)
+        if self.los_observer is not None:
+            out["los_observer"] = self.los_observer.model_dump()
         if self.observer_input != "achieved":  # recorded where it differs from the default
             variants["observer_input"] = self.observer_input
         if self.provenance:
@@ -235,6 +243,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         observer_input=spec.variants.observer_input,
         direct="commands" in record,
         provenance=spec.provenance,
+        los_observer=spec.los_observer,
     )
 
 
@@ -249,6 +258,7 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
         "name": name,
         "guidance": g,
         "controller": c,
+        **({"los_observer": method.los_observer.model_dump()} if method.los_observer is not None else {}),
         "variants": {"frame": method.frame, "sgn": method.sgn, "observer_input": method.observer_input},
         "thrust_limits": method.thrust_limits,
         "thrust_rates": method.thrust_rates,
@@ -268,6 +278,11 @@ def incompatibility(scenario, method: Method) -> str:
         return (
             f"{method.name}: a python controller runs under continuous control only; "
             f"{scenario.name} sets control.rate_hz"
+        )
+    if method.controller in FIN_CONTROLLERS and scenario.actuation != "vehicle":
+        return (
+            f"{method.name}: controller.type: '{method.controller}' commands the rudder, stern planes and propeller; "
+            f"{scenario.name} has ideal actuators (it needs `actuators: vehicle`)"
         )
     if method.direct and scenario.actuation != "vehicle":
         return (

@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
 from auvbench.core.spec import PieceSpec, Positive, ScheduleSpec, Strict, TermSpec
-from auvbench.model.registry import CONTROLLERS, GUIDANCE
+from auvbench.model.registry import CONTROLLERS, GUIDANCE, LosObserverSpec
 
 __all__ = ["PieceSpec", "TermSpec"]
 
@@ -144,6 +144,7 @@ class MethodFile(_Strict):
     name: str | None = None  # defaults to the file's stem
     guidance: GuidanceSpec
     controller: ControllerSpec
+    los_observer: LosObserverSpec | None = None  # MSS's LOS observer between guidance and control (issue 28)
     variants: VariantsSpec = VariantsSpec()
     thrust_limits: ThrustLimitsSpec = ThrustLimitsSpec()
     thrust_rates: ThrustLimitsSpec = ThrustLimitsSpec()  # N/s, N m/s: rate limits of the applied inputs

@@ -15,7 +15,7 @@ import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, NamedTuple
 
 import numpy as np
 
@@ -150,6 +150,7 @@ def guidance_record(name: str, spec: LawSpec, length: float) -> GuidanceParams:
 
 BACKSTEPPING = 0
 SCHEDULE = 1  # the inputs come from the thrust channels: an open-loop schedule, or a user law's outputs
+AUTOPILOT = 2  # rudder, stern planes and rpm commanded directly (fin vehicles)
 
 SGN_TANH = 0
 SGN_SIGN = 1
@@ -220,6 +221,33 @@ class PythonLaw(LawSpec):
     k_1: Annotated[float, GAIN] = 1.0
 
 
+#: MSS's pitch gains for REMUS 100 (SIMremus100.m, 2025): K_p = M_55 w^2, K_d = 2 zeta w M_55, K_i = K_p w / 10
+#: with w = 0.8 rad/s, zeta = 0.8 and M_55 = I_y + A_5 = 7.4664 kg m^2 of scenarios/vehicles/remus100.yaml.
+_W_THETA, _M55 = 0.8, 7.4664
+
+
+class Autopilot(LawSpec):
+    """fin autopilots of MSS's REMUS 100: integral SMC heading (rudder), PID pitch (stern planes), held rpm"""
+
+    # the rudder, GNC/integralSMCheading.m in MSS's ALOS mode (SMC: K_d = 0, K_sigma = 0.05; PID: 0.5, 0)
+    type: Literal["autopilot"]
+    nomoto_K: Annotated[Positive, To("ap_K", absent=1.0)] = 0.25  # 1/s: 5 deg/s of turn at 20 deg of rudder
+    nomoto_T: Annotated[NonNegative, To("ap_T")] = 1.0  # s
+    lambda_psi: Annotated[NonNegative, To("ap_lambda")] = 1.0  # 1/s
+    phi_b: Annotated[Positive, To("ap_phi_b", absent=1.0)] = 0.1  # rad/s, boundary layer
+    K_d: Annotated[NonNegative, To("ap_K_d")] = 0.0
+    K_sigma: Annotated[NonNegative, To("ap_K_sigma")] = 0.05
+    r_max_deg: Annotated[Positive, To("ap_r_max", scale=math.pi / 180.0, absent=1.0)] = 5.0  # |r_d| limit
+    # the stern planes (the pitch loop of MSS's 2025 revision)
+    kp_theta: Annotated[NonNegative, To("ap_kp")] = round(_M55 * _W_THETA**2, 4)
+    kd_theta: Annotated[NonNegative, To("ap_kd")] = round(_M55 * 2.0 * 0.8 * _W_THETA, 4)
+    ki_theta: Annotated[NonNegative, To("ap_ki")] = round(_M55 * _W_THETA**2 * _W_THETA / 10.0, 4)
+    rpm: Annotated[float, To("ap_rpm")] = 1300.0  # MSS's n_d
+    # the virtual target still moves along the path (eq. 15), for the errors and the guidance
+    k_b: Annotated[float, GAIN] = 1.0
+    k_1: Annotated[float, GAIN] = 1.0
+
+
 #: A controller's fields that hold its input schedules (open loop), kept apart from its parameters.
 SCHEDULE_FIELDS = ("thrust", "commands")
 
@@ -228,7 +256,10 @@ CONTROLLERS: dict[str, Controller] = {
     "backstepping": Controller(BACKSTEPPING, Backstepping),
     "open-loop": Controller(SCHEDULE, OpenLoop),
     "python": Controller(SCHEDULE, PythonLaw),
+    "autopilot": Controller(AUTOPILOT, Autopilot),
 }
+#: Controllers that command the vehicle's fins and propeller themselves (a scenario with `actuators: vehicle`).
+FIN_CONTROLLERS = ("autopilot",)
 BACKSTEPPING_DEFAULTS = defaults(Backstepping)
 
 #: What the engine needs of a controller (SI units): its code, the sign variant, then every field the
@@ -241,6 +272,34 @@ ControlParams = record_type(
 def control_record(name: str, spec: LawSpec, sgn: str) -> ControlParams:
     """The engine record of a controller from its validated spec and the `sgn` variant."""
     return record_of(ControlParams, spec, {"code": CONTROLLERS[name].code, "sgn": SGN_VARIANTS[sgn]})
+
+
+# ------------------------------------------------------------------------------------ the LOS observer
+
+LOS_RATES = ("derivative", "mss")
+
+
+class LosObserverSpec(Strict):
+    """MSS's LOS observer between guidance and control (method-file section `los_observer`): the references
+    theta_d, psi_d and their rates from the guidance law's angles (auvbench.model.guidance.los_observer)."""
+
+    K_f: Positive = 0.5
+    rate: Literal["derivative", "mss"] = "derivative"  # the rate reference: d(estimate)/dt, or MSS's omega_hat
+
+
+class LosParams(NamedTuple):
+    """The engine record of the LOS observer: on (0/1), MSS's rate (0/1), K_f."""
+
+    on: int
+    mss: int
+    K_f: float
+
+
+def los_record(spec: LosObserverSpec | None) -> LosParams:
+    """The engine record of a method's `los_observer` section (None: off)."""
+    if spec is None:
+        return LosParams(0, 0, 1.0)
+    return LosParams(1, LOS_RATES.index(spec.rate), float(spec.K_f))
 
 
 # ------------------------------------------------------------------------------------ paths

@@ -21,6 +21,7 @@ from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.layout import (
     N_ALL_STATES,
     N_BASE_SIGNALS,
+    N_CONTENDER_STATES,
     N_FIN_STATES,
     N_STATES,
     PLANT_STATES,
@@ -46,6 +47,7 @@ from auvbench.model.guidance import guidance_record
 from auvbench.model.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.model.plants import GRAVITY, NO_REMUS, PLANTS
 from auvbench.model.plants.remus100 import remus_model
+from auvbench.model.registry import FIN_CONTROLLERS, los_record
 from auvbench.model.vehicle import make_vehicle, physical_problems, table1_of
 from auvbench.runs.results import RunResult
 from auvbench.sim import engine
@@ -60,7 +62,8 @@ def method_params(method: Method, vehicle) -> engine.MethodParams:
         actuators=actuator_params(method.thrust_limits, method.thrust_rates, method.actuator_time_constant),
         frame=FRAMES[method.frame],
         observer_input=OBSERVER_INPUTS[method.observer_input],
-        direct=int(method.direct),
+        direct=int(method.fins),
+        los=los_record(method.los_observer),
     )
 
 
@@ -186,7 +189,7 @@ def prepare(
         k = sweep["guidance.adaptation_scale"]
         mp = mp._replace(guidance=mp.guidance._replace(k_alpha=k * mp.guidance.k_alpha, k_beta=k * mp.guidance.k_beta))
     offsets = {n.split(".")[1]: v for n, v in (conditions or {}).items() if n.startswith("initial.")}
-    X0 = np.zeros(n_states(scenario))
+    X0 = np.zeros(n_states(scenario, method))
     for i, name in enumerate(PLANT_STATES):
         X0[i] = scenario.initial[name] + offsets.get(name, 0.0)
     if scenario.plant_model != "table1":  # roll, where the plant has it
@@ -204,9 +207,11 @@ def prepare(
     )
 
 
-def n_states(scenario: Scenario) -> int:
+def n_states(scenario: Scenario, method: Method | None = None) -> int:
     """The width of a run's augmented state: the ideal-actuator layout, with the vehicle's actuators, or with
-    those and roll (a 6-DOF plant)."""
+    those and roll (a 6-DOF plant); with the LOS observer's and the autopilots' states for a method using them."""
+    if method is not None and (method.los_observer is not None or method.controller in FIN_CONTROLLERS):
+        return N_CONTENDER_STATES
     if scenario.plant_model != "table1":
         return N_ALL_STATES
     return N_FIN_STATES if scenario.actuation == "vehicle" else N_STATES
@@ -346,7 +351,7 @@ def run(scenario: Scenario, method: Method) -> RunResult:
         "scenario_config": scenario.resolved,
         "method_config": method.resolved,
     }
-    n, width, cols = out.n_stored, n_states(scenario), signal_columns(scenario)
+    n, width, cols = out.n_stored, n_states(scenario, method), signal_columns(scenario)
     return RunResult(
         scenario=scenario.name,
         method=method.name,

@@ -405,17 +405,21 @@ def simulate(inp: EngineInputs) -> EngineOutput:
 
 
 def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: float = 0.0) -> None:
-    """Complete an initial state in place: filters start at the t = 0 commands, NDO states at -p(x(0)) (SPEC §4-5),
-    with p's gain that of control period T (0: continuous; auvbench.model.control.discrete), so that tau_hat(0) = 0.
+    """Complete an initial state in place: filters (and a LOS observer) start at the t = 0 commands, NDO states
+    at -p(x(0)) (SPEC §4-5), with p's gain that of control period T (0: continuous;
+    auvbench.model.control.discrete), so that tau_hat(0) = 0.
 
     ``X0`` holds the plant state and zeros. The signals at t = 0 come from zero-step runs, so no second
     compiled entry point is needed.
     """
     unlimited = pr._replace(y_max=math.inf, z_max=math.inf, theta_max=math.inf)
 
-    def signals_at_zero():
-        return simulate(EngineInputs(X0, 1.0, 0, 1, 0, unlimited, tab, mp)).signals[0]  # continuous, one stage
+    def signals_at_zero(method=mp):
+        return simulate(EngineInputs(X0, 1.0, 0, 1, 0, unlimited, tab, method)).signals[0]  # continuous, one stage
 
+    if mp.los.on:  # the LOS observer starts at the guidance law's t = 0 angles, its rates at 0
+        sig = signals_at_zero(mp._replace(los=mp.los._replace(on=0)))
+        X0[ix.los_theta], X0[ix.los_psi] = sig[sx.theta_d], sig[sx.psi_d]
     sig = signals_at_zero()
     X0[ix.xi_theta], X0[ix.xi_psi] = sig[sx.theta_d], sig[sx.psi_d]
     sig = signals_at_zero()  # now theta_d' = psi_d' = 0, so q_d, r_d are the t = 0 ones

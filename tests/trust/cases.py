@@ -1121,5 +1121,5 @@ def _factors_out(sb):
     return ["factors", path, "-m", "los-ndobs", "--out", str(sb / "f")], 2, r"--out"
 
 
-from tests.trust import cases_third  # noqa: E402,F401 - the third round's cases, registered in CASES
-from tests.trust import cases_contenders  # noqa: E402,F401 - the contenders' method files (issue 28)
+from tests.trust import cases_third  # noqa: E402,F401,I001 - the third round's cases, registered in CASES
+from tests.trust import cases_contenders  # noqa: E402,F401,I001 - the contenders' method files (issue 28)

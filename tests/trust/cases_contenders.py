@@ -39,3 +39,39 @@ def _unknown_key(sb):
 @case("contenders", "alos3d-gain-as-text")
 def _text_gain(sb):
     return _alos3d(sb, gamma_h="0.5"), 2, r"m.yaml: guidance.gamma_h: expected a number"
+
+
+@case("contenders", "autopilot-on-ideal-actuators")
+def _autopilot_ideal(sb):
+    return [*RUN, "-m", "alos3d-smc", "--out", str(sb / "out")], 2, r"'autopilot' commands the rudder"
+
+
+def _smc(sb: Path, **section) -> list[str]:
+    data = method("alos3d-smc")
+    data.update(section)
+    return ["run", "remus-case2", "-m", _yaml(sb / "m.yaml", data), "--out", str(sb / "out")]
+
+
+@case("contenders", "los-observer-rate-misspelt")
+def _observer_rate(sb):
+    return _smc(sb, los_observer={"K_f": 0.5, "rate": "msss"}), 2, r"m.yaml: los_observer.rate: expected"
+
+
+@case("contenders", "los-observer-zero-gain")
+def _observer_gain(sb):
+    return _smc(sb, los_observer={"K_f": 0.0}), 2, r"m.yaml: los_observer.K_f: expected a number > 0"
+
+
+@case("contenders", "los-observer-unknown-key")
+def _observer_key(sb):
+    return _smc(sb, los_observer={"Kf": 0.5}), 2, r"m.yaml: los_observer.Kf: unknown key"
+
+
+@case("contenders", "autopilot-unknown-gain")
+def _autopilot_key(sb):
+    return _smc(sb, controller={"type": "autopilot", "k_theta": 2.0}), 2, r"m.yaml: controller.k_theta: not a parameter"
+
+
+@case("contenders", "autopilot-negative-nomoto")
+def _autopilot_nomoto(sb):
+    return _smc(sb, controller={"type": "autopilot", "nomoto_K": -0.25}), 2, r"m.yaml: controller.nomoto_K: expected"

@@ -156,8 +156,9 @@ def test_runs_are_deterministic_bit_for_bit():
 
 def test_state_and_signal_tables_are_consistent():
     assert layout.N_STATES == 28 and layout.N_FIN_STATES == 31  # + the vehicle's actuators
-    assert len(layout.STATES) == layout.N_ALL_STATES == 33  # + roll, for 6-DOF plants
-    assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_ALL_STATES + layout.N_SIGNALS
+    assert layout.N_ALL_STATES == 33  # + roll, for 6-DOF plants
+    assert len(layout.STATES) == layout.N_CONTENDER_STATES == 39  # + the LOS observer and the fin autopilots
+    assert len(set(layout.STATES + layout.SIGNALS)) == layout.N_CONTENDER_STATES + layout.N_SIGNALS
     assert layout.N_BASE_SIGNALS == 38
     assert layout.STATES[ix.delta_hat_3] == "delta_hat_3" and layout.SIGNALS[sx.beta] == "beta"
     for table in (layout.STATE_TABLE, layout.SIGNAL_TABLE):  # every entry has a unit and a meaning

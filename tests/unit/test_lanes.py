@@ -185,7 +185,7 @@ def test_a_block_shares_laws_not_gains():
     assert lanes.block_key(prepare(sc, a)) != lanes.block_key(prepare(sc, b))
     with pytest.raises(ValueError, match="share their laws"):
         lanes.simulate_lanes([prepare(sc, a), prepare(sc, b)])
-    assert lanes.method_gains(lanes.method_shape(prepare(sc, a).method)) == [0.0] * 27
+    assert lanes.method_gains(lanes.method_shape(prepare(sc, a).method)) == [0.0] * 44  # 27 + alos3d 6 + autopilot 11
 
 
 def test_search_objectives_on_lanes_match_the_scalar_engine():

@@ -46,13 +46,22 @@ STATE_TABLE = (
     # 6-DOF plants (REMUS 100) also roll
     ("phi", "rad", "roll"),
     ("p", "rad/s", "roll rate"),
+    # the LOS observer (MSS LOSobserver.m) and the fin autopilots (issue 28; only the runs that use them)
+    ("los_theta", "rad", "LOS observer: pitch reference theta_d"),
+    ("los_q", "rad/s", "LOS observer: its rate state of the pitch reference (MSS's LOSrate)"),
+    ("los_psi", "rad", "LOS observer: yaw reference psi_d"),
+    ("los_r", "rad/s", "LOS observer: its rate state of the yaw reference"),
+    ("int_theta", "rad s", "pitch autopilot: integral of ssa(theta - theta_d)"),
+    ("int_psi", "rad s", "heading autopilot (integral SMC): integral of ssa(psi - psi_d)"),
 )
 STATES = tuple(name for name, _, _ in STATE_TABLE)
 #: The states of a run with ideal actuators (the rest are stored only by the runs that use them).
 N_STATES = STATES.index("N_act") + 1
 #: ... with the vehicle's actuators; and a 6-DOF plant's, with roll.
 N_FIN_STATES = STATES.index("delta_r") + 1
-N_ALL_STATES = len(STATES)
+N_ALL_STATES = STATES.index("p") + 1
+#: ... and with the LOS observer's and the autopilots' states (a method that uses them).
+N_CONTENDER_STATES = len(STATES)
 #: The plant's own states (the rest belong to guidance, filters, observer and actuators).
 PLANT_STATES = STATES[: STATES.index("r") + 1]
 

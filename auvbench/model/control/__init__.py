@@ -12,6 +12,7 @@ from __future__ import annotations
 from auvbench.core.jit import kernel
 from auvbench.model.control.dynamic import backstepping_input, smooth_sign
 from auvbench.model.registry import (
+    AUTOPILOT,
     BACKSTEPPING,
     BACKSTEPPING_DEFAULTS,
     CONTROLLERS,
@@ -25,6 +26,7 @@ from auvbench.model.registry import (
 )
 
 __all__ = [
+    "AUTOPILOT",
     "BACKSTEPPING",
     "BACKSTEPPING_DEFAULTS",
     "CONTROLLERS",
