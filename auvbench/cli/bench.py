@@ -92,6 +92,25 @@ def realistic_per_step(repeats: int, scenario: str = "realistic-case2") -> dict[
     return out
 
 
+#: The contenders of issue 28 and the scenario each is timed on, beside IV on the same scenario.
+CONTENDERS = {"alos3d-bs": "case2", "alos3d-smc": "remus-case2", "ilos-smc": "remus-case2"}
+
+
+def contenders_per_step(repeats: int) -> dict[str, dict[str, float]]:
+    """us per RK4 step of each contender's warm run beside IV's (ndo-absc) on the same scenario."""
+    out = {}
+    for method, scenario in CONTENDERS.items():
+        inp, iv = _inputs(scenario, method), _inputs(scenario, "ndo-absc")
+        res, res_iv = engine.simulate(inp), engine.simulate(iv)  # warm, and how many steps each takes
+        steps = inp.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / inp.dt))
+        steps_iv = iv.n_steps if res_iv.status == engine.FAIL_NONE else max(1, round(res_iv.t_fail / iv.dt))
+        s = stats([_time_simulate(inp) / steps * 1e6 for _ in range(repeats)])
+        s["iv_median"] = stats([_time_simulate(iv) / steps_iv * 1e6 for _ in range(repeats)])["median"]
+        s["scenario"] = scenario
+        out[method] = s
+    return out
+
+
 def scaling(repeats: int) -> dict[str, dict[str, float]]:
     """Wall time of one run at 1x, 2x, 4x its steps (300, 600, 1200 s of case 2)."""
     out = {}
@@ -414,6 +433,9 @@ def main(argv=None) -> None:
             f"  {m:<11} REMUS 100 {s['median']:.3f} us/step beside ideal {s['ideal_median']:.3f} "
             f"({s['ratio']:.2f}x; {s['steps']} steps)"
         )
+    doc["contenders_us_per_step"] = contenders_per_step(reps)
+    for m, s in doc["contenders_us_per_step"].items():
+        print(f"  {m:<11} {s['scenario']} {s['median']:.3f} us/step beside IV's {s['iv_median']:.3f}")
     doc["scaling"] = scaling(reps)
     for k, s in doc["scaling"].items():
         print(f"  run at {k}: {s['median']:.4f} s, {s['us_per_step_median']:.3f} us/step")
