@@ -18,6 +18,8 @@ from auvbench.model.registry import (  # noqa: F401 - the path types as plain da
     MIN_WAYPOINT_GAP,
     PATH_TYPES,
     S_CURVE,
+    SEGMENTS,
+    TABLE_PATHS,
     WAYPOINTS,
     PathType,
 )
@@ -37,8 +39,25 @@ def pack_params(values, table=None) -> tuple:
 def path_tuple(path_type: str, params: dict) -> tuple:
     """The engine's parameter tuple of a path from its resolved parameters (a waypoint path's spline built here)."""
     ptype = PATH_TYPES[path_type]
-    table = spline_table(params["points"])[0] if ptype.takes_points else None
+    table = None
+    if ptype.takes_points:
+        table = (segment_table if ptype.code == SEGMENTS else spline_table)(params["points"])[0]
     return pack_params([params[k] for k in ptype.params], table)
+
+
+def segment_table(points) -> tuple[np.ndarray, float]:
+    """Straight segments between waypoints, parameterised by arc length, as the (segments, 13) table of
+    :func:`spline_table` with only its linear terms (p(s) = p_i + (s - s_i) (p_{i+1} - p_i)/|p_{i+1} - p_i|);
+    the last segment's line continues beyond its end. Returns the table and the parameter at the last waypoint."""
+    pts = np.asarray(points, dtype=float)
+    gaps = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(gaps)])
+    unit = np.diff(pts, axis=0) / gaps[:, None]
+    zero = np.zeros(len(gaps))
+    cols = [s[:-1]]
+    for axis in range(3):
+        cols += [zero, zero, unit[:, axis], pts[:-1, axis]]
+    return np.column_stack(cols), float(s[-1])
 
 
 def spline_table(points) -> tuple[np.ndarray, float]:
@@ -66,14 +85,15 @@ def path_point(kind: int, prm, s: float):
 
     ``prm`` is the path's parameter tuple from :func:`pack_params`, in the order of PATH_TYPES[...].params.
     """
-    if kind == WAYPOINTS:
+    if kind == WAYPOINTS or kind == SEGMENTS:
         return waypoints_point(prm, s)
     return formula_point(kind, prm, s)
 
 
 @kernel
 def waypoints_point(prm, s: float):
-    """:func:`path_point` of a spline through waypoints: the segment holding s, searched in its table."""
+    """:func:`path_point` of a path given by a table (a spline through waypoints, straight segments): the
+    segment holding s, searched in its table."""
     tab = prm[N_PATH_PRM]
     i = max(0, min(tab.shape[0] - 1, np.searchsorted(tab[:, 0], s, side="right") - 1))
     d = s - tab[i, 0]  # beyond the last waypoint the last cubic is extrapolated

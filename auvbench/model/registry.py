@@ -308,6 +308,9 @@ S_CURVE = 0
 LINE = 1
 HELIX = 2
 WAYPOINTS = 3
+SEGMENTS = 4  # straight segments between waypoints (ALOS3D's paths), evaluated from a table like WAYPOINTS
+#: Path kinds evaluated from a table of per-segment polynomials (the rest from a formula).
+TABLE_PATHS = (WAYPOINTS, SEGMENTS)
 #: Path parameters travel as a tuple of this many floats (zero-padded), then one spline table, whatever the
 #: path type: a (segments, 13) array of [s_i, 4 x-coefficients, 4 y-, 4 z-] (zeros for analytic paths).
 
@@ -328,13 +331,13 @@ def _is_number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
-def _check_waypoints(params: dict) -> str | None:
+def _check_waypoints(params: dict, fewest: int = 3) -> str | None:
     points = params.get("points")
-    ok = isinstance(points, list) and len(points) >= 3
+    ok = isinstance(points, list) and len(points) >= fewest
     ok = ok and all(isinstance(p, list) and len(p) == 3 and all(_is_number(v) for v in p) for p in points)
     if not ok:
         shown = repr(points) if isinstance(points, str) else json.dumps(points, default=str)
-        return f"path.points: expected at least 3 waypoints [x, y, z] of finite numbers, got {shown}"
+        return f"path.points: expected at least {fewest} waypoints [x, y, z] of finite numbers, got {shown}"
     if any(a == b for a, b in zip(points, points[1:], strict=False)):
         return "path.points: two consecutive waypoints are the same"
     gaps = np.array([math.dist(a, b) for a, b in zip(points, points[1:], strict=False)])  # no underflow
@@ -349,6 +352,10 @@ def _check_waypoints(params: dict) -> str | None:
             f"{MIN_WAYPOINT_GAP:g} m between consecutive waypoints"
         )
     return None
+
+
+def _check_segments(params: dict) -> str | None:
+    return _check_waypoints(params, fewest=2)
 
 
 #: The closest two consecutive waypoints may be (m): closer, the spline's chord parameter is not resolved.
@@ -388,6 +395,15 @@ PATH_TYPES: dict[str, PathType] = {
         {},
         "cubic spline (natural ends) through `points: [[x, y, z], ...]`, s = cumulative chord length",
         _check_waypoints,
+        takes_points=True,
+    ),
+    "segments": PathType(
+        SEGMENTS,
+        (),
+        {},
+        "straight segments through `points: [[x, y, z], ...]` (ALOS3D's waypoint paths), the last one extended "
+        "beyond its end; s = arc length",
+        _check_segments,
         takes_points=True,
     ),
     "helix": PathType(

@@ -363,7 +363,7 @@ def not_ideal(pr: Problem) -> str:
         return "the vehicle's own actuators"
     if pr.plant_kind != TABLE1:
         return "a 6-DOF plant"
-    if pr.path_kind == paths.WAYPOINTS:
+    if pr.path_kind in paths.TABLE_PATHS:
         return "a waypoint path"
     return ""
 
