@@ -175,14 +175,17 @@ def echo_pool(record: dict, simulations: str) -> None:
     )
 
 
-def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar", scenarios=None) -> None:
+def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar", scenarios=None, then=None) -> None:
     """--out checked before any work (with every place under it the command writes: ``writes``, relative
-    paths), every write then confined to it; then the engine's loops the runs of ``scenarios`` need (None:
-    all; and the lanes engine if a study uses it) compiled, once per install, before any timed run."""
+    paths), every write then confined to it; then ``then()`` (the command's last check of its input, so that a
+    mistake costs no compile); then the engine's loops the runs of ``scenarios`` need (None: all; and the lanes
+    engine if a study uses it) compiled, once per install, before any timed run."""
     from auvbench import api
     from auvbench.core.io import check_destination
 
     check_destination(out, writes=tuple(writes))
+    if then is not None:
+        then()
     if warm:
         api.warm_up(lambda text: typer.echo(text, err=True), scenarios)
         if engine != "scalar":

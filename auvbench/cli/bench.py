@@ -80,14 +80,11 @@ def realistic_per_step(repeats: int, scenario: str = "realistic-case2") -> dict[
     out = {}
     for method in PAPER_METHODS:
         ideal, real = _inputs("case2", method), _inputs(scenario, method)
-        res = engine.simulate(real)  # warm, and how many steps it takes
-        steps = real.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / real.dt))
+        steps = _steps(real)  # warm, and how many steps it takes
         t_ideal = [_time_simulate(ideal) / ideal.n_steps * 1e6 for _ in range(repeats)]
         t_real = [_time_simulate(real) / steps * 1e6 for _ in range(repeats)]
         s = stats(t_real)
-        s["ideal_median"] = stats(t_ideal)["median"]
-        s["ratio"] = s["median"] / s["ideal_median"]
-        s["steps"] = steps
+        s.update(ideal_median=stats(t_ideal)["median"], ratio=s["median"] / stats(t_ideal)["median"], steps=steps)
         out[method] = s
     return out
 
@@ -101,14 +98,16 @@ def contenders_per_step(repeats: int) -> dict[str, dict[str, float]]:
     out = {}
     for method, scenario in CONTENDERS.items():
         inp, iv = _inputs(scenario, method), _inputs(scenario, "ndo-absc")
-        res, res_iv = engine.simulate(inp), engine.simulate(iv)  # warm, and how many steps each takes
-        steps = inp.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / inp.dt))
-        steps_iv = iv.n_steps if res_iv.status == engine.FAIL_NONE else max(1, round(res_iv.t_fail / iv.dt))
-        s = stats([_time_simulate(inp) / steps * 1e6 for _ in range(repeats)])
-        s["iv_median"] = stats([_time_simulate(iv) / steps_iv * 1e6 for _ in range(repeats)])["median"]
-        s["scenario"] = scenario
-        out[method] = s
+        n = {id(x): _steps(x) for x in (inp, iv)}  # warm, and the steps each takes
+        us = [stats([_time_simulate(x) / n[id(x)] * 1e6 for _ in range(repeats)]) for x in (inp, iv)]
+        out[method] = {**us[0], "iv_median": us[1]["median"], "scenario": scenario}
     return out
+
+
+def _steps(inp: engine.EngineInputs) -> int:
+    """The steps a run takes (all, or up to its failure), from a warm-up run."""
+    res = engine.simulate(inp)  # fmt: skip
+    return inp.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / inp.dt))
 
 
 def scaling(repeats: int) -> dict[str, dict[str, float]]:
@@ -205,8 +204,6 @@ _ONE_RUN = (
     "from auvbench.config import load_scenario, load_method; from auvbench.runs.runner import run; "
     "run(load_scenario('case2', {'duration': 1.0}), load_method('ndo-absc'))"
 )
-
-
 _ENGINE_WARM_UP = "from auvbench import api; api.warm_up()"
 _LANES_WARM_UP = "from auvbench import api; api.warm_up_lanes()"
 

@@ -10,6 +10,7 @@ modules are imported inside the commands so that `--help` and `list` answer at o
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 from pathlib import Path
@@ -272,7 +273,8 @@ def tune(
     _searchable(meths)
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
-    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine, scenarios=[st.scenario])
+    whole = functools.partial(_whole_generation, budget, st.runs)  # before any compile
+    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine, scenarios=[st.scenario], then=whole)
     try:
         summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:
@@ -283,6 +285,16 @@ def tune(
             f"({r['simulations']} simulations) -> {r['file']}"
         )
     typer.echo(f"wrote {out}/tuned/summary.md")
+
+
+def _whole_generation(budget: int, sims_per_eval: int) -> None:
+    """--budget buys at least one generation of the search (a one-line error otherwise)."""
+    from auvbench.studies.tuning import generations_of
+
+    try:
+        generations_of(budget, sims_per_eval)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
 
 
 @app.command()
@@ -321,7 +333,10 @@ def calibrate(
     if sorted(sc.name for sc in scenarios) != sorted(PAPER_CASES):
         names = ", ".join(sc.name for sc in scenarios) or "none"
         raise UsageError(f"--cases: expected the paper's two cases (scenarios named case1 and case2), got {names}")
-    _destination(out, ["calibrated", "calibration.json", "calibration.md"], engine=engine, scenarios=scenarios)
+    whole = functools.partial(_whole_generation, budget, len(scenarios))
+    _destination(
+        out, ["calibrated", "calibration.json", "calibration.md"], engine=engine, scenarios=scenarios, then=whole
+    )
     try:
         s = api.calibrate(meths, scenarios, budget, seed, out, n_jobs, engine)
     except ValueError as exc:
