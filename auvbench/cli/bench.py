@@ -83,8 +83,8 @@ def realistic_per_step(repeats: int, scenario: str = "realistic-case2") -> dict[
         steps = _steps(real)  # warm, and how many steps it takes
         t_ideal = [_time_simulate(ideal) / ideal.n_steps * 1e6 for _ in range(repeats)]
         t_real = [_time_simulate(real) / steps * 1e6 for _ in range(repeats)]
-        s = stats(t_real)
-        s.update(ideal_median=stats(t_ideal)["median"], ratio=s["median"] / stats(t_ideal)["median"], steps=steps)
+        s, ideal_median = stats(t_real), stats(t_ideal)["median"]
+        s.update(ideal_median=ideal_median, ratio=s["median"] / ideal_median, steps=steps)
         out[method] = s
     return out
 
@@ -106,7 +106,7 @@ def contenders_per_step(repeats: int) -> dict[str, dict[str, float]]:
 
 def _steps(inp: engine.EngineInputs) -> int:
     """The steps a run takes (all, or up to its failure), from a warm-up run."""
-    res = engine.simulate(inp)  # fmt: skip
+    res = engine.simulate(inp)
     return inp.n_steps if res.status == engine.FAIL_NONE else max(1, round(res.t_fail / inp.dt))
 
 
