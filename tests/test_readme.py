@@ -27,7 +27,9 @@ def blocks():
         yield lang, text, skipped, header.group(1) if header and lang in ("python", "yaml") else None
 
 
-def test_every_snippet_runs_as_written(tmp_path):
+def test_every_snippet_runs_as_written(tmp_path, lanes_compiled):
+    """(After the lanes engine's background compile: the tutorial's suite runs on lanes, and a subprocess that
+    found no cache would compile it a second time beside the first.)"""
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
     env.pop("PYTHONPATH", None)
     ran = 0

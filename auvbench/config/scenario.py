@@ -285,6 +285,8 @@ def load_scenario(ref, overrides: dict[str, Any] | None = None) -> Scenario:
         key = "phi" if "phi" in initial else "p"
         raise ConfigError(f"{source}: initial.{key}: the {plant_model} plant has no roll (5-DOF); a 6-DOF vehicle has")
     params, (s0, s1) = _path(spec, source)
+    if params.get("switch_radius", 0.0) > 0.0 and spec.control is None:
+        raise ConfigError(f"{source}: path.switch_radius: the switch happens at a control sample: set control.rate_hz")
     schedules = {}
     for group in ("current", "disturbance"):
         for ch, pieces in getattr(spec, group):

@@ -39,6 +39,7 @@ def pack_params(values, table=None) -> tuple:
 def path_tuple(path_type: str, params: dict) -> tuple:
     """The engine's parameter tuple of a path from its resolved parameters (a waypoint path's spline built here)."""
     ptype = PATH_TYPES[path_type]
+    params = {**ptype.defaults, **params}
     table = None
     if ptype.takes_points:
         table = (segment_table if ptype.code == SEGMENTS else spline_table)(params["points"])[0]
@@ -101,6 +102,25 @@ def waypoints_point(prm, s: float):
     y, y1, y2 = _cubic(tab[i, 5], tab[i, 6], tab[i, 7], tab[i, 8], d)
     z, z1, z2 = _cubic(tab[i, 9], tab[i, 10], tab[i, 11], tab[i, 12], d)
     return x, y, z, x1, y1, z1, x2, y2, z2
+
+
+@kernel
+def switch_segment(prm, s: float, x: float, y: float, z: float) -> float:
+    """The switching circle of ALOS3D (MSS ``GNC/ALOS3D.m``) on a ``segments`` path: s, or the parameter of
+    the segment's end waypoint when the position (x, y, z) is within the path's ``switch_radius`` (prm[0]) of
+    that waypoint, so the next segment becomes active before its corner is reached. Stateless: while the
+    vehicle is inside the circle every sample puts s back on the waypoint, so the target cannot slide back to
+    the old segment. The last segment (extended beyond its end) has no switch; radius 0 switches only when s
+    passes the waypoint."""
+    radius = prm[0]
+    tab = prm[N_PATH_PRM]
+    i = max(0, np.searchsorted(tab[:, 0], s, side="right") - 1)
+    if radius <= 0.0 or i + 1 >= tab.shape[0]:
+        return s
+    dx, dy, dz = x - tab[i + 1, 4], y - tab[i + 1, 8], z - tab[i + 1, 12]
+    if dx * dx + dy * dy + dz * dz < radius * radius:
+        return tab[i + 1, 0]
+    return s
 
 
 @kernel

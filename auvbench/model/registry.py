@@ -355,7 +355,14 @@ def _check_waypoints(params: dict, fewest: int = 3) -> str | None:
 
 
 def _check_segments(params: dict) -> str | None:
-    return _check_waypoints(params, fewest=2)
+    problem = _check_waypoints(params, fewest=2)
+    if problem:
+        return problem
+    radius = params["switch_radius"]
+    shortest = min(math.dist(a, b) for a, b in zip(params["points"], params["points"][1:], strict=False))
+    if not 0.0 <= radius < shortest:  # ALOS3D.m's check: a circle that holds two waypoints skips one
+        return f"path.switch_radius: expected a number >= 0 below the shortest segment ({shortest:.6g} m), got {radius}"
+    return None
 
 
 #: The closest two consecutive waypoints may be (m): closer, the spline's chord parameter is not resolved.
@@ -399,10 +406,11 @@ PATH_TYPES: dict[str, PathType] = {
     ),
     "segments": PathType(
         SEGMENTS,
-        (),
-        {},
+        ("switch_radius",),
+        {"switch_radius": 0.0},
         "straight segments through `points: [[x, y, z], ...]` (ALOS3D's waypoint paths), the last one extended "
-        "beyond its end; s = arc length",
+        "beyond its end; s = arc length; `switch_radius` (m, sampled control only): the next segment becomes "
+        "active when the vehicle is that close to its first waypoint (ALOS3D's switching circle)",
         _check_segments,
         takes_points=True,
     ),

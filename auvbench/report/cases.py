@@ -29,8 +29,9 @@ def switch_times(scenario_config: dict[str, Any]) -> list[float]:
 
 
 def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
-    """What the figures need beyond the trajectories: the desired path, each ILOS method's gains, the vehicle's
-    actuator limits (its fins', with a fin vehicle) and the schedule switch times."""
+    """What the figures need beyond the trajectories: the desired path (and its waypoints, if it has any), each
+    ILOS method's gains, the vehicle's actuator limits (its fins', with a fin vehicle) and the schedule switch
+    times."""
     manifests = {m: read_manifest(out, case, m) for m in trajs}
     first = next(iter(manifests.values()))
     s_max = max(float(df["s"].max()) for df in trajs.values())
@@ -52,6 +53,7 @@ def figure_context(out: Path, case: str, trajs: dict) -> dict[str, Any]:
         }
     return {
         "desired": desired_path(first, s_max),
+        "waypoints": scenario["path"].get("points"),  # a path through waypoints: drawn as markers
         "fins": fins,
         "ilos": ilos,
         "limits": scenario["vehicle"].get("actuator_limits"),

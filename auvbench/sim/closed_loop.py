@@ -458,6 +458,8 @@ def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
     for j in range(y.shape[0]):  # (2)
         y[j] = X[j] + ctx.sensors[k, j]
         sig[sx.meas_x + j] = y[j]
+    if pr.path_kind == paths.SEGMENTS:  # ALOS3D's switching circle, on the measured position
+        X[ix.s] = paths.switch_segment(pr.path_prm, X[ix.s], y[ix.x], y[ix.y], y[ix.z])
     Xc, Mc, Nc, f1, f2, f3 = controller(y, X, E, rates, sig, pr, mp, ctx.T)  # (3)
     ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr, mp)  # (4)
     freeze_adaptation(rates, sig, mp.guidance)

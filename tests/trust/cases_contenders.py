@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from tests.trust.cases import _yaml, case, method
+from tests.trust.cases import _yaml, case, method, scenario
 
 RUN = ["run", "case2"]
 
@@ -75,3 +75,40 @@ def _autopilot_key(sb):
 @case("contenders", "autopilot-negative-nomoto")
 def _autopilot_nomoto(sb):
     return _smc(sb, controller={"type": "autopilot", "nomoto_K": -0.25}), 2, r"m.yaml: controller.nomoto_K: expected"
+
+
+SQUARE = [[0.0, 0.0, 0.0], [100.0, 0.0, 0.0], [100.0, 100.0, 0.0]]
+
+
+def _segments(sb: Path, sampled=True, **path) -> list[str]:
+    data = scenario(path={"type": "segments", "points": SQUARE, "s_range": [0.0, 200.0], **path})
+    if sampled:
+        data["control"] = {"rate_hz": 10}
+    return ["run", _yaml(sb / "s.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")]
+
+
+@case("contenders", "switch-radius-holds-two-waypoints")
+def _radius_too_big(sb):
+    return _segments(sb, switch_radius=150.0), 2, r"s.yaml: path.switch_radius: expected a number >= 0 below"
+
+
+@case("contenders", "switch-radius-negative")
+def _radius_negative(sb):
+    return _segments(sb, switch_radius=-5.0), 2, r"s.yaml: path.switch_radius: expected a number >= 0"
+
+
+@case("contenders", "switch-radius-as-text")
+def _radius_text(sb):
+    return _segments(sb, switch_radius="5"), 2, r"s.yaml: path.switch_radius: expected a number"
+
+
+@case("contenders", "switch-radius-without-sampled-control")
+def _radius_continuous(sb):
+    return _segments(sb, sampled=False, switch_radius=5.0), 2, r"s.yaml: path.switch_radius: the switch happens at a"
+
+
+@case("contenders", "switch-radius-on-a-spline")
+def _radius_spline(sb):
+    data = scenario(path={"type": "waypoints", "points": SQUARE, "s_range": [0.0, 200.0], "switch_radius": 5.0})
+    args = ["run", _yaml(sb / "s.yaml", data), "-m", "ndo-absc", "--out", str(sb / "out")]
+    return args, 2, r"s.yaml: path.switch_radius: unknown key for a 'waypoints' path"

@@ -172,6 +172,21 @@ def test_path_figures_draw_the_desired_path_and_the_errors_along_it(case2):
     assert figures.fig_path_3d(trajs, "case2", ctx).axes[0].get_zlabel() == "$z$ (m, down)"
 
 
+def test_a_waypoint_path_is_drawn_with_its_waypoints(case2):
+    trajs, ctx = case2
+    assert "waypoints" not in ctx or ctx["waypoints"] is None  # an S-curve has none, and none is drawn
+    assert not figures.fig_path_projections(trajs, "case2", ctx).axes[0].collections
+    points = [[0.0, 0.0, 0.0], [60.0, 20.0, 5.0], [120.0, -10.0, 10.0]]
+    fig = figures.fig_path_projections(trajs, "case2", {**ctx, "waypoints": points})
+    xy, _, xz, _ = fig.axes
+    (marks,) = [c for c in xy.collections if c.get_label() == "waypoints"]
+    np.testing.assert_array_equal(marks.get_offsets(), np.array(points)[:, :2])
+    np.testing.assert_array_equal(xz.collections[0].get_offsets(), np.array(points)[:, [0, 2]])
+    fig3 = figures.fig_path_3d(trajs, "case2", {**ctx, "waypoints": points})
+    assert [c.get_label() for c in fig3.axes[0].collections] == ["waypoints"]
+    plt.close("all")
+
+
 def test_one_style_per_method_across_figures_and_eight_distinct_styles(case2):
     trajs, ctx = case2
     seen = {}

@@ -18,6 +18,7 @@ from auvbench.model.paths import (
     path_point,
     path_tuple,
     position_error,
+    switch_segment,
 )
 
 POINTS = [[0.0, 0.0, 0.0], [3.0, 4.0, 0.0], [3.0, 4.0, 12.0]]
@@ -66,3 +67,53 @@ def test_a_segments_path_in_a_scenario_file_and_its_errors():
     assert sc.path_params["points"] == POINTS
     with pytest.raises(ConfigError, match=r"path.points: expected at least 2 waypoints"):
         load_scenario("case1", {"path": {"type": "segments", "points": [[0.0, 0.0, 0.0]], "s_range": [0.0, 1.0]}})
+
+
+# ------------------------------------------------------------------------------------ the switching circle
+
+SQUARE = [[0.0, 0.0, 0.0], [100.0, 0.0, 0.0], [100.0, 100.0, 0.0], [0.0, 100.0, 0.0]]
+
+
+def _switch(s, p, radius=5.0, points=SQUARE):
+    prm = path_tuple("segments", {"points": points, "switch_radius": radius})
+    return switch_segment(prm, s, *p)
+
+
+def test_the_switch_moves_the_target_to_the_next_waypoint_inside_the_circle_by_hand():
+    # on segment 0 (s = 90), the next waypoint (100, 0, 0) is 4.0 m away (inside 5 m): s jumps to 100
+    assert _switch(90.0, (96.0, 0.0, 0.0)) == 100.0
+    assert _switch(90.0, (97.0, 3.0, 2.0)) == 100.0  # 3^2 + 3^2 + 2^2 = 22 < 25, in 3-D
+    assert _switch(90.0, (95.0, 0.0, 0.0)) == 90.0  # 5.0 m: on the circle, not inside (MSS: d < R_switch)
+    assert _switch(90.0, (97.0, 4.0, 0.0)) == 90.0  # 5.0 m off the corner
+    # on segment 1 (s = 150) the next waypoint is (100, 100, 0), 200 along the path
+    assert _switch(150.0, (101.0, 98.0, -1.0)) == 200.0
+    # a vehicle near a waypoint that is not the end of its target's segment does not switch
+    assert _switch(40.0, (100.0, 100.0, 0.0)) == 40.0
+
+
+def test_the_last_segment_and_a_zero_radius_never_switch():
+    assert _switch(250.0, (0.0, 100.0, 0.0)) == 250.0  # the last segment goes on beyond its end
+    assert _switch(399.0, (0.0, 101.0, 0.0)) == 399.0
+    assert _switch(99.0, (100.0, 0.0, 0.0), radius=0.0) == 99.0
+
+
+def test_the_switch_latches_while_inside_the_circle():
+    """A target that slid back onto the old segment is put on the waypoint again while the vehicle is inside."""
+    s = _switch(90.0, (98.0, 1.0, 0.0))
+    assert s == 100.0
+    assert _switch(s, (98.5, 1.0, 0.0)) == 100.0  # already on the new segment: unchanged
+    assert _switch(99.7, (98.5, 1.0, 0.0)) == 100.0  # slid back: on the waypoint again
+
+
+def test_the_switching_radius_is_checked_in_the_scenario_file():
+    sampled = {"control": {"rate_hz": 10}}
+    path = {"type": "segments", "points": SQUARE, "s_range": [0.0, 300.0]}
+    sc = load_scenario("case1", {**sampled, "path": {**path, "switch_radius": 5.0}})
+    assert sc.path_params["switch_radius"] == 5.0
+    assert load_scenario("case1", {"path": path}).path_params["switch_radius"] == 0.0
+    with pytest.raises(ConfigError, match=r"path.switch_radius: expected a number >= 0 below the shortest segment"):
+        load_scenario("case1", {**sampled, "path": {**path, "switch_radius": 100.0}})  # holds two waypoints
+    with pytest.raises(ConfigError, match=r"path.switch_radius: expected a number >= 0"):
+        load_scenario("case1", {**sampled, "path": {**path, "switch_radius": -1.0}})
+    with pytest.raises(ConfigError, match=r"path.switch_radius: the switch happens at a control sample"):
+        load_scenario("case1", {"path": {**path, "switch_radius": 5.0}})

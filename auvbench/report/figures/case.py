@@ -11,7 +11,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvbench.report.figures.style import LIMIT, REFERENCE, SWITCH, T_START, label, legend, ordered, plt, styles
+from auvbench.report.figures.style import (
+    LIMIT,
+    REFERENCE,
+    SWITCH,
+    T_START,
+    WAYPOINT,
+    label,
+    legend,
+    ordered,
+    plt,
+    styles,
+)
 
 #: y labels (mathtext, with units) of the stored columns the figures draw.
 LABELS = {
@@ -119,6 +130,12 @@ def _time_figure(trajs, columns, title, ctx, reference=None, limits=None):
     return fig
 
 
+def _waypoints(ctx: dict | None):
+    """The path's waypoints as an (n, 3) array, or None for a path given by a formula."""
+    points = (ctx or {}).get("waypoints")
+    return None if not points else np.asarray(points, dtype=float)
+
+
 def fig_path_3d(trajs: dict, case: str, ctx: dict | None = None):
     """The desired path and every method's trajectory in 3D (Figs 5a, 13a); z is drawn down."""
     st = styles(trajs)
@@ -126,6 +143,9 @@ def fig_path_3d(trajs: dict, case: str, ctx: dict | None = None):
     ax = fig.add_subplot(projection="3d")
     if ctx and "desired" in ctx:
         ax.plot(*ctx["desired"], label="desired path", **REFERENCE)
+    wpt = _waypoints(ctx)
+    if wpt is not None:
+        ax.scatter(wpt[:, 0], wpt[:, 1], wpt[:, 2], label="waypoints", **WAYPOINT)
     for m in st:
         df = trajs[m]
         ax.plot(df["x"].to_numpy(), df["y"].to_numpy(), df["z"].to_numpy(), label=label(m), **st[m])
@@ -147,6 +167,10 @@ def fig_path_projections(trajs: dict, case: str, ctx: dict | None = None):
         xd, yd, zd = ctx["desired"]
         axes[0, 0].plot(xd, yd, label="desired path", **REFERENCE)
         axes[1, 0].plot(xd, zd, label="desired path", **REFERENCE)
+    wpt = _waypoints(ctx)
+    if wpt is not None:
+        axes[0, 0].scatter(wpt[:, 0], wpt[:, 1], label="waypoints", **WAYPOINT)
+        axes[1, 0].scatter(wpt[:, 0], wpt[:, 2], label="_waypoints", **WAYPOINT)
     for m in st:
         df = trajs[m]
         axes[0, 0].plot(df["x"].to_numpy(), df["y"].to_numpy(), label=label(m), **st[m])

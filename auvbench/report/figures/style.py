@@ -33,6 +33,8 @@ OTHER_STYLES = (
 )
 REFERENCE = {"color": "black", "linestyle": "-", "linewidth": 0.9, "alpha": 0.85}
 LIMIT = {"color": "black", "linestyle": (0, (4, 2)), "linewidth": 0.8}
+#: A path's waypoints: open black squares above the lines.
+WAYPOINT = {"marker": "s", "s": 28, "facecolors": "none", "edgecolors": "black", "linewidths": 1.0, "zorder": 5}
 SWITCH = {"color": "0.45", "linestyle": ":", "linewidth": 0.8}
 FORMATS = ("png", "pdf", "svg")
 PNG_DPI = 300  # print resolution
