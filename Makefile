@@ -16,6 +16,9 @@ install:
 # vehicles IV also runs with each anti-windup remedy of its ALOS law, and an adaptation-gain sweep; `factors`
 # attributes what breaks which method to the actuators, the sampling and the navigation errors.
 REMEDIES = ndo-absc-projected,ndo-absc-leakage,ndo-absc-conditional
+# The field's current laws (issue 28): the 2024 ALOS with the paper's controller, and MSS's REMUS configuration
+# (the 2024 ALOS or ILOS through the LOS observer into fin autopilots); they fly MSS's REMUS mission beside the four.
+CONTENDERS = alos3d-bs,alos3d-smc,ilos-smc
 
 run: install
 	auvbench run all --method all --figures
@@ -29,8 +32,10 @@ run: install
 	auvbench sweep noise-case2
 	auvbench sweep adaptation-case2
 	auvbench run remus-open-loop --method remus-step,remus-turn
-	auvbench run remus-case1 remus-case2 remus-survey --method all,$(REMEDIES) --figures || test $$? -eq 1
+	auvbench run remus-case1 remus-case2 remus-survey --method all,$(CONTENDERS),$(REMEDIES) --figures || test $$? -eq 1
 	auvbench montecarlo remus-case2
+	auvbench run remus-mss-waypoints --method all,$(CONTENDERS),$(REMEDIES) --figures || test $$? -eq 1
+	auvbench montecarlo remus-mss-waypoints
 	auvbench sweep adaptation-remus-case2
 	auvbench factors realistic-case2 remus-case2 --method all,$(REMEDIES)
 	auvbench table --paper
@@ -51,10 +56,12 @@ calibrate: install
 	auvbench calibrate all --to paper --budget 16000
 	auvbench report
 
-# The standard suite (9 scenario families x 50 paired draws) for the four and IV with a bounded ALOS; rewrites
-# the committed scoreboard (results/suites/standard/scoreboard.{md,csv,json}) that the report reads.
+# The standard suite (9 scenario families x 50 paired draws) for the four, IV with a bounded ALOS and the 2024
+# ALOS with the paper's controller; the fin-vehicle suite (its 3 families with fins) adds MSS's fin autopilots.
+# Rewrites the committed scoreboards (results/suites/<suite>/scoreboard.{md,csv,json}) that the report reads.
 suite: install
-	auvbench suite standard --method all,ndo-absc-projected
+	auvbench suite standard --method all,ndo-absc-projected,alos3d-bs
+	auvbench suite fin-vehicles --method all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc
 	auvbench report
 
 test: install

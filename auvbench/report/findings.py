@@ -10,6 +10,7 @@ from typing import Any
 from auvbench.core.jsonfile import read_json, reading, reads
 from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
+from auvbench.report.contenders import contender_finding
 from auvbench.report.evidence import Cell, paper_studies
 from auvbench.report.realism import realism_finding
 from auvbench.report.remus import remus_finding
@@ -130,5 +131,6 @@ def findings(out: Path) -> list[str]:
         ("Real vehicle", realism_finding(out)),
         ("Second vehicle", remus_finding(out)),
         ("Suite", suite_finding(out)),
+        ("State of the art", contender_finding(out)),
     ]
     return [f"**{topic}**: {text[0].upper()}{text[1:]}" for topic, text in found if text]

@@ -15,6 +15,7 @@ from typing import Any
 
 from auvbench.model.paper import PAPER_METHODS, method_label, numeral, ordered
 from auvbench.report.antiwindup import remedy_sentence
+from auvbench.report.contenders import contender_blocks
 from auvbench.report.factors import factor_blocks
 from auvbench.report.realism import (
     KEYS,
@@ -151,7 +152,7 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
     blocks += sweep_blocks(out, lambda name: name in closed_cases)
     blocks += tuned_blocks(out, TUNED, "Gains tuned on REMUS 100")
     blocks += claims_blocks(claims, "Which of the paper's claims survive on REMUS 100", "on the REMUS cases")
-    return blocks
+    return blocks + contender_blocks(out)
 
 
 def remus_finding(out: Path) -> str | None:

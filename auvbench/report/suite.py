@@ -230,27 +230,42 @@ def comparison_text(result: dict[str, Any], show_all: bool = False) -> str:
 # ------------------------------------------------------------------------------------ the report's section
 
 SUITE_TITLE = "Where the methods stand across a suite"
-REPORTED_SUITE = "standard"
+#: The suites the report shows (`make suite` runs them), each with the methods it runs besides its baselines and
+#: what it is for: the standard one over every family; the fin-vehicle one where the fin autopilots can fly.
+REPORTED_SUITES = {
+    "standard": ("all,ndo-absc-projected,alos3d-bs", "every scenario family"),
+    "fin-vehicles": (
+        "all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc",
+        "the vehicles with fins, where MSS's fin autopilots (alos3d-smc, ilos-smc) can fly too",
+    ),
+}
+REPORTED_SUITE = "standard"  # the one the findings quote
 
 
 def draw_missing_suite_figures(out: Path) -> None:
-    """The reported suite's figures, drawn from its stored scoreboard.json when a PNG is missing (the
-    repository keeps the scoreboard's text, not its pictures)."""
+    """The reported suites' figures, drawn from their stored scoreboard.json when a PNG is missing (the
+    repository keeps the scoreboards' text, not their pictures)."""
 
-    folder = Path(out) / "suites" / REPORTED_SUITE
-    if (folder / "scoreboard.json").is_file() and not all((folder / f"{n}.png").is_file() for n in FIGURES):
-        suite_figures(folder, read_scoreboard(folder / "scoreboard.json"))
+    for name in REPORTED_SUITES:
+        folder = Path(out) / "suites" / name
+        if (folder / "scoreboard.json").is_file() and not all((folder / f"{n}.png").is_file() for n in FIGURES):
+            suite_figures(folder, read_scoreboard(folder / "scoreboard.json"))
 
 
 def suite_blocks(out: Path) -> list[tuple[str, Any]]:
-    """The report's section on the stored scoreboard of the standard suite (`make suite`), or nothing."""
+    """The report's section on the stored scoreboards of the reported suites (`make suite`), or nothing."""
+    blocks = []
+    for name, (methods, scope) in REPORTED_SUITES.items():
+        path = Path(out) / "suites" / name / "scoreboard.json"
+        if path.is_file():
+            blocks += _one_suite(read_scoreboard(path), name, methods, scope)
+    return [("h2", SUITE_TITLE), *blocks] if blocks else []
 
+
+def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> list[tuple[str, Any]]:
+    """One scoreboard: its standing, each family's scores, the probability of improvement and the figures."""
     import pandas as pd
 
-    path = Path(out) / "suites" / REPORTED_SUITE / "scoreboard.json"
-    if not path.is_file():
-        return []
-    board = read_scoreboard(path)
     methods = board["methods"]
     head = pd.DataFrame(
         [
@@ -289,13 +304,13 @@ def suite_blocks(out: Path) -> list[tuple[str, Any]]:
             for row in board["poi"]
         ]
     )
-    folder = Path("suites") / REPORTED_SUITE
+    folder = Path("suites") / name
     runs = sorted({f["runs"] for f in board["families"]})
     return [
-        ("h2", SUITE_TITLE),
+        ("h3", f"The {name} suite: {scope}"),
         (
             "p",
-            f"`auvbench suite {REPORTED_SUITE} --method all,ndo-absc-projected` (`make suite`): "
+            f"`auvbench suite {name} --method {chosen}` (`make suite`): "
             f"{len(board['families'])} scenario families in "
             f"{len({f['group'] for f in board['families']})} groups, {', '.join(map(str, runs))} paired draws "
             f"each, every method on the same draws. Full scoreboard: `{folder.as_posix()}/scoreboard.md`. "
@@ -304,13 +319,13 @@ def suite_blocks(out: Path) -> list[tuple[str, Any]]:
         ),
         ("table", head),
         ("p", headline(board)[-1]),
-        ("h3", "Per family: IQM normalised score (failures of the draws)"),
+        ("p", f"**Per family ({name}): IQM normalised score (failures of the draws)**"),
         ("table", per_family),
-        ("h3", "Probability of improvement (path error)"),
+        ("p", f"**Probability of improvement ({name}, path error)**"),
         ("table", poi),
-        ("image", ((folder / "profiles.png").as_posix(), "Performance profiles of the path error")),
-        ("image", ((folder / "ecdf.png").as_posix(), "Fixed-target ECDFs per family")),
-        ("image", ((folder / "poi.png").as_posix(), "Probability-of-improvement matrix")),
+        ("image", ((folder / "profiles.png").as_posix(), f"{name}: performance profiles of the path error")),
+        ("image", ((folder / "ecdf.png").as_posix(), f"{name}: fixed-target ECDFs per family")),
+        ("image", ((folder / "poi.png").as_posix(), f"{name}: probability-of-improvement matrix")),
     ]
 
 

@@ -1,6 +1,6 @@
 description: "REMUS 100 on case 2 (remus-case2) with the robustness draws but the plant's (a 6-DOF plant has no Table 1 entries): currents, disturbances, start, navigation errors"
 scenario: remus-case2
-methods: [alos-bs, los-ndobs, ilos-ndobs, ndo-absc, ndo-absc-projected, ndo-absc-leakage, ndo-absc-conditional]
+methods: [alos-bs, los-ndobs, ilos-ndobs, ndo-absc, ndo-absc-projected, ndo-absc-leakage, ndo-absc-conditional, alos3d-bs, alos3d-smc, ilos-smc]
 reference: ndo-absc-projected   # paired comparisons against IV as it can survive
 runs: 200
 seed: 2026
