@@ -177,7 +177,10 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)  # a wrong address is told before the engine compiles
-    _destination(out, [f"studies/{study.name}"], engine=ex.engine, scenarios=[study.scenario])
+    from auvbench.studies.study import effective_engine
+
+    lanes_or_not = effective_engine(study, ex.engine)  # a study no run of which can go on lanes compiles none
+    _destination(out, [f"studies/{study.name}"], engine=lanes_or_not, scenarios=[study.scenario])
     result = api.study(study, out, kind, grid, ex)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
@@ -274,7 +277,10 @@ def tune(
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
     whole = functools.partial(_whole_generation, budget, st.runs)  # before any compile
-    _destination(out, ["tuned", f"studies/{st.name}"], engine=engine, scenarios=[st.scenario], then=whole)
+    from auvbench.studies.study import effective_engine
+
+    lanes_or_not = effective_engine(st, engine)
+    _destination(out, ["tuned", f"studies/{st.name}"], engine=lanes_or_not, scenarios=[st.scenario], then=whole)
     try:
         summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:

@@ -70,8 +70,13 @@ def suite(
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)
+    from auvbench.studies.study import effective_engine
+
+    lanes_or_not = (
+        "scalar" if all(effective_engine(f.study, ex.engine) == "scalar" for f in chosen.families) else ex.engine
+    )
     _destination(
-        out, [f"suites/{chosen.name}"], engine=ex.engine, scenarios=[f.study.scenario for f in chosen.families]
+        out, [f"suites/{chosen.name}"], engine=lanes_or_not, scenarios=[f.study.scenario for f in chosen.families]
     )
     result = api.suite(chosen, out, ex)
     rec = result.record

@@ -287,6 +287,26 @@ def test_studies_take_lanes_by_default_where_their_runs_can(tmp_path):
     assert record["engine"] == "auto"
 
 
+def test_a_study_that_cannot_use_lanes_does_not_compile_them(tmp_path, monkeypatch):
+    """The study commands compile (or load) the lanes engine only for a study some of whose runs go on lanes:
+    a sampled study, whatever --engine says, does not pay the lanes engine's first compile."""
+    from typer.testing import CliRunner
+
+    from auvbench import api
+    from auvbench.cli import app
+
+    asked = []
+    monkeypatch.setattr(api, "warm_up_lanes", lambda notify=None: asked.append(True) or False)
+    for choice in ("auto", "lanes"):
+        args = ["montecarlo", "realism-case2", "--n", "1", "--engine", choice, "--out", str(tmp_path / choice)]
+        res = CliRunner().invoke(app, args)
+        assert res.exit_code in (0, 1), res.output  # 1: some runs fail on the realistic vehicle
+    assert asked == []
+    res = CliRunner().invoke(app, ["montecarlo", "robustness-case2", "--n", "2", "--out", str(tmp_path / "ideal")])
+    assert res.exit_code == 0, res.output
+    assert asked == [True]
+
+
 @pytest.mark.parametrize("case", ["gauss-markov-case2", "helix-dive"])
 def test_every_kind_of_schedule_term_matches_the_scalar_engine(case):
     """Each kind of schedule term (a Gauss-Markov series lane by lane, sinusoids and constants in their own
