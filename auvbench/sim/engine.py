@@ -399,7 +399,7 @@ def simulate(inp: EngineInputs) -> EngineOutput:
     the commands of the last sample."""
     if inp.control_every > 0:
         return _simulate_sampled(inp, sampled_context(inp))
-    if not_ideal(inp.problem):
+    if not_ideal(inp.problem) or inp.method.los.on:  # the ideal pieces have no LOS observer
         return _simulate(inp, inp.method)
     return _simulate_ideal(inp, inp.method)
 

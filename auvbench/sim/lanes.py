@@ -417,8 +417,9 @@ def is_compiled() -> bool:
 
 
 def method_supported(method) -> bool:
-    """Whether a method can run on lanes: the built-in controllers (a user's law runs on the scalar engine)."""
-    return method.controller != "python"
+    """Whether a method can run on lanes: the built-in controllers without a LOS observer (a user's law, and a
+    method with a LOS observer, run on the scalar engine: the ideal pieces leave the observer out)."""
+    return method.controller != "python" and method.los_observer is None
 
 
 def _same(a, b) -> bool:

@@ -106,3 +106,28 @@ def test_the_observer_starts_at_the_guidance_angles():
 def test_an_autopilot_needs_the_vehicles_own_actuators():
     with pytest.raises(ConfigError, match="alos3d-smc: controller.type: 'autopilot' commands the rudder"):
         api.run("case2", "alos3d-smc")
+
+
+def test_an_ideal_run_with_a_los_observer_tracks_the_observers_references():
+    """The ideal pieces (the ideal scalar loop and the lanes engine) leave the LOS observer out, so a method
+    with one takes the general loop on an ideal problem: its references are the observer's states, not the
+    guidance law's angles (what a run that took the ideal loop would silently use)."""
+    from auvbench.config import load_method, load_scenario
+    from auvbench.core.layout import ix, sx
+    from auvbench.runs.runner import prepare
+    from auvbench.sim import engine, lanes
+
+    sc = load_scenario("case2", {"duration": 20.0})
+    with_los = load_method("alos3d-bs", {"los_observer": {"K_f": 0.5}})
+    inp = prepare(sc, with_los)
+    assert (
+        lanes.unsupported(inp)
+        and not lanes.method_supported(with_los)
+        and lanes.method_supported(load_method("alos3d-bs"))
+    )
+    res = engine.simulate(inp)
+    n = res.n_stored
+    np.testing.assert_array_equal(res.signals[:n, sx.psi_d], res.states[:n, ix.los_psi])
+    np.testing.assert_array_equal(res.signals[:n, sx.theta_d], res.states[:n, ix.los_theta])
+    plain = engine.simulate(prepare(sc, load_method("alos3d-bs")))
+    assert np.abs(plain.signals[1:n, sx.psi_d] - res.signals[1:n, sx.psi_d]).max() > 1e-6
