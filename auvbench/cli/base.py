@@ -175,6 +175,14 @@ def echo_pool(record: dict, simulations: str) -> None:
     )
 
 
+def study_engine(studies, engine: str) -> str:
+    """The engine to warm up for ``studies`` under --engine ``engine``: 'scalar' when none of their runs can
+    go on lanes (sampled control), so that such a study does not pay the lanes engine's first compile."""
+    from auvbench.studies.study import effective_engine
+
+    return engine if any(effective_engine(st, engine) != "scalar" for st in studies) else "scalar"
+
+
 def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar", scenarios=None, then=None) -> None:
     """--out checked before any work (with every place under it the command writes: ``writes``, relative
     paths), every write then confined to it; then ``then()`` (the command's last check of its input, so that a

@@ -37,6 +37,7 @@ from auvbench.cli.base import (
     app,
     echo_pool,
     execution,
+    study_engine,
 )
 from auvbench.core.errors import UsageError
 
@@ -177,10 +178,7 @@ def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, para
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)  # a wrong address is told before the engine compiles
-    from auvbench.studies.study import effective_engine
-
-    lanes_or_not = effective_engine(study, ex.engine)  # a study no run of which can go on lanes compiles none
-    _destination(out, [f"studies/{study.name}"], engine=lanes_or_not, scenarios=[study.scenario])
+    _destination(out, [f"studies/{study.name}"], engine=study_engine([study], ex.engine), scenarios=[study.scenario])
     result = api.study(study, out, kind, grid, ex)
     record = result.record
     echo_pool(record, f"{record['simulations']} simulations")
@@ -277,10 +275,8 @@ def tune(
     check_methods(meths, st.scenario.vehicle)
     h_seed = st.seed + 1000 if heldout_seed is None else heldout_seed
     whole = functools.partial(_whole_generation, budget, st.runs)  # before any compile
-    from auvbench.studies.study import effective_engine
-
-    lanes_or_not = effective_engine(st, engine)
-    _destination(out, ["tuned", f"studies/{st.name}"], engine=lanes_or_not, scenarios=[st.scenario], then=whole)
+    warm = study_engine([st], engine)
+    _destination(out, ["tuned", f"studies/{st.name}"], engine=warm, scenarios=[st.scenario], then=whole)
     try:
         summary = api.tune(st, meths, budget, seed, out, n_jobs, heldout, h_seed, engine)
     except ValueError as exc:

@@ -17,6 +17,7 @@ from auvbench.cli.base import (
     _destination,
     echo_pool,
     execution,
+    study_engine,
 )
 from auvbench.core.errors import UsageError
 
@@ -70,14 +71,8 @@ def suite(
         from auvbench.studies.batch import probe_scheduler
 
         probe_scheduler(scheduler, ex.connect_timeout)
-    from auvbench.studies.study import effective_engine
-
-    lanes_or_not = (
-        "scalar" if all(effective_engine(f.study, ex.engine) == "scalar" for f in chosen.families) else ex.engine
-    )
-    _destination(
-        out, [f"suites/{chosen.name}"], engine=lanes_or_not, scenarios=[f.study.scenario for f in chosen.families]
-    )
+    warm = study_engine([f.study for f in chosen.families], ex.engine)
+    _destination(out, [f"suites/{chosen.name}"], engine=warm, scenarios=[f.study.scenario for f in chosen.families])
     result = api.suite(chosen, out, ex)
     rec = result.record
     echo_pool(rec, f"{rec['simulations']} simulations over {len(chosen.families)} families")
