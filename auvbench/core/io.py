@@ -64,8 +64,13 @@ def write_json(path: Path, obj: Any) -> None:
 # --------------------------------------------------------------------------------------------- YAML
 
 
-class YamlLoader(yaml.SafeLoader):
-    """yaml.SafeLoader that also reads 1e-3 as a number (YAML 1.1 alone would read it as a string) and
+#: libyaml's parser under PyYAML's safe constructor when PyYAML was built with it (its wheels are): it reads
+#: the bundled files ~7x faster than the pure-Python parser, which a run's start paid ~0.2 s for.
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class YamlLoader(_SafeLoader):
+    """PyYAML's safe loader that also reads 1e-3 as a number (YAML 1.1 alone would read it as a string) and
     refuses duplicate keys."""
 
     def construct_mapping(self, node, deep=False):
