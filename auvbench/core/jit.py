@@ -24,11 +24,17 @@ from auvbench.core.limits import word  # the one reader of the AUVBENCH_* switch
 ENABLED = word("AUVBENCH_JIT", ("0", "1"), "1") == "1" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
 
 
-def source_hash() -> str:
-    """sha256 (first 16 hex digits) of every .py file of the package, in a stable order."""
-    root = Path(__file__).resolve().parents[1]  # the package, not this folder
+#: The layers whose code numba compiles (tests/test_layers.py: nothing in them imports runs, studies, report,
+#: api or cli), so an edit to those upper layers keeps the compiled code's cache.
+COMPILED_LAYERS = ("core", "model", "config", "sim")
+
+
+def source_hash(root: Path | None = None) -> str:
+    """sha256 (first 16 hex digits) of every .py file of the compiled layers (COMPILED_LAYERS) of the package
+    (default: this one), in a stable order."""
+    root = root or Path(__file__).resolve().parents[1]  # the package, not this folder
     digest = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
+    for path in sorted(p for layer in COMPILED_LAYERS for p in (root / layer).rglob("*.py")):
         digest.update(path.relative_to(root).as_posix().encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
