@@ -223,11 +223,21 @@ def test_no_worker_outlives_a_killed_study(tmp_path, sig):
     assert [w for w in workers if _alive(w)] == []
 
 
+#: The command line as a terminal starts it, whatever the test session's own SIGINT disposition: a session
+#: started as a background job of a non-interactive shell (`make test &`) ignores SIGINT, its children inherit
+#: the SIG_IGN across exec, and Python then installs no KeyboardInterrupt handler (the CLI rightly keeps the
+#: shell's choice). This test ran 30 s into its timeout whenever the suite was started that way.
+_AS_FROM_A_TERMINAL = (
+    "import runpy, signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "
+    "sys.argv[0] = 'auvbench'; runpy.run_module('auvbench.cli', run_name='__main__')"
+)
+
+
 def test_ctrl_c_exits_130_within_2_s_with_nothing_half_written(tmp_path):
     study = _study(tmp_path, runs=400, chunk=1, duration=300.0)
     out = tmp_path / "out"
     proc = subprocess.Popen(
-        _cli("montecarlo", study, "--out", out, "--jobs", "2"),
+        [sys.executable, "-c", _AS_FROM_A_TERMINAL, *map(str, ("montecarlo", study, "--out", out, "--jobs", "2"))],
         cwd=tmp_path,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
