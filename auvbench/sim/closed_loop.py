@@ -366,6 +366,7 @@ class Sampled(NamedTuple):
     hold: np.ndarray  # (3,): the actuator commands held until the next sample
     rates: np.ndarray  # (n_states,): the controller states' rates at the last sample
     y: np.ndarray  # (10,): the measured plant state at the last sample
+    resume: int = -1  # a step whose sample has been taken already (a run resumed there: auvbench.runs.stepper)
 
 
 @kernel
@@ -373,7 +374,7 @@ def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
     """At a control sample (every ctx.every steps), steps (1)-(4) of the module docstring: the controller's
     states take the previous period's update, the plant is measured, guidance, observer and control run on
     the measurement, and their actuator commands and state rates are held for the period."""
-    if n % ctx.every != 0:
+    if n % ctx.every != 0 or n == ctx.resume:
         return
     mp, y, rates = ctx.method, ctx.y, ctx.rates
     if n > 0:  # (1) the update of the period that ends here (the virtual target s was integrated over it)

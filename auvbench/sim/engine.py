@@ -77,6 +77,7 @@ class EngineInputs(NamedTuple):
     method: MethodParams
     control_every: int = 0  # steps per control period; 0: continuous control
     sensors: np.ndarray = np.zeros((0, len(PLANT_STATES)))  # (n_samples, 10) errors of the measurements
+    first: int = 0  # the step X0 is at: a run resumed there (auvbench.runs.stepper) marches steps first..n_steps
 
 
 class EngineOutput(NamedTuple):
@@ -244,6 +245,7 @@ class Workspace(NamedTuple):
     every: int
     n_steps: int
     n_window: int
+    first: int  # the step the march starts at (0, or where a resumed run stands)
 
 
 @kernel
@@ -283,7 +285,8 @@ ADVANCE = advance
 
 
 def march(X, dt: float, n_steps: int, tab: env.ScheduleTable, piece, ws: Workspace, pr, ctx) -> None:
-    """The fixed-step RK4 loop, written once for every engine: from t = 0 over n_steps of dt.
+    """The fixed-step RK4 loop, written once for every engine: from t = 0 (or from step ws.first, where a
+    resumed run stands) to t = n_steps dt.
 
     Each step first calls ``SAMPLE(n, X, E, sig0, problem, ctx)``; each stage of it then calls
     ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative dX and the signals. After
@@ -294,10 +297,14 @@ def march(X, dt: float, n_steps: int, tab: env.ScheduleTable, piece, ws: Workspa
     that do the same on every lane of a block.
     """
     n_stages = RK4_B.shape[0]
-    for n in range(n_steps + 1):
+    for n in range(ws.first, n_steps + 1):
         t = n * dt
         # E still holds the environment at the end of the previous step; it is the same at t unless a piece
-        # switches here (the previous step used the pieces at t - dt/2).
+        # switches here (the previous step used the pieces at t - dt/2). A resumed run first recomputes that
+        # environment as the previous step evaluated it (its last stage time), so that it goes on bit for bit.
+        if n == ws.first and n > 0:
+            env.select_pieces(tab, (n - 1) * dt + 0.5 * dt, piece)
+            ENVIRONMENT(tab, piece, (n - 1) * dt + RK4_C[n_stages - 1] * dt, ws)
         if n == 0 or env.switch_between(tab, t - 0.5 * dt, t + 0.5 * dt):
             env.select_pieces(tab, t + 0.5 * dt, piece)
             ENVIRONMENT(tab, piece, t, ws)
@@ -331,11 +338,12 @@ def fixed_step_loop(inp: EngineInputs, ctx) -> EngineOutput:
     metrics at every step n >= n_window, both ends included."""
     X0, dt, n_steps, every, pr, tab = inp.X0, inp.dt, inp.n_steps, inp.every, inp.problem, inp.schedules
     n_all = X0.shape[0]
-    n_out = n_steps // every + 2
+    n_out = (n_steps - inp.first) // every + 2
     ws = Workspace(
         np.zeros((RK4_B.shape[0], n_all)), np.zeros(n_all), np.zeros(env.N_CHANNELS), np.zeros(N_SIGNALS),
         np.zeros(N_SIGNALS), np.zeros(n_out), np.zeros((n_out, n_all)), np.zeros((n_out, N_SIGNALS)),
         np.zeros(N_ACC), np.zeros(2, dtype=np.int64), np.full(1, math.nan), every, n_steps, inp.n_window,
+        inp.first,
     )  # fmt: skip
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     X = X0.copy()
@@ -402,6 +410,14 @@ def simulate(inp: EngineInputs) -> EngineOutput:
     if not_ideal(inp.problem) or inp.method.los.on:  # the ideal pieces have no LOS observer
         return _simulate(inp, inp.method)
     return _simulate_ideal(inp, inp.method)
+
+
+def resume_sampled(inp: EngineInputs, ctx: Sampled) -> EngineOutput:
+    """The sampled loop from step ``inp.first`` (``inp.X0`` the state there) to ``inp.n_steps`` in the context
+    ``ctx`` of its run, which carries the held commands and the controller's rates from call to call; a sample
+    at ``ctx.resume`` has been taken already (by the call that ended there). Marching a run in pieces this
+    way gives the states of one march bit for bit (tests/unit/test_stepper.py)."""
+    return _simulate_sampled(inp, ctx)
 
 
 def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: float = 0.0) -> None:

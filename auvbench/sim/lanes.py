@@ -288,6 +288,7 @@ class LaneWorkspace(NamedTuple):
     active: np.ndarray
     Xn: np.ndarray
     probe: np.ndarray  # (WIDTH,): book_lanes' scratch
+    first: int  # the step the march starts at (always 0: a block runs from the start)
 
 
 @kernel
@@ -366,7 +367,7 @@ def lanes_loop(X0, dt, n_steps, every, n_window, pr, P, G, tab, terms, mp):
         np.zeros((RK4_B.shape[0], n_all, L)), W[OFF_X : OFF_X + n_all], W, W, W, np.zeros((L, n_out)),
         np.zeros((L, n_out, n_all)), np.zeros((L, n_out, N_SIGNALS)), np.zeros((L, N_ACC)), np.full(1, L),
         np.full(L, math.nan), every, n_steps, n_window, W, terms, np.zeros(L, dtype=np.int64),
-        np.zeros(L, dtype=np.int64), np.ones(L, dtype=np.bool_), np.zeros((n_all, L)), np.zeros(L),
+        np.zeros(L, dtype=np.int64), np.ones(L, dtype=np.bool_), np.zeros((n_all, L)), np.zeros(L), 0,
     )  # fmt: skip
     piece = np.zeros(env.N_CHANNELS, dtype=np.int64)
     march_lanes(X0.copy(), dt, n_steps, tab, piece, ws, pr, mp)
