@@ -34,7 +34,7 @@ def table1():
 #: The fast tier (`make test-fast`): the unit and property tests of the equations, the layers and the readers.
 #: Everything else is marked ``slow``: end-to-end runs through the CLI, reports and figures, studies,
 #: suites, tuning, the trust sets, the regression of the golden metrics, and the lanes engine (its compile).
-SLOW_FILES = ("test_report", "test_figures", "test_lanes", "test_engine")
+SLOW_FILES = ("test_report", "test_figures", "test_lanes", "test_engine", "test_stepper", "test_gym")
 FAST_FOLDERS = ("unit", "property")
 
 

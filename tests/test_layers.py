@@ -24,7 +24,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("runs", ("runs",)),
     ("studies", ("studies",)),
     ("report", ("report",)),
-    ("top", ("api", "cli", "")),  # "" is the package itself (auvbench/__init__.py)
+    ("top", ("api", "cli", "gym", "")),  # "" is the package itself (auvbench/__init__.py)
 ]
 MAX_LINES = 500
 

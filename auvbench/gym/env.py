@@ -1,0 +1,177 @@
+"""One scenario's path-following task as a Gymnasium environment, stepped by the compiled engine.
+
+One step is one control period (the scenario's ``control.rate_hz``; a continuous-control scenario is sampled
+at ``control_rate_hz``, 10 Hz by default): the action is held over it while the plant and its actuators
+integrate with the engine's RK4, exactly as the method's own commands are in ``auvbench run``
+(:class:`auvbench.runs.stepper.Stepper`).
+
+**Action** (3 values in [-1, 1]): on a vehicle with actuators the propeller rpm, stern-plane and rudder
+commands as fractions of their limits (``max_rpm``, ``max_deg``); on an ideal vehicle the surge force and the
+pitch and yaw moments X, M, N as fractions of the vehicle file's ``actuator_limits``.
+
+**Observation** (15 values, float64, SI units and radians), all measured through the scenario's sensors at
+the sample: 0-2 the errors x_e, y_e, z_e to the virtual target in its path frame; 3-4 the path frame's pitch
+and heading less the vehicle's (wrapped); 5-6 the method's guidance angles theta_d - theta and psi_d - psi
+(wrapped); 7-11 u_r, v_r, w_r, q, r; 12-14 the actuator states as fractions of their limits (rpm, delta_s,
+delta_r; on an ideal vehicle the applied X, M, N where the method's actuators are rate-limited, else 0).
+
+**Reward** per step: ``-(|y_e| + |z_e|) T - effort * |a|^2 T`` with the true errors at the step's end and
+T the control period (so a return does not depend on the rate), and ``-failure_penalty`` once when the run
+fails (a state not finite, a path error or pitch past the scenario's limits): the episode then terminates;
+it is truncated at the scenario's duration.
+
+**Info**: ``reference_action``, the normalised commands the method's own controller would hold over the
+next period (``method``, ilos-ndobs by default: III, the most robust of the paper's four on the real
+vehicles), ``t``, the true errors and ``failure``. An action equal to it holds those commands themselves
+(not a * limit, which can differ from them in the last bit and, through a sensitive closed loop, by 0.2 m
+after 300 s), unclipped (the paper's laws on an ideal vehicle are not limited), so that feeding it back
+reproduces ``auvbench run SCENARIO --method METHOD`` bit for bit (tests/unit/test_gym.py); any other action
+is clipped to [-1, 1].
+"""
+
+from __future__ import annotations
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from auvbench.core.angles import wrap
+from auvbench.core.errors import UsageError
+from auvbench.core.layout import ix, sx
+from auvbench.model.actuators import FINS
+
+N_OBS = 15
+CONTROL_RATE_HZ = 10.0  # the control rate of a continuous-control scenario in the environment
+
+
+class PathFollowingEnv(gymnasium.Env):
+    """``scenario`` (a name or path) followed under ``method``'s guidance with the policy's commands."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        scenario: str = "remus-case2",
+        method: str = "ilos-ndobs",
+        control_rate_hz: float = CONTROL_RATE_HZ,
+        effort: float = 0.01,
+        failure_penalty: float = 100.0,
+        render_mode: str | None = None,
+    ):
+        from auvbench.config import load_method, load_scenario
+        from auvbench.runs.stepper import Stepper
+
+        if render_mode not in (None, "rgb_array"):
+            raise UsageError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
+        sc = load_scenario(scenario)
+        if not sc.control_every:
+            sc = load_scenario(scenario, {"control.rate_hz": float(control_rate_hz)})
+        self.scenario, self.method = sc, load_method(method)
+        self._stepper = Stepper(sc, self.method)
+        self._pr = self._stepper.inp.problem
+        self._limits = self._command_limits(sc)
+        self.effort, self.failure_penalty, self.render_mode = float(effort), float(failure_penalty), render_mode
+        self.action_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float64)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (N_OBS,), dtype=np.float64)
+        self._track: list[np.ndarray] = []
+        self._reference = np.full(3, np.nan)
+
+    def _command_limits(self, sc) -> np.ndarray:
+        if self._pr.actuation == FINS:  # the vehicle's propeller and fins
+            f = self._pr.fins
+            return np.array([f.max_rpm, f.max_s, f.max_r])
+        limits = sc.resolved["vehicle"].get("actuator_limits")
+        if not limits:
+            raise UsageError(f"{sc.name}: its ideal vehicle declares no actuator_limits to scale the actions by")
+        return np.array([limits["X"], limits["M"], limits["N"]], dtype=float)
+
+    # --------------------------------------------------------------------------------------------- steps
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        sample = self._stepper.reset()
+        self._track = [sample.X[: ix.z + 1].copy()]
+        return self._observe(sample), self._info(sample)
+
+    def step(self, action):
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != (3,) or not np.isfinite(a).all():
+            raise UsageError(f"action: expected 3 finite values in [-1, 1], got {np.asarray(action).tolist()!r}")
+        if np.array_equal(a, self._reference):  # the reference commands themselves (their exact inverse map)
+            commands = self._stepper.reference
+        else:
+            a = np.clip(a, -1.0, 1.0)
+            commands = a * self._limits
+        sample = self._stepper.step(commands)
+        self._track.append(sample.X[: ix.z + 1].copy())
+        T = self._stepper.T
+        failed = sample.status != 0
+        reward = -(abs(sample.sig[sx.y_e]) + abs(sample.sig[sx.z_e])) * T - self.effort * float(a @ a) * T
+        if failed:
+            reward = -self.failure_penalty
+        truncated = not failed and self._stepper.done
+        return self._observe(sample), float(reward), failed, truncated, self._info(sample)
+
+    def _observe(self, sample) -> np.ndarray:
+        from auvbench.sim.stages import path_frame
+
+        sig, X = sample.sig, sample.X
+        y = sig[sx.meas_x : sx.meas_x + 10]
+        xe, ye, ze, theta_f, psi_f, _, _, _ = path_frame(self._pr, self.method_frame, y[0], y[1], y[2], X[ix.s])
+        th, ps = y[ix.theta], y[ix.psi]
+        if self._pr.actuation == FINS:
+            act = np.array([X[ix.n_prop], X[ix.delta_s], X[ix.delta_r]])
+        else:
+            act = np.array([X[ix.X_act], X[ix.M_act], X[ix.N_act]])
+        obs = np.empty(N_OBS)
+        obs[0:3] = xe, ye, ze
+        obs[3:5] = wrap(theta_f - th), wrap(psi_f - ps)
+        obs[5:7] = wrap(sig[sx.theta_d] - th), wrap(sig[sx.psi_d] - ps)
+        obs[7:12] = y[ix.u_r], y[ix.v_r], y[ix.w_r], y[ix.q], y[ix.r]
+        obs[12:15] = act / self._limits
+        return obs
+
+    @property
+    def method_frame(self) -> int:
+        return self._stepper.inp.method.frame
+
+    def _info(self, sample) -> dict:
+        self._reference = self._stepper.reference / self._limits
+        return {
+            "reference_action": self._reference.copy(),
+            "t": sample.t,
+            "y_e": float(sample.sig[sx.y_e]),
+            "z_e": float(sample.sig[sx.z_e]),
+            "failure": sample.failure,
+        }
+
+    # -------------------------------------------------------------------------------------------- render
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from auvbench.model.paths import sample_path
+
+        sc = self.scenario
+        pts = sample_path(sc.path_type, sc.path_params, np.linspace(*sc.s_range, 400))
+        track = np.array(self._track)
+        fig = plt.figure(figsize=(4.8, 3.6), dpi=100)
+        ax = fig.add_subplot(projection="3d")
+        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], "k--", lw=0.8, label="path")
+        ax.plot(track[:, 0], track[:, 1], track[:, 2], lw=1.2, label="vehicle")
+        ax.scatter(*track[-1], color="C3", s=20)
+        ax.invert_zaxis()
+        ax.set(xlabel="x (m)", ylabel="y (m)", zlabel="z (m)", title=f"{sc.name}: t = {self._stepper.sample.t:.1f} s")
+        ax.legend(loc="upper left", fontsize=7)
+        fig.canvas.draw()
+        frame = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].copy()
+        plt.close(fig)
+        return frame
+
+    def close(self):
+        self._track = []

@@ -1,0 +1,74 @@
+"""The Gymnasium environment: Gymnasium's own checks, its spaces, and the equality with `auvbench run`."""
+
+import numpy as np
+import pytest
+
+gymnasium = pytest.importorskip("gymnasium")
+
+import auvbench.gym  # noqa: E402,F401  (registers the environment)
+from auvbench.config import load_method, load_scenario  # noqa: E402
+from auvbench.core.errors import ConfigError, UsageError  # noqa: E402
+from auvbench.gym.env import N_OBS  # noqa: E402
+from auvbench.runs.runner import run  # noqa: E402
+
+
+def _make(**kw):
+    return gymnasium.make("auvbench/PathFollowing-v0", **kw).unwrapped
+
+
+@pytest.mark.parametrize("scenario", ["remus-case2", "case2"])
+def test_gymnasiums_env_checker_passes(scenario):
+    from gymnasium.utils.env_checker import check_env
+
+    env = _make(scenario=scenario, render_mode="rgb_array")
+    check_env(env, skip_render_check=False)
+    assert env.observation_space.shape == (N_OBS,) and env.action_space.shape == (3,)
+    env.reset(seed=1)
+    frame = env.render()
+    assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8
+
+
+def test_a_rollout_of_the_reference_law_is_auvbench_run():
+    """Feeding back the method's own commands reproduces `auvbench run` of the method, sample for sample."""
+    env = _make(scenario="realistic-case2", method="ilos-ndobs")
+    _, info = env.reset(seed=0)
+    errors, done = [(info["y_e"], info["z_e"])], False
+    while not done:
+        _, _, term, trunc, info = env.step(info["reference_action"])
+        errors.append((info["y_e"], info["z_e"]))
+        done = term or trunc
+    assert trunc and not term
+    sc = load_scenario("realistic-case2", {"output_interval": 0.1})
+    res = run(sc, load_method("ilos-ndobs"))
+    cols = [res.signal_names.index("y_e"), res.signal_names.index("z_e")]
+    assert np.array_equal(np.array(errors), res.signals[:, cols])
+
+
+def test_rewards_terminations_and_clipping():
+    env = _make(scenario="realistic-case2")
+    env.reset(seed=0)
+    _, r, term, trunc, info = env.step(np.array([5.0, 0.0, 0.0]))  # clipped to full rpm
+    assert r < 0 and not term and not trunc and info["failure"] == ""
+    env = _make(scenario="remus-case2")
+    env.reset(seed=0)
+    steps, term = 0, False
+    while not term:  # hard over on both fins: REMUS dives past its limits and fails
+        _, r, term, trunc, info = env.step(np.array([1.0, 1.0, 1.0]))
+        steps += 1
+        assert not trunc
+    assert r == -env.failure_penalty and info["failure"]
+
+
+def test_bad_input_is_a_clear_exception():
+    with pytest.raises(ConfigError):
+        _make(scenario="no-such-scenario")
+    env = _make(scenario="realistic-case2")
+    env.reset(seed=0)
+    with pytest.raises(UsageError, match="action"):
+        env.step(np.zeros(2))
+    with pytest.raises(UsageError, match="action"):
+        env.step(np.array([np.nan, 0.0, 0.0]))
+    from auvbench.gym.env import PathFollowingEnv
+
+    with pytest.raises(UsageError, match="render_mode"):
+        PathFollowingEnv(scenario="realistic-case2", render_mode="human")
