@@ -7,8 +7,8 @@ environment (or numba's own ``NUMBA_DISABLE_JIT=1``) :func:`kernel` returns the 
 everything runs interpreted: the reference path, used to check the compiled one.
 
 numba's on-disk cache does not notice when a function called by a cached function changes in another
-file, so the cache lives in a folder named for a hash of the package's sources: any edit to the model
-starts a fresh cache instead of running stale machine code.
+file, so the cache lives in a folder named for a hash of the sources of the layers it compiles
+(:data:`COMPILED_LAYERS`): any edit to the model starts a fresh cache instead of running stale machine code.
 """
 
 from __future__ import annotations

@@ -117,7 +117,8 @@ class PathFollowingEnv(gymnasium.Env):
 
         sig, X = sample.sig, sample.X
         y = sig[sx.meas_x : sx.meas_x + 10]
-        xe, ye, ze, theta_f, psi_f, _, _, _ = path_frame(self._pr, self.method_frame, y[0], y[1], y[2], X[ix.s])
+        frame = self._stepper.inp.method.frame
+        xe, ye, ze, theta_f, psi_f, _, _, _ = path_frame(self._pr, frame, y[0], y[1], y[2], X[ix.s])
         th, ps = y[ix.theta], y[ix.psi]
         if self._pr.actuation == FINS:
             act = np.array([X[ix.n_prop], X[ix.delta_s], X[ix.delta_r]])
@@ -130,10 +131,6 @@ class PathFollowingEnv(gymnasium.Env):
         obs[7:12] = y[ix.u_r], y[ix.v_r], y[ix.w_r], y[ix.q], y[ix.r]
         obs[12:15] = act / self._limits
         return obs
-
-    @property
-    def method_frame(self) -> int:
-        return self._stepper.inp.method.frame
 
     def _info(self, sample) -> dict:
         self._reference = self._stepper.reference / self._limits
