@@ -31,6 +31,8 @@ is clipped to [-1, 1].
 
 from __future__ import annotations
 
+import dataclasses
+
 import gymnasium
 import numpy as np
 from gymnasium import spaces
@@ -51,8 +53,9 @@ class PathFollowingEnv(gymnasium.Env):
 
     def __init__(
         self,
-        scenario: str = "remus-case2",
+        scenario: str | None = None,
         method: str = "ilos-ndobs",
+        study: str | None = None,
         control_rate_hz: float = CONTROL_RATE_HZ,
         effort: float = 0.01,
         failure_penalty: float = 100.0,
@@ -63,9 +66,19 @@ class PathFollowingEnv(gymnasium.Env):
 
         if render_mode not in (None, "rgb_array"):
             raise UsageError(f"render_mode: expected None or 'rgb_array', got {render_mode!r}")
-        sc = load_scenario(scenario)
+        if scenario is not None and study is not None:
+            raise UsageError("give a scenario or a study (whose scenario it is), not both")
+        self.study = None
+        if study is not None:
+            from auvbench.config import load_study
+
+            self.study = load_study(study)
+            scenario = str(self.study.scenario.source)
+        sc = load_scenario(scenario or "remus-case2")
         if not sc.control_every:
-            sc = load_scenario(scenario, {"control.rate_hz": float(control_rate_hz)})
+            sc = load_scenario(scenario or "remus-case2", {"control.rate_hz": float(control_rate_hz)})
+        if self.study is not None:
+            self.study = dataclasses.replace(self.study, scenario=sc)
         self.scenario, self.method = sc, load_method(method)
         self._stepper = Stepper(sc, self.method)
         self._pr = self._stepper.inp.problem
@@ -75,6 +88,26 @@ class PathFollowingEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-np.inf, np.inf, (N_OBS,), dtype=np.float64)
         self._track: list[np.ndarray] = []
         self._reference = np.full(3, np.nan)
+
+    def _study_stepper(self, run: int | None):
+        """The stepper of the study's run ``run`` (its conditions drawn as a study draws them), or of a run
+        drawn from the seeded generator (again while the drawn plant is not physical, which the study's
+        checks at load make rare)."""
+        from auvbench.runs.runner import NonPhysicalPlant
+        from auvbench.runs.stepper import Stepper
+        from auvbench.studies.study import draw_conditions, plant_keys
+
+        if run is not None and (not isinstance(run, int) or isinstance(run, bool) or run < 0):
+            raise UsageError(f"options['run']: expected a run index >= 0, got {run!r}")
+        st = self.study
+        for _ in range(100):
+            k = run if run is not None else int(self.np_random.integers(0, 2**31 - 1))
+            try:
+                return Stepper(self.scenario, self.method, draw_conditions(st, k), k, plant_keys(st))
+            except NonPhysicalPlant as exc:
+                if run is not None:
+                    raise UsageError(f"{st.name}: run {run}: {exc}") from None
+        raise UsageError(f"{st.name}: 100 draws in a row gave a plant that is not physical")
 
     def _command_limits(self, sc) -> np.ndarray:
         if self._pr.actuation == FINS:  # the vehicle's propeller and fins
@@ -88,7 +121,12 @@ class PathFollowingEnv(gymnasium.Env):
     # --------------------------------------------------------------------------------------------- steps
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """A new episode; with a study, on one of its draws: ``options={"run": k}`` takes the study's run k
+        (its currents, disturbances, plant, start and sensor errors, as `auvbench montecarlo` runs it), else
+        a run index drawn from the environment's seeded generator (domain randomisation)."""
         super().reset(seed=seed)
+        if self.study is not None:
+            self._stepper = self._study_stepper((options or {}).get("run"))
         sample = self._stepper.reset()
         self._track = [sample.X[: ix.z + 1].copy()]
         return self._observe(sample), self._info(sample)

@@ -34,15 +34,19 @@ class Sample(NamedTuple):
 
 class Stepper:
     """One run of ``scenario`` (sampled control: ``control.rate_hz``) under ``method``'s guidance, stepped one
-    control period at a time. ``conditions`` and ``run`` are a study draw's (:func:`auvbench.runs.runner.prepare`).
+    control period at a time. ``conditions``, ``run`` and ``plant_keys`` are a study draw's
+    (:func:`auvbench.runs.runner.prepare`).
     """
 
-    def __init__(self, scenario: Scenario, method: Method, conditions: dict | None = None, run: int = 0):
+    def __init__(
+        self, scenario: Scenario, method: Method, conditions: dict | None = None, run: int = 0, plant_keys=None
+    ):
+        from auvbench.config import PLANT_DRAW_KEYS
         from auvbench.runs.runner import prepare
 
         if not scenario.control_every:
             raise UsageError(f"{scenario.name}: a stepped run needs sampled control (control.rate_hz)")
-        inp = prepare(scenario, method, conditions, run=run)
+        inp = prepare(scenario, method, conditions, None, plant_keys or PLANT_DRAW_KEYS, run=run)
         self.every = inp.control_every
         self.inp = inp._replace(every=self.every)  # a stored row at every sample
         self.T = self.every * inp.dt

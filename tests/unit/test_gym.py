@@ -72,3 +72,32 @@ def test_bad_input_is_a_clear_exception():
 
     with pytest.raises(UsageError, match="render_mode"):
         PathFollowingEnv(scenario="realistic-case2", render_mode="human")
+
+
+def test_a_study_draw_is_the_studys_run_and_seeds_repeat():
+    """reset(options={"run": k}) is run k of the study (its draws and sensor errors), bit for bit."""
+    from auvbench.config import load_study
+    from auvbench.core.layout import sx
+    from auvbench.runs.runner import prepare
+    from auvbench.sim import engine
+    from auvbench.studies.study import draw_conditions, plant_keys
+
+    env = _make(study="remus-case2")
+    _, info = env.reset(options={"run": 7})
+    errors = [info["y_e"]]
+    for _ in range(300):
+        _, _, term, trunc, info = env.step(info["reference_action"])
+        errors.append(info["y_e"])
+    st = load_study("remus-case2")
+    sc, me = st.scenario, load_method("ilos-ndobs")
+    inp = prepare(sc, me, draw_conditions(st, 7), None, plant_keys(st), run=7)._replace(every=sc.control_every)
+    out = engine.simulate(inp)
+    assert np.array_equal(np.array(errors), out.signals[: len(errors), sx.y_e])
+    first, _ = env.reset(seed=5)
+    again, _ = env.reset(seed=5)
+    other, _ = env.reset(seed=6)
+    assert np.array_equal(first, again) and not np.array_equal(first, other)
+    with pytest.raises(UsageError, match="run index"):
+        env.reset(options={"run": -1})
+    with pytest.raises(UsageError, match="not both"):
+        _make(scenario="remus-case2", study="remus-case2")
