@@ -47,6 +47,8 @@ from auvbench.sim import engine, vecmath
 from auvbench.sim.soa import WIDTH
 from auvbench.studies.batch import default_jobs
 
+from .bench_targets import against_targets, env_speed
+
 
 def stats(samples) -> dict[str, float]:
     a = np.asarray(samples, dtype=float)
@@ -171,33 +173,6 @@ def robustness_study(repeats: int, n: int = 200) -> dict[str, float]:
     result["wall_s_median"] = float(np.median(walls))
     result["simulations"] = int(m.group(1))
     return result
-
-
-#: What issue 27 asks of each figure (`make bench` prints each beside its target; never asserted in a test).
-TARGETS = {
-    "us_per_rk4_step": ("<=", 1.3, "us per RK4 step, ideal case-2 run, each paper method"),
-    "study_8_runs_s": ("<=", 1.5, "s, auvbench run all --method all end to end"),
-    "cold_compile_s": ("<=", 20.0, "s of compile, first auvbench run case2 after an install"),
-    "cold_compile_lanes_s": ("<=", 40.0, "s of compile, first study on lanes"),
-    "robustness_study": (">=", 150.0, "simulations/s, auvbench montecarlo robustness-case2 --n 200"),
-}
-
-
-def against_targets(doc: dict) -> dict[str, dict]:
-    """Each measured figure of :data:`TARGETS` with its target and whether it is met (worst method for the
-    per-step figure)."""
-    out = {}
-    for key, (sense, target, what) in TARGETS.items():
-        if key not in doc:
-            continue
-        value = doc[key]
-        if key == "us_per_rk4_step":
-            value = max(v["median"] for v in value.values())
-        elif isinstance(value, dict):
-            value = value["median"]
-        met = value <= target if sense == "<=" else value >= target
-        out[key] = {"value": float(value), "target": f"{sense} {target:g}", "met": bool(met), "what": what}
-    return out
 
 
 _ONE_RUN = (
@@ -483,6 +458,9 @@ def main(argv=None) -> None:
         f"  interpreted ({args.interpreted_runs} runs of the batch): "
         f"{doc['batch_interpreted']['median']:.3f} runs/s; compiled is {ratio:.0f}x faster"
     )
+    doc["gym_env_steps_per_s"] = env_speed(reps, 300 if args.quick else 3000)
+    rates = ", ".join(f"{k} {v['median']:.0f}" for k, v in doc["gym_env_steps_per_s"].items())
+    print(f"  Gymnasium env, one at a time (steps/s): {rates or 'gymnasium not installed'}")
     doc["startup_s"] = startup(reps)
     for cmd, s in doc["startup_s"].items():
         print(f"  auvbench {cmd}: {s['median']:.2f} s")

@@ -42,6 +42,8 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
     ):
         assert key in doc
     assert set(doc["contenders_us_per_step"]) == {"alos3d-bs", "alos3d-smc", "ilos-smc"}
+    assert set(doc["gym_env_steps_per_s"]) == {"realistic-case2", "remus-case2"}  # gymnasium: a dev dependency
+    assert all(v["median"] > 0 for v in doc["gym_env_steps_per_s"].values())
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
     assert set(doc["lanes_us_per_step"]) == set(doc["us_per_rk4_step"])
     assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp"].values())
