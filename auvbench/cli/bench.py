@@ -47,7 +47,8 @@ from auvbench.sim import engine, vecmath
 from auvbench.sim.soa import WIDTH
 from auvbench.studies.batch import default_jobs
 
-from .bench_targets import against_targets, env_speed
+from .bench_gym import env_speed
+from .bench_targets import against_targets
 
 
 def stats(samples) -> dict[str, float]:

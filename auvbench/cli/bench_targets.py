@@ -1,11 +1,7 @@
-"""The bench's speed targets (issue 27), each figure beside its own, and the Gymnasium environment's speed
-(issue 29): parts of :mod:`auvbench.cli.bench` (`make bench`), never asserted in a test."""
+"""The bench's speed targets (issue 27), each figure beside its own: part of :mod:`auvbench.cli.bench`
+(`make bench`), never asserted in a test."""
 
 from __future__ import annotations
-
-import time
-
-import numpy as np
 
 #: What issue 27 asks of each figure (`make bench` prints each beside its target; never asserted in a test).
 TARGETS = {
@@ -31,35 +27,4 @@ def against_targets(doc: dict) -> dict[str, dict]:
             value = value["median"]
         met = value <= target if sense == "<=" else value >= target
         out[key] = {"value": float(value), "target": f"{sense} {target:g}", "met": bool(met), "what": what}
-    return out
-
-
-#: The environment's scenarios in the bench: a fin vehicle of Table 1 and REMUS 100 (both 10 Hz control).
-ENV_SCENARIOS = ("realistic-case2", "remus-case2")
-
-
-def env_speed(repeats: int, steps: int = 3000) -> dict[str, dict[str, float]]:
-    """Steps/s of one :mod:`auvbench.gym` environment per scenario, stepped with the method's own commands
-    (``info["reference_action"]``) for ``steps`` steps (re-reset at an episode's end); {} without gymnasium."""
-    try:
-        import gymnasium
-
-        import auvbench.gym  # noqa: F401
-    except ImportError:
-        return {}
-    out = {}
-    for name in ENV_SCENARIOS:
-        env = gymnasium.make("auvbench/PathFollowing-v0", scenario=name)
-        _, info = env.reset(seed=0)
-        env.step(info["reference_action"])  # the loops' first calls load their compiled code
-        rates = []
-        for _ in range(repeats):
-            _, info = env.reset(seed=0)
-            start = time.perf_counter()
-            for _ in range(steps):
-                _, _, term, trunc, info = env.step(info["reference_action"])
-                if term or trunc:
-                    _, info = env.reset()
-            rates.append(steps / (time.perf_counter() - start))
-        out[name] = {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
     return out

@@ -73,12 +73,13 @@ class PathFollowingEnv(gymnasium.Env):
             from auvbench.config import load_study
 
             self.study = load_study(study)
-            scenario = str(self.study.scenario.source)
-        sc = load_scenario(scenario or "remus-case2")
-        if not sc.control_every:
-            sc = load_scenario(scenario or "remus-case2", {"control.rate_hz": float(control_rate_hz)})
-        if self.study is not None:
-            self.study = dataclasses.replace(self.study, scenario=sc)
+            sc = self.study.scenario
+        else:
+            sc = load_scenario(scenario or "remus-case2")
+        if not sc.control_every:  # sampled at the environment's rate; a study's draws follow its scenario
+            sc = load_scenario(str(sc.source), {"control.rate_hz": float(control_rate_hz)})
+            if self.study is not None:
+                self.study = dataclasses.replace(self.study, scenario=sc)
         self.scenario, self.method = sc, load_method(method)
         self._stepper = Stepper(sc, self.method)
         self._pr = self._stepper.inp.problem
