@@ -142,6 +142,21 @@ def lanes_warm_up(request):
         warmer.proc.kill()
 
 
+@pytest.fixture(scope="session")
+def lanes_on_demand(lanes_warm_up):
+    """A callable that makes sure the lanes engine is compiled, before a test times a command that may use
+    it (so that the compile is not what it times): it waits for the background compile, or compiles here
+    when the session started none. Unlike :func:`lanes_compiled` it does not move the test to the end."""
+
+    def ready() -> None:
+        if lanes_warm_up is not None:
+            lanes_warm_up.wait()
+        else:
+            warm_up(lanes=True)
+
+    return ready
+
+
 @pytest.fixture
 def lanes_compiled(lanes_warm_up):
     """Wait for the background compile (if any) to finish; its failure is the test's."""

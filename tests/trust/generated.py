@@ -21,10 +21,12 @@ from __future__ import annotations
 import copy
 import json
 import math
+import multiprocessing
 import resource
 import shutil
 import signal
 import sys
+import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -304,7 +306,12 @@ def check(doc_name: str, path: tuple, mutation: str, sandbox: Path, value: Any =
     before, before_out = _files(sandbox, out), _files(out) if out.exists() else {}
     peak = _peak_gb()
 
-    def alarm(*_):
+    where: list[str] = []
+
+    def alarm(_signum, frame):
+        stack = traceback.extract_stack(frame)  # what it was doing: the deepest frames, and auvbench's
+        ours = [f for f in stack if "/auvbench/" in f.filename][-1:]
+        where.extend(f"{Path(f.filename).name}:{f.lineno} {f.name}" for f in [*ours, *stack[-2:]])
         raise Hang
 
     old = signal.signal(signal.SIGALRM, alarm)
@@ -312,7 +319,9 @@ def check(doc_name: str, path: tuple, mutation: str, sandbox: Path, value: Any =
     try:
         res = CliRunner().invoke(app, argv)
     except Hang:
-        return [f"still running after {TIMEOUT_S} s"]
+        for child in multiprocessing.active_children():  # a pool's workers would go on beside the next case
+            child.terminate()
+        return [f"still running after {TIMEOUT_S} s (at {' < '.join(reversed(where))})"]
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)

@@ -2,7 +2,8 @@
 method, vehicle, study, suite, scoreboard, a run's metrics and manifest) — with a named hostile value
 (tests/trust/generated.MUTATIONS) or one of its own — and the command that reads it must keep the promise:
 exit 0 or 1 with results, or exit 2 with one line and nothing written; no traceback, no run past 30 s, no
-memory past 2 GB more, no write outside --out.
+memory past 2 GB more, no write outside --out. The 30 s are the command's own: the compiled engines it may
+use are compiled before it is timed (a first compile under the alarm made the test depend on the machine's load).
 
 The examples are derandomised, so CI draws the same ones every time; a deeper search, with fresh draws:
 ``pytest tests/trust/test_generated.py --hypothesis-profile=trust-deep``.
@@ -51,8 +52,10 @@ def _fields() -> dict[str, list[tuple]]:
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 @given(data=st.data())
-def test_a_mutated_field_of_any_file_kind_keeps_the_promise(data):
+def test_a_mutated_field_of_any_file_kind_keeps_the_promise(data, lanes_on_demand):
     doc = data.draw(st.sampled_from([d.name for d in generated.DOCUMENTS]), label="document")
+    if doc.startswith(("study:", "suite:")):  # the 30 s are the command's, not the lanes engine's first compile
+        lanes_on_demand()
     path = data.draw(st.sampled_from(_fields()[doc]), label="field")
     mutation = data.draw(st.sampled_from([*generated.MUTATIONS, generated.UNKNOWN_KEY, "value"]), label="mutation")
     value = data.draw(VALUES, label="value") if mutation == "value" else None
