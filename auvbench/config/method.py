@@ -27,6 +27,26 @@ if TYPE_CHECKING:
 
 
 @dataclass(frozen=True)
+class Policy:
+    """A policy controller's network as loaded: layer widths (inputs first), hidden activation, the flat
+    weights (auvbench.model.control.policy.flatten) and their sha256, which the resolved method records."""
+
+    sizes: tuple[int, ...]
+    activation: str
+    weights: tuple[float, ...]
+    digest: str
+
+    @classmethod
+    def of(cls, sizes, activation: str, flat) -> Policy:
+        import hashlib
+
+        import numpy as np
+
+        flat = np.ascontiguousarray(flat, dtype=np.float64)
+        return cls(tuple(int(n) for n in sizes), activation, tuple(flat.tolist()), hashlib.sha256(flat).hexdigest())
+
+
+@dataclass(frozen=True)
 class Method:
     """A validated method: guidance and controller types and their specs, every parameter resolved."""
 
@@ -50,6 +70,7 @@ class Method:
     direct: bool = False  # open loop on a fin vehicle: the thrust channels carry rpm and fin angles
     provenance: dict[str, Any] | None = None  # written by tune/calibrate: where the gains came from
     los_observer: LosObserverSpec | None = None  # the LOS observer between guidance and control (None: none)
+    policy: Policy | None = None  # a policy controller's network (None: another controller)
 
     @property
     def fins(self) -> bool:
@@ -84,9 +105,15 @@ class Method:
             out["los_observer"] = self.los_observer.model_dump()
         if self.observer_input != "achieved":  # recorded where it differs from the default
             variants["observer_input"] = self.observer_input
+        if self.policy is not None:  # what the network is, whatever its file is called
+            out["controller"]["weights_sha256"] = self.policy.digest
         if self.provenance:
             out["provenance"] = self.provenance
         return out
+
+    def with_policy(self, flat) -> Method:
+        """A copy whose policy network has the flat weights ``flat`` (same layers)."""
+        return replace(self, policy=Policy.of(self.policy.sizes, self.policy.activation, flat))
 
     def with_params(self, values: dict[str, float]) -> Method:
         """A copy with search-space values set ({name: value}; a tied name sets every one of its keys)."""
@@ -221,6 +248,7 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     if ctype == "python":
         law_folder = str((path.parent / cparams["path"]).resolve())
         _check_entry(cparams["entry"], law_folder, source)
+    policy = _policy(cparams, path, source) if ctype == "policy" else None
     search = _search(spec, gparams, cparams, ctype, source)
     name = check_name(spec.name, source) if spec.name is not None else check_name(path.stem, source, path)
     return Method(
@@ -244,7 +272,20 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
         direct="commands" in record,
         provenance=spec.provenance,
         los_observer=spec.los_observer,
+        policy=policy,
     )
+
+
+def _policy(cparams: dict[str, Any], path: Path, source: str) -> Policy:
+    """A policy controller's network: its weights file (relative to the method file) read and checked
+    against the declared layers, or without one its seeded initialisation."""
+    from auvbench.model.control.policy import initial_weights, layer_sizes, read_weights
+
+    sizes = layer_sizes(cparams["hidden"])
+    if cparams["weights"] is None:
+        return Policy.of(sizes, cparams["activation"], initial_weights(sizes, cparams["init_seed"]))
+    weights = (Path(path).parent / cparams["weights"]).resolve()
+    return Policy.of(sizes, cparams["activation"], read_weights(weights, sizes, f"{source}: controller.weights"))
 
 
 def write_method_file(method: Method, path: Path, name: str, provenance: dict[str, Any], description: str) -> Path:
@@ -279,6 +320,17 @@ def incompatibility(scenario, method: Method) -> str:
             f"{method.name}: a python controller runs under continuous control only; "
             f"{scenario.name} sets control.rate_hz"
         )
+    if method.controller == "policy":
+        if not scenario.control_every:
+            return (
+                f"{method.name}: a policy controller runs under sampled control; {scenario.name} sets no "
+                f"control.rate_hz (e.g. --set {scenario.name}.control.rate_hz=10, the rate policies are trained at)"
+            )
+        if scenario.actuation != "vehicle" and not scenario.resolved["vehicle"].get("actuator_limits"):
+            return (
+                f"{method.name}: a policy's outputs are fractions of the actuator limits; {scenario.name}'s ideal "
+                "vehicle declares no actuator_limits"
+            )
     if method.controller in FIN_CONTROLLERS and scenario.actuation != "vehicle":
         return (
             f"{method.name}: controller.type: '{method.controller}' commands the rudder, stern planes and propeller; "

@@ -10,10 +10,11 @@ commands as fractions of their limits (``max_rpm``, ``max_deg``); on an ideal ve
 pitch and yaw moments X, M, N as fractions of the vehicle file's ``actuator_limits``.
 
 **Observation** (15 values, float64, SI units and radians), all measured through the scenario's sensors at
-the sample: 0-2 the errors x_e, y_e, z_e to the virtual target in its path frame; 3-4 the path frame's pitch
-and heading less the vehicle's (wrapped); 5-6 the method's guidance angles theta_d - theta and psi_d - psi
-(wrapped); 7-11 u_r, v_r, w_r, q, r; 12-14 the actuator states as fractions of their limits (rpm, delta_s,
-delta_r; on an ideal vehicle the applied X, M, N where the method's actuators are rate-limited, else 0).
+the sample (:mod:`auvbench.sim.observe`, the one the engine's policy controller sees): 0-2 the errors x_e,
+y_e, z_e to the virtual target in its path frame; 3-4 the path frame's pitch and heading less the vehicle's
+(wrapped); 5-6 the method's guidance angles theta_d - theta and psi_d - psi (wrapped); 7-11 u_r, v_r, w_r, q,
+r; 12-14 the actuator states as fractions of their limits (rpm, delta_s, delta_r; on an ideal vehicle the
+applied X, M, N where the method's actuators are rate-limited, else 0).
 
 **Reward** per step: ``-(|y_e| + |z_e|) T - effort * |a|^2 T`` with the true errors at the step's end and
 T the control period (so a return does not depend on the rate), and ``-failure_penalty`` once when the run
@@ -37,12 +38,11 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from auvbench.core.angles import wrap
 from auvbench.core.errors import UsageError
 from auvbench.core.layout import ix, sx
-from auvbench.model.actuators import FINS
+from auvbench.runs.runner import command_limits
+from auvbench.sim.observe import N_OBS, observation
 
-N_OBS = 15
 CONTROL_RATE_HZ = 10.0  # the control rate of a continuous-control scenario in the environment
 
 
@@ -83,7 +83,7 @@ class PathFollowingEnv(gymnasium.Env):
         self.scenario, self.method = sc, load_method(method)
         self._stepper = Stepper(sc, self.method)
         self._pr = self._stepper.inp.problem
-        self._limits = self._command_limits(sc)
+        self._limits = command_limits(sc, self._pr)
         self.effort, self.failure_penalty, self.render_mode = float(effort), float(failure_penalty), render_mode
         self.action_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float64)
         self.observation_space = spaces.Box(-np.inf, np.inf, (N_OBS,), dtype=np.float64)
@@ -109,15 +109,6 @@ class PathFollowingEnv(gymnasium.Env):
                 if run is not None:
                     raise UsageError(f"{st.name}: run {run}: {exc}") from None
         raise UsageError(f"{st.name}: 100 draws in a row gave a plant that is not physical")
-
-    def _command_limits(self, sc) -> np.ndarray:
-        if self._pr.actuation == FINS:  # the vehicle's propeller and fins
-            f = self._pr.fins
-            return np.array([f.max_rpm, f.max_s, f.max_r])
-        limits = sc.resolved["vehicle"].get("actuator_limits")
-        if not limits:
-            raise UsageError(f"{sc.name}: its ideal vehicle declares no actuator_limits to scale the actions by")
-        return np.array([limits["X"], limits["M"], limits["N"]], dtype=float)
 
     # --------------------------------------------------------------------------------------------- steps
 
@@ -152,23 +143,9 @@ class PathFollowingEnv(gymnasium.Env):
         return self._observe(sample), float(reward), failed, truncated, self._info(sample)
 
     def _observe(self, sample) -> np.ndarray:
-        from auvbench.sim.stages import path_frame
-
-        sig, X = sample.sig, sample.X
-        y = sig[sx.meas_x : sx.meas_x + 10]
-        frame = self._stepper.inp.method.frame
-        xe, ye, ze, theta_f, psi_f, _, _, _ = path_frame(self._pr, frame, y[0], y[1], y[2], X[ix.s])
-        th, ps = y[ix.theta], y[ix.psi]
-        if self._pr.actuation == FINS:
-            act = np.array([X[ix.n_prop], X[ix.delta_s], X[ix.delta_r]])
-        else:
-            act = np.array([X[ix.X_act], X[ix.M_act], X[ix.N_act]])
         obs = np.empty(N_OBS)
-        obs[0:3] = xe, ye, ze
-        obs[3:5] = wrap(theta_f - th), wrap(psi_f - ps)
-        obs[5:7] = wrap(sig[sx.theta_d] - th), wrap(sig[sx.psi_d] - ps)
-        obs[7:12] = y[ix.u_r], y[ix.v_r], y[ix.w_r], y[ix.q], y[ix.r]
-        obs[12:15] = act / self._limits
+        frame = self._stepper.inp.method.frame
+        observation(sample.sig[sx.meas_x : sx.meas_x + 10], sample.X, sample.sig, self._pr, frame, self._limits, obs)
         return obs
 
     def _info(self, sample) -> dict:

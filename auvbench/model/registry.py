@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Annotated, Any, Literal, NamedTuple
 
 import numpy as np
+from pydantic import Field
 
 from auvbench.core.spec import (
     GAIN,
@@ -151,6 +152,7 @@ def guidance_record(name: str, spec: LawSpec, length: float) -> GuidanceParams:
 BACKSTEPPING = 0
 SCHEDULE = 1  # the inputs come from the thrust channels: an open-loop schedule, or a user law's outputs
 AUTOPILOT = 2  # rudder, stern planes and rpm commanded directly (fin vehicles)
+POLICY = 3  # a learned network's commands (auvbench.model.control.policy), under sampled control
 
 SGN_TANH = 0
 SGN_SIGN = 1
@@ -248,6 +250,21 @@ class Autopilot(LawSpec):
     k_1: Annotated[float, GAIN] = 1.0
 
 
+class PolicySpec(LawSpec):
+    """a learned policy: a small network from the observations to the actuator commands, under sampled control"""
+
+    # the virtual target still moves (k_b, k_1 of eq. 15) and the guidance's command filters run (T_f): the
+    # network sees the guidance angles among its observations (auvbench.sim.observe)
+    type: Literal["policy"]
+    weights: str | None = None  # an .npz file (W0, b0, W1, b1, ...), relative to the method file; none: the
+    init_seed: Annotated[int, Field(ge=0)] = 0  # network's seeded initialisation (where `auvbench train` starts)
+    hidden: list[Annotated[int, Field(gt=0, le=256)]] = Field(default=[16], max_length=4)
+    activation: Literal["tanh", "relu"] = "tanh"  # of the hidden layers; the output is tanh
+    T_f: Annotated[Positive, GAIN] = 0.05
+    k_b: Annotated[float, GAIN] = 1.0
+    k_1: Annotated[float, GAIN] = 1.0
+
+
 #: A controller's fields that hold its input schedules (open loop), kept apart from its parameters.
 SCHEDULE_FIELDS = ("thrust", "commands")
 
@@ -257,6 +274,7 @@ CONTROLLERS: dict[str, Controller] = {
     "open-loop": Controller(SCHEDULE, OpenLoop),
     "python": Controller(SCHEDULE, PythonLaw),
     "autopilot": Controller(AUTOPILOT, Autopilot),
+    "policy": Controller(POLICY, PolicySpec),
 }
 #: Controllers that command the vehicle's fins and propeller themselves (a scenario with `actuators: vehicle`).
 FIN_CONTROLLERS = ("autopilot",)

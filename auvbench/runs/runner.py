@@ -43,6 +43,7 @@ from auvbench.model import sensors as nav
 from auvbench.model.actuators import ACTUATIONS, FINS, NO_FINS, RHO, fins_model
 from auvbench.model.actuators.forces import actuator_params
 from auvbench.model.control import control_record
+from auvbench.model.control.policy import ACTIVATIONS, PolicyParams, no_policy, policy_record
 from auvbench.model.guidance import guidance_record
 from auvbench.model.paths import FRAMES, PATH_TYPES, max_rates, path_tuple
 from auvbench.model.plants import GRAVITY, NO_REMUS, PLANTS
@@ -64,7 +65,27 @@ def method_params(method: Method, vehicle) -> engine.MethodParams:
         observer_input=OBSERVER_INPUTS[method.observer_input],
         direct=int(method.fins),
         los=los_record(method.los_observer),
+        policy=no_policy(),
     )
+
+
+def command_limits(scenario: Scenario, pr: engine.Problem) -> np.ndarray:
+    """The commands a policy's (or the Gymnasium environment's) outputs of 1 stand for: the propeller's and
+    fins' limits (rpm, rad) on a vehicle with actuators, else the ideal vehicle's ``actuator_limits`` (X, M, N)."""
+    if pr.actuation == FINS:
+        return np.array([pr.fins.max_rpm, pr.fins.max_s, pr.fins.max_r])
+    limits = scenario.resolved["vehicle"].get("actuator_limits")
+    if not limits:
+        raise ConfigError(f"{scenario.name}: its ideal vehicle declares no actuator_limits to scale commands by")
+    return np.array([limits["X"], limits["M"], limits["N"]], dtype=float)
+
+
+def policy_params(method: Method, scenario: Scenario, pr: engine.Problem) -> PolicyParams:
+    """The engine record of a method's policy network on a scenario (the placeholder for other methods)."""
+    if method.policy is None:
+        return no_policy()
+    p = method.policy
+    return policy_record(p.weights, p.sizes, ACTIVATIONS[p.activation], command_limits(scenario, pr))
 
 
 def _key(value):
@@ -184,7 +205,7 @@ def prepare(
         tab = _perturbed_schedules(tab, conditions, sweep)
         plant = _perturbed_plant(scenario, conditions, sweep, plant_keys)
     pr = build_problem(scenario, plant, (sweep or {}).get("actuators.scale", 1.0))
-    mp = method_params(method, scenario.vehicle)
+    mp = method_params(method, scenario.vehicle)._replace(policy=policy_params(method, scenario, pr))
     if sweep and "guidance.adaptation_scale" in sweep:
         k = sweep["guidance.adaptation_scale"]
         mp = mp._replace(guidance=mp.guidance._replace(k_alpha=k * mp.guidance.k_alpha, k_beta=k * mp.guidance.k_beta))

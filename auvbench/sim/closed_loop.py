@@ -35,12 +35,14 @@ from auvbench.model.control import AUTOPILOT, BACKSTEPPING, ControlParams, dynam
 from auvbench.model.control.discrete import zoh_gain
 from auvbench.model.control.dynamic import adaptive_bound_rate, ndo_estimate, ndo_rate
 from auvbench.model.control.kinematic import filter_rate, relative_speed, virtual_rates, virtual_target_speed
+from auvbench.model.control.policy import PolicyParams
 from auvbench.model.guidance import GuidanceParams
 from auvbench.model.guidance.alos import conditional_integration
 from auvbench.model.plants import REMUS100
 from auvbench.model.plants.remus100 import Remus, current_body, remus_rates
-from auvbench.model.registry import LosParams
+from auvbench.model.registry import POLICY, LosParams
 from auvbench.model.vehicle import Vehicle, current_in_body, flow_angles, kinematics, kinetics, model_terms
+from auvbench.sim.observe import policy_commands
 from auvbench.sim.stages import autopilot_controller, guidance_stage, law_references, path_frame, references
 
 OBSERVER_ACHIEVED = 0
@@ -79,6 +81,7 @@ class MethodParams(NamedTuple):
     observer_input: int
     direct: int  # 1: rpm and fin commands (open loop on a fin vehicle, an autopilot), not forces
     los: LosParams  # the LOS observer between guidance and control (los.on = 0: none)
+    policy: PolicyParams  # a policy controller's network (a placeholder for the other controllers)
 
 
 # ---------------------------------------------------------------------------------------- the pieces
@@ -391,6 +394,9 @@ def control_sample(n: int, X, E, sig, pr: Problem, ctx: Sampled) -> None:
         X[ix.s] = paths.switch_segment(pr.path_prm, X[ix.s], y[ix.x], y[ix.y], y[ix.z])
     Xc, Mc, Nc, f1, f2, f3 = controller(y, X, E, rates, sig, pr, mp, ctx.T)  # (3)
     ctx.hold[0], ctx.hold[1], ctx.hold[2] = actuator_commands(Xc, Mc, Nc, y, sig, pr, mp)  # (4)
+    if mp.control.code == POLICY:  # a learned network's commands instead (its guidance and target ran in (3))
+        policy_commands(y, X, sig, pr, mp, ctx.hold)
+        Xc, Mc, Nc = ctx.hold[0], ctx.hold[1], ctx.hold[2]
     freeze_adaptation(rates, sig, mp.guidance)
     if mp.actuators.rate_limited:  # what ideal actuators apply now: their states, or the command itself
         fX, fM, fN = X[ix.X_act], X[ix.M_act], X[ix.N_act]

@@ -103,7 +103,7 @@ def lane_method(mp: cl.MethodParams, g) -> cl.MethodParams:
     return cl.MethodParams(
         GuidanceParams(*gp[:N_GUIDANCE_SHARED], *values(g, N_GUIDANCE_GAINS)),
         ControlParams(*cp[:N_CONTROL_SHARED], *values(g, N_CONTROL_GAINS, N_GUIDANCE_GAINS)),
-        mp.actuators, mp.frame, mp.observer_input, mp.direct, mp.los,
+        mp.actuators, mp.frame, mp.observer_input, mp.direct, mp.los, mp.policy,
     )  # fmt: skip
 
 

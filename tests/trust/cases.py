@@ -1123,3 +1123,4 @@ def _factors_out(sb):
 
 from tests.trust import cases_third  # noqa: E402,F401,I001 - the third round's cases, registered in CASES
 from tests.trust import cases_contenders  # noqa: E402,F401,I001 - the contenders' method files (issue 28)
+from tests.trust import cases_policy  # noqa: E402,F401,I001 - the learned controller's files (issue 29)

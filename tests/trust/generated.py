@@ -100,6 +100,13 @@ def _run(scenario: str, method: str = "ndo-absc") -> Callable[[Path, Path], list
     return lambda sb, f: ["run", scenario if scenario != "{}" else str(f), "-m", method, "--out", str(sb / "out")]
 
 
+def _method_scenario(text: str) -> str:
+    """Where a bundled method runs: open-loop fin commands on REMUS, a policy under sampled control, else case 2."""
+    if "commands" in text:
+        return "remus-open-loop"
+    return "realistic-case2" if "type: policy" in text else "case2"
+
+
 def _run_method(scenario: str) -> Callable[[Path, Path], list[str]]:
     return lambda sb, f: [
         "run",
@@ -188,7 +195,7 @@ DOCUMENTS: list[Document] = [
     *(
         Document(f"method:{p.stem}", (lambda _sb, p=p: yaml.safe_load(p.read_text())), _run_method(scenario))
         for p in sorted((ROOT / "methods").glob("*.yaml"))
-        for scenario in ["remus-open-loop" if "commands" in p.read_text() else "case2"]
+        for scenario in [_method_scenario(p.read_text())]
     ),
     Document("vehicle:table1", lambda _sb: _load("vehicles/table1.yaml"), _vehicle_scenario("realistic-case2.yaml")),
     Document("vehicle:remus100", lambda _sb: _load("vehicles/remus100.yaml"), _vehicle_scenario("remus-case2.yaml")),

@@ -101,3 +101,28 @@ def test_a_study_draw_is_the_studys_run_and_seeds_repeat():
         env.reset(options={"run": -1})
     with pytest.raises(UsageError, match="not both"):
         _make(scenario="remus-case2", study="remus-case2")
+
+
+@pytest.mark.parametrize("scenario", ["realistic-case2", "remus-case2"])
+def test_the_engines_policy_sees_the_envs_observation(scenario):
+    """Under a policy method the engine's commands at each sample are the network (here in numpy) of the env's
+    observation: the env and the engine's policy controller see the same vector; and the rollout that holds
+    them is `auvbench run` of the policy."""
+    from auvbench.model.control.policy import unflatten
+    from auvbench.sim.observe import OBS_SCALE
+    from tests.unit.test_policy import numpy_mlp
+
+    env = _make(scenario=scenario, method="policy")
+    method = load_method("policy")
+    layers = unflatten(method.policy.weights, method.policy.sizes)
+    obs, info = env.reset(seed=0)
+    errors, done = [(info["y_e"], info["z_e"])], False
+    while not done:
+        expected = numpy_mlp(layers, obs / np.array(OBS_SCALE))
+        np.testing.assert_allclose(info["reference_action"], expected, rtol=1e-12, atol=1e-14)
+        obs, _, term, trunc, info = env.step(info["reference_action"])
+        errors.append((info["y_e"], info["z_e"]))
+        done = term or trunc
+    res = run(load_scenario(scenario, {"output_interval": 0.1}), method)
+    cols = [res.signal_names.index("y_e"), res.signal_names.index("z_e")]
+    assert np.array_equal(np.array(errors), res.signals[: len(errors), cols])
