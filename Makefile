@@ -1,7 +1,7 @@
 # auvbench: `make run` reproduces the paper's study, `make test` runs the test suite (both install first).
 PYTHON ?= python3
 
-.PHONY: install run tune calibrate suite test test-fast regen lint bench
+.PHONY: install run tune train calibrate suite test test-fast regen lint bench
 
 install:
 	@echo "installing auvbench and its dependencies with pip (about a minute on a fresh machine) ..."
@@ -49,6 +49,15 @@ tune: install
 	auvbench tune all --study tuning-realistic-case2 --budget 1024 --heldout 200 --out results/realism
 	auvbench tune all --study tuning-remus-case2 --budget 1024 --heldout 200 --out results/remus
 	auvbench report
+
+# The learned contender: the policy network of scenarios/methods/policy.yaml trained by OpenAI-ES on the REMUS
+# and the realistic Table-1 training draws (tune's), each judged on 200 held-out draws; rewrites the committed
+# results/learned/ (its policies, curves and summaries). TRAIN_BUDGET simulations each (tune spends 1024 per
+# method: the summaries say what the network had reached at that budget too).
+TRAIN_BUDGET ?= 20400
+train: install
+	auvbench train policy --study tuning-remus-case2 --budget $(TRAIN_BUDGET) --heldout 200
+	auvbench train policy --study tuning-realistic-case2 --budget $(TRAIN_BUDGET) --heldout 200
 
 # Calibration to the paper's Tables 2-3 (a fidelity probe): 16000 simulations per method on the lanes engine,
 # about 12 minutes on two cores; rewrites the committed results/calibration.{md,json} and results/calibrated/.

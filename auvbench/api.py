@@ -300,6 +300,28 @@ def tune(
     return summary
 
 
+def train(
+    study: Study,
+    method: Method,
+    budget: int,
+    seed: int,
+    out: Path,
+    jobs: int,
+    heldout: int,
+    heldout_seed: int,
+) -> dict[str, Any]:
+    """Train a policy, write its curve figure and (with held-out draws) the held-out study's report."""
+    from auvbench.report.figures.training import write_training_curve
+    from auvbench.report.studies import write_study_report
+    from auvbench.studies.training import train as train_policy
+
+    summary = train_policy(study, method, budget, seed, out, jobs, heldout, heldout_seed)
+    if summary["heldout_result"] is not None:
+        write_study_report(summary["heldout_result"])
+    summary["figures"] = [str(p) for p in write_training_curve(summary, summary["curve_rows"], Path(out) / "learned")]
+    return summary
+
+
 def calibrate(
     methods: list[Method],
     scenarios: tuple[Scenario, ...],

@@ -154,6 +154,17 @@ def _engine(engine: str) -> str:
     return engine
 
 
+def check_heldout(heldout: int, heldout_seed: int | None) -> None:
+    """--heldout is 0 or at least 2 draws (its intervals need two), within the run limit; --heldout-seed >= 0."""
+    from auvbench.core import limits
+
+    _at_least(heldout, 0, "--heldout")
+    if heldout == 1:
+        raise UsageError("--heldout: expected 0 or at least 2 (the held-out intervals need two draws), got 1")
+    _at_least(heldout_seed, 0, "--heldout-seed")
+    limits.check("RUNS", heldout, "--heldout")
+
+
 def _jobs(jobs: int | None) -> int:
     from auvbench.studies.batch import default_jobs
 

@@ -20,6 +20,7 @@ import typer
 
 from auvbench.cli import factors as cli_factors
 from auvbench.cli import suite as cli_suite
+from auvbench.cli import train as cli_train
 from auvbench.cli.base import (
     INTERRUPTED,
     EngineOption,
@@ -35,6 +36,7 @@ from auvbench.cli.base import (
     _jobs,
     _reading,
     app,
+    check_heldout,
     echo_pool,
     execution,
     study_engine,
@@ -261,13 +263,9 @@ def tune(
     _at_least(budget, 1, "--budget")
     _at_least(seed, 0, "--seed")
     _at_least(train, 1, "--train")
-    _at_least(heldout, 0, "--heldout")
-    if heldout == 1:
-        raise UsageError("--heldout: expected 0 or at least 2 (the held-out intervals need two draws), got 1")
-    _at_least(heldout_seed, 0, "--heldout-seed")
+    check_heldout(heldout, heldout_seed)
     n_jobs = _jobs(jobs)
     engine = _engine(engine)
-    limits.check("RUNS", heldout, "--heldout")
     st = load_study(study, runs=train)
     meths = _methods_arg(methods)
     limits.check("SIMULATIONS", budget * len(meths) + heldout * 2 * len(meths), "--budget and --heldout")
@@ -350,6 +348,7 @@ def calibrate(
 
 app.command()(cli_suite.suite)
 app.command()(cli_factors.factors)
+app.command()(cli_train.train)
 
 
 @app.command("list")
