@@ -311,14 +311,18 @@ def train(
     heldout_seed: int,
 ) -> dict[str, Any]:
     """Train a policy, write its curve figure and (with held-out draws) the held-out study's report."""
+    from auvbench.core.io import atomic_write_text
     from auvbench.report.figures.training import write_training_curve
+    from auvbench.report.learned import learned_markdown
     from auvbench.report.studies import write_study_report
     from auvbench.studies.training import train as train_policy
 
     summary = train_policy(study, method, budget, seed, out, jobs, heldout, heldout_seed)
     if summary["heldout_result"] is not None:
         write_study_report(summary["heldout_result"])
-    summary["figures"] = [str(p) for p in write_training_curve(summary, summary["curve_rows"], Path(out) / "learned")]
+    folder = Path(out) / "learned"
+    summary["figures"] = [str(p) for p in write_training_curve(summary, summary["curve_rows"], folder)]
+    atomic_write_text(folder / f"{Path(summary['file']).stem}-summary.md", learned_markdown(summary))
     return summary
 
 

@@ -83,7 +83,8 @@ def test_train_end_to_end_and_its_bad_input(tmp_path):
         "ilos-ndobs",
         "policy-train",
     }
-    for name in ("policy-train.yaml", "policy-train.npz", "policy-train-curve.csv", "policy-train-curve.png"):
+    files = ("policy-train.yaml", "policy-train.npz", "policy-train-curve.csv", "policy-train-curve.png")
+    for name in (*files, "policy-train-summary.md"):
         assert (folder / name).is_file(), name
     assert load_method(folder / "policy-train.yaml").controller_params["weights"] == "policy-train.npz"
 
