@@ -309,15 +309,17 @@ def train(
     jobs: int,
     heldout: int,
     heldout_seed: int,
+    against: list[Method] | None = None,
 ) -> dict[str, Any]:
-    """Train a policy, write its curve figure and (with held-out draws) the held-out study's report."""
+    """Train a policy, write its curve figure and (with held-out draws) the held-out study's report; the
+    ``against`` methods (tuned laws, say) are judged on the held-out draws beside the study's own."""
     from auvbench.core.io import atomic_write_text
     from auvbench.report.figures.training import write_training_curve
     from auvbench.report.learned import learned_markdown
     from auvbench.report.studies import write_study_report
     from auvbench.studies.training import train as train_policy
 
-    summary = train_policy(study, method, budget, seed, out, jobs, heldout, heldout_seed)
+    summary = train_policy(study, method, budget, seed, out, jobs, heldout, heldout_seed, against or [])
     if summary["heldout_result"] is not None:
         write_study_report(summary["heldout_result"])
     folder = Path(out) / "learned"

@@ -19,6 +19,10 @@ def train(
     heldout: Annotated[int, typer.Option("--heldout", help="Held-out draws to judge the policy on.")] = 200,
     heldout_seed: Annotated[int | None, typer.Option("--heldout-seed", help="Default: the study seed + 1000.")] = None,
     out: OutOption = Path("results"),
+    against: Annotated[
+        str | None,
+        typer.Option("--against", help="More methods (names or paths, comma-separated) for the held-out study."),
+    ] = None,
     jobs: JobsOption = None,
 ) -> None:
     """Train a policy's weights (OpenAI-ES) on the study's training draws; judge it beside the study's methods
@@ -36,6 +40,17 @@ def train(
     limits.check("SIMULATIONS", budget + heldout * (1 + 4), "--budget and --heldout")
     st = load_study(study)
     m = load_method(method)
+    others = [load_method(r.strip()) for r in against.split(",") if r.strip()] if against else []
+    if others and heldout == 0:
+        raise UsageError("--against: the methods join the held-out study; expected --heldout of at least 2")
+    taken = {x.name for x in (*st.methods, m)}
+    for o in others:
+        if o.name in taken:
+            raise UsageError(f"--against: method '{o.name}' is already in the held-out study")
+        taken.add(o.name)
+        why = incompatibility(st.scenario, o)
+        if why:
+            raise UsageError(f"--against: {why}")
     if m.policy is None:
         raise UsageError(f"{m.name}: controller.type is '{m.controller}'; `train` trains a 'policy' controller")
     why = incompatibility(st.scenario, m)
@@ -52,7 +67,7 @@ def train(
             raise UsageError(f"--budget: {exc}") from None
 
     _destination(out, ["learned", f"studies/{st.name}"], scenarios=[st.scenario], then=whole)
-    summary = api.train(st, m, budget, seed, out, n_jobs, heldout, h_seed)
+    summary = api.train(st, m, budget, seed, out, n_jobs, heldout, h_seed, others)
     t, s0 = summary["training"], summary["initial"]
     typer.echo(
         f"{m.name}: training objective {s0['objective']:.4f} -> {t['objective']:.4f} "

@@ -48,4 +48,22 @@ def learned_markdown(summary: dict[str, Any]) -> str:
                 f"| {method} | " + " | ".join(cells)
                 + f" | {st['y_e_rmse']['failure_rate']:.1%} | {_number(st['peak_N']['median'], '.0f')} |"
             )  # fmt: skip
+        lines += ["", _standing(h)]
     return "\n".join(lines) + "\n"
+
+
+def _standing(heldout: dict[str, Any]) -> str:
+    """One sentence: the methods ordered by failure rate, then by mean y_e_rmse over the draws they survived."""
+
+    def key(method: str) -> tuple[float, float]:
+        st = heldout["stats"][method]["y_e_rmse"]
+        mean = st["mean"]
+        return st["failure_rate"], float("inf") if mean is None else mean
+
+    order = sorted(heldout["stats"], key=key)
+    learned = heldout["rankings"]["y_e_rmse"]["tuned"][0]
+    return (
+        "Standing on the held-out draws (fewest failed draws first, then the lowest mean y_e_rmse): "
+        + ", ".join(order)
+        + f"; the learned policy ({learned}) is {order.index(learned) + 1} of {len(order)}."
+    )

@@ -188,9 +188,10 @@ def train(
     jobs: int,
     heldout_runs: int,
     heldout_seed: int,
+    against: list[Method] = (),
 ) -> dict[str, Any]:
     """Train a policy method on the study's training draws; write <out>/learned/<name>.{yaml,npz}, its curve
-    and summary.json; judge it beside the study's methods on held-out draws."""
+    and summary.json; judge it beside the study's methods (and ``against``) on held-out draws."""
     from auvbench._version import __version__
     from auvbench.studies.study import run_study
 
@@ -252,9 +253,10 @@ def train(
     result = None
     if heldout_runs > 0:
         learned = load_method(path)
-        evaluation = heldout_study(study, list(study.methods), [learned], heldout_runs, heldout_seed)
+        others = [*study.methods, *against]
+        evaluation = heldout_study(study, others, [learned], heldout_runs, heldout_seed)
         result = run_study(evaluation, out, "heldout", {}, Execution(jobs=jobs, engine="scalar"))
-        summary["heldout"] = heldout_table(result.runs, evaluation, [m.name for m in study.methods], [learned.name])
+        summary["heldout"] = heldout_table(result.runs, evaluation, [m.name for m in others], [learned.name])
         summary["heldout_folder"] = result.record["folder"]
     write_json(folder / f"{name}-summary.json", summary)
     return {**summary, "heldout_result": result, "curve_rows": found["curve"]}

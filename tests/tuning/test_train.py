@@ -75,14 +75,18 @@ def test_train_end_to_end_and_its_bad_input(tmp_path):
     study = _short(tmp_path)
     out = tmp_path / "out"
     args = ["train", "policy", "--study", str(study), "--budget", str(PER_GENERATION * 2), "--heldout", "2"]
-    res = CliRunner().invoke(app, [*args, "--out", str(out), "--jobs", "2"])
+    tuned = ROOT / "results" / "remus" / "tuned" / "ndo-absc.yaml"
+    res = CliRunner().invoke(app, [*args, "--out", str(out), "--jobs", "2", "--against", str(tuned)])
     assert res.exit_code == 0, res.output
     folder = out / "learned"
     summary = json.loads((folder / "policy-train-summary.json").read_text())
     assert summary["simulations"] == PER_GENERATION * 2 and set(summary["heldout"]["stats"]) == {
         "ilos-ndobs",
+        "ndo-absc-tuned",
         "policy-train",
     }
+    markdown = (folder / "policy-train-summary.md").read_text()
+    assert "| ndo-absc-tuned |" in markdown and "the learned policy (policy-train) is" in markdown
     files = ("policy-train.yaml", "policy-train.npz", "policy-train-curve.csv", "policy-train-curve.png")
     for name in (*files, "policy-train-summary.md"):
         assert (folder / name).is_file(), name
@@ -100,3 +104,6 @@ def test_train_end_to_end_and_its_bad_input(tmp_path):
     bad(["train", "ilos-ndobs", "--study", str(study), "--budget", "100"], "trains a 'policy' controller")
     bad(["train", "policy", "--study", "tuning-case2", "--budget", "1000"], "runs under sampled control")
     bad(["train", "policy", "--study", str(study), "--budget", "100", "--heldout", "1"], "--heldout")
+    bad([*args, "--against", "ilos-ndobs"], "already in the held-out study")
+    bad([*args, "--against", "no-such-law"], "no-such-law")
+    bad([*args[:-1], "0", "--against", str(tuned)], "--against")
