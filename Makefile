@@ -52,12 +52,15 @@ tune: install
 
 # The learned contender: the policy network of scenarios/methods/policy.yaml trained by OpenAI-ES on the REMUS
 # and the realistic Table-1 training draws (tune's), each judged on 200 held-out draws; rewrites the committed
-# results/learned/ (its policies, curves and summaries). TRAIN_BUDGET simulations each (tune spends 1024 per
-# method: the summaries say what the network had reached at that budget too).
+# results/learned/ (its policies, curves and summaries), beside the laws make tune tuned on the same draws.
+# TRAIN_BUDGET simulations each (tune spends 1024 per method: the summaries say what the network had reached at
+# that budget too).
 TRAIN_BUDGET ?= 20400
+REMUS_TUNED = results/remus/tuned/alos-bs.yaml,results/remus/tuned/los-ndobs.yaml,results/remus/tuned/ilos-ndobs.yaml,results/remus/tuned/ndo-absc.yaml
+REALISM_TUNED = results/realism/tuned/alos-bs.yaml,results/realism/tuned/los-ndobs.yaml,results/realism/tuned/ilos-ndobs.yaml,results/realism/tuned/ndo-absc.yaml
 train: install
-	auvbench train policy --study tuning-remus-case2 --budget $(TRAIN_BUDGET) --heldout 200
-	auvbench train policy --study tuning-realistic-case2 --budget $(TRAIN_BUDGET) --heldout 200
+	auvbench train policy --study tuning-remus-case2 --budget $(TRAIN_BUDGET) --heldout 200 --against $(REMUS_TUNED)
+	auvbench train policy --study tuning-realistic-case2 --budget $(TRAIN_BUDGET) --heldout 200 --against $(REALISM_TUNED)
 
 # Calibration to the paper's Tables 2-3 (a fidelity probe): 16000 simulations per method on the lanes engine,
 # about 12 minutes on two cores; rewrites the committed results/calibration.{md,json} and results/calibrated/.

@@ -20,6 +20,7 @@ from auvbench.model.paper import method_label
 from auvbench.report.cases import plot_cases
 from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
 from auvbench.report.findings import findings
+from auvbench.report.learned import LEARNED_TITLE, learned_blocks
 from auvbench.report.realism import TITLE as REALISM
 from auvbench.report.realism import realism_blocks, realistic_cases
 from auvbench.report.remus import TITLE as REMUS
@@ -83,9 +84,10 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     realism = realism_blocks(out)
     remus = remus_blocks(out)
     suite = suite_blocks(out)
+    learned = learned_blocks(out)
     sections = ["Findings", "The paper's claims, checked"] + (["How the ranking depends on tuning"] if tuning else [])
     sections += ([REALISM] if realism else []) + ([REMUS] if remus else []) + ([SUITE_TITLE] if suite else [])
-    sections += cases
+    sections += ([LEARNED_TITLE] if learned else []) + cases
     blocks: list[tuple[str, Any]] = [
         ("h1", "auvbench report: the NDO-ABSC comparison study, reproduced"),
         (
@@ -112,6 +114,7 @@ def report_blocks(out: Path) -> list[tuple[str, Any]]:
     blocks += realism
     blocks += remus
     blocks += suite
+    blocks += learned
     table = metrics_table(out, paper=True)
     for case in cases:
         blocks.append(("h2", case))

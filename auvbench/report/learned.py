@@ -1,8 +1,10 @@
 """The summary of a learned policy (`auvbench train`): its search, its training objective, and where it stands
-beside the study's methods on the held-out draws."""
+beside the study's methods on the held-out draws; and the report's section on the committed policies
+(<results>/learned/*-summary.json, written by `make train`)."""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from auvbench.report.tuning import _number, mean_ci
@@ -35,21 +37,73 @@ def learned_markdown(summary: dict[str, Any]) -> str:
                 lines.append(f"- best mean within {b} simulations: {best:.4f}")
     h = summary.get("heldout")
     if h:
+        rows = heldout_rows(h)
         lines += [
             "",
             f"## Held-out evaluation: {h['runs']} draws, seed {h['seed']} (mean [95 % CI])",
             "",
-            "| method | " + " | ".join(RANK_METRICS) + " | failed | peak N median |",
-            "|---|" + "---|" * (len(RANK_METRICS) + 2),
+            "| " + " | ".join(rows[0]) + " |",
+            "|---|" + "---|" * (len(rows[0]) - 1),
         ]
-        for method, st in h["stats"].items():
-            cells = [mean_ci(st[m]) for m in RANK_METRICS]
-            lines.append(
-                f"| {method} | " + " | ".join(cells)
-                + f" | {st['y_e_rmse']['failure_rate']:.1%} | {_number(st['peak_N']['median'], '.0f')} |"
-            )  # fmt: skip
+        lines += ["| " + " | ".join(r.values()) + " |" for r in rows]
         lines += ["", _standing(h)]
     return "\n".join(lines) + "\n"
+
+
+def heldout_rows(heldout: dict[str, Any]) -> list[dict[str, str]]:
+    """One row per method of a held-out record: mean [CI] per metric, the failure rate, the median peak |N|."""
+    rows = []
+    for method, st in heldout["stats"].items():
+        row = {"method": method, **{m: mean_ci(st[m]) for m in RANK_METRICS}}
+        row["failed"] = f"{st['y_e_rmse']['failure_rate']:.1%}"
+        row["peak N median"] = _number(st["peak_N"]["median"], ".0f")
+        rows.append(row)
+    return rows
+
+
+LEARNED_TITLE = "A learned contender"
+
+
+def learned_blocks(out: Path) -> list[tuple[str, Any]]:
+    """'A learned contender': per committed policy, its training, the held-out table beside the study's laws
+    (default and tuned) and its training curve."""
+    import pandas as pd
+
+    from auvbench.core.jsonfile import read_json
+
+    paths = sorted((Path(out) / "learned").glob("*-summary.json"))
+    if not paths:
+        return []
+    blocks: list[tuple[str, Any]] = [
+        ("h2", LEARNED_TITLE),
+        (
+            "p",
+            "A `policy` controller (a small network on the Gym environment's observations, evaluated inside the "
+            "compiled engine at 10 Hz) trained by OpenAI-ES on a tuning study's training draws (`make train`), "
+            "then judged on the same held-out draws as the laws `make tune` tuned on that study. The failure "
+            "rate is shown beside each mean; a mean is over the draws the method survived.",
+        ),
+    ]
+    for path in paths:
+        summary = read_json(path, {"type": "object"}, "learned policy summary")
+        t, s0, h = summary["training"], summary["initial"], summary.get("heldout")
+        name = Path(summary["file"]).stem
+        blocks.append(("h3", f"{name}: trained on {summary['study']}"))
+        blocks.append(
+            (
+                "p",
+                f"{summary['generations']} generations, {summary['simulations']} simulations; training objective "
+                f"{s0['objective']:.3f} at the seeded start -> {t['objective']:.3f}.",
+            )
+        )
+        if h:
+            blocks.append(("p", f"Held-out: {h['runs']} draws, seed {h['seed']} (mean [95 % CI])."))
+            blocks.append(("table", pd.DataFrame(heldout_rows(h))))
+            blocks.append(("p", _standing(h)))
+        curve = Path("learned") / f"{name}-curve.png"
+        if (Path(out) / curve).is_file():
+            blocks.append(("image", (curve.as_posix(), f"{name}: the training objective by generation")))
+    return blocks
 
 
 def _standing(heldout: dict[str, Any]) -> str:
