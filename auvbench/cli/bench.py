@@ -47,7 +47,7 @@ from auvbench.sim import engine, vecmath
 from auvbench.sim.soa import WIDTH
 from auvbench.studies.batch import default_jobs
 
-from .bench_gym import env_speed
+from .bench_gym import env_speed, vector_env_speed
 from .bench_targets import against_targets
 
 
@@ -462,11 +462,14 @@ def main(argv=None) -> None:
     doc["gym_env_steps_per_s"] = env_speed(reps, 300 if args.quick else 3000)
     rates = ", ".join(f"{k} {v['median']:.0f}" for k, v in doc["gym_env_steps_per_s"].items())
     print(f"  Gymnasium env, one at a time (steps/s): {rates or 'gymnasium not installed'}")
+    doc["gym_vector_env_steps_per_s"] = vector_env_speed(reps, 30 if args.quick else 300)
+    rates = ", ".join(f"{k} envs {v['median']:.0f}" for k, v in doc["gym_vector_env_steps_per_s"].items())
+    print(f"  Gymnasium vector env (sub-environment steps/s): {rates or 'gymnasium not installed'}")
     doc["startup_s"] = startup(reps)
     for cmd, s in doc["startup_s"].items():
         print(f"  auvbench {cmd}: {s['median']:.2f} s")
     doc["targets"] = against_targets(doc)
-    print("  against the targets of issue 27:")
+    print("  against the targets of issues 27 and 29:")
     for t in doc["targets"].values():
         print(f"    {'met    ' if t['met'] else 'NOT met'} {t['value']:8.2f} (target {t['target']}) {t['what']}")
     path = args.out / ("bench-quick.json" if args.quick else "bench.json")

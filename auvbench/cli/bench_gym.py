@@ -36,3 +36,35 @@ def env_speed(repeats: int, steps: int = 3000) -> dict[str, dict[str, float]]:
             rates.append(steps / (time.perf_counter() - start))
         out[name] = {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
     return out
+
+
+#: The vector environment's sizes in the bench (issue 29 asks for 8 and 64) and its scenario.
+VECTOR_SIZES = (8, 64)
+VECTOR_SCENARIO = "remus-case2"
+
+
+def vector_env_speed(repeats: int, steps: int = 300) -> dict[str, dict[str, float]]:
+    """Sub-environment steps/s of :class:`auvbench.gym.vector.PathFollowingVectorEnv` (default threads: the
+    machine's cores) at each of :data:`VECTOR_SIZES`, ``steps`` vector steps of the method's own commands
+    (one episode of remus-case2 is 300; finished sub-environments autoreset); {} without gymnasium."""
+    try:
+        import gymnasium
+
+        import auvbench.gym  # noqa: F401
+    except ImportError:
+        return {}
+    out = {}
+    for n in VECTOR_SIZES:
+        env = gymnasium.make_vec("auvbench/PathFollowing-v0", num_envs=n, scenario=VECTOR_SCENARIO)
+        _, info = env.reset(seed=0)
+        env.step(info["reference_action"])  # the first call loads the compiled march
+        rates = []
+        for _ in range(repeats):
+            _, info = env.reset(seed=0)
+            start = time.perf_counter()
+            for _ in range(steps):
+                _, _, _, _, info = env.step(info["reference_action"])
+            rates.append(n * steps / (time.perf_counter() - start))
+        env.close()
+        out[str(n)] = {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
+    return out

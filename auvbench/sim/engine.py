@@ -386,6 +386,7 @@ _simulate_ideal = specialise(
     cache=True,
 )
 _simulate_sampled = specialise(plant_stage, SAMPLED_LOOP, cache=True, sample=control_sample)
+SAMPLED = _simulate_sampled  # the compiled sampled loop, for a compiled caller (auvbench.sim.stepped)
 
 
 def loops_of(pr: Problem, control_every: int) -> tuple[str, ...]:

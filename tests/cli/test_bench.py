@@ -66,8 +66,11 @@ def test_a_figure_is_met_on_the_right_side_of_its_target():
         "us_per_rk4_step": {"a": {"median": 1.2}, "b": {"median": 1.4}},  # the worst method counts
         "study_8_runs_s": {"median": 1.5},
         "robustness_study": {"median": 151.0},
+        "gym_vector_env_steps_per_s": {"8": {"median": 90000.0}, "64": {"median": 40000.0}},  # 64 envs count
     }
     t = against_targets(doc)
+    assert t["gym_vector_env_steps_per_s"]["value"] == 40000.0 and not t["gym_vector_env_steps_per_s"]["met"]
+    assert "gym_vector_env_steps_per_s" not in against_targets({"gym_vector_env_steps_per_s": {}})
     assert t["us_per_rk4_step"] == {**t["us_per_rk4_step"], "value": 1.4, "met": False}
     assert t["study_8_runs_s"]["met"] and t["robustness_study"]["met"]
     assert "cold_compile_s" not in t  # not measured: not shown
