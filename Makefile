@@ -69,11 +69,14 @@ calibrate: install
 	auvbench report
 
 # The standard suite (9 scenario families x 50 paired draws) for the four, IV with a bounded ALOS and the 2024
-# ALOS with the paper's controller; the fin-vehicle suite (its 3 families with fins) adds MSS's fin autopilots.
-# Rewrites the committed scoreboards (results/suites/<suite>/scoreboard.{md,csv,json}) that the report reads.
+# ALOS with the paper's controller; the fin-vehicle suite (its 3 families with fins) adds MSS's fin autopilots
+# and the two learned policies of make train (a policy runs on sampled control only: the ideal families of the
+# standard suite have none). Rewrites the committed scoreboards (results/suites/<suite>/scoreboard.{md,csv,json})
+# that the report reads.
+LEARNED = results/learned/policy-tuning-remus-case2.yaml,results/learned/policy-tuning-realistic-case2.yaml
 suite: install
 	auvbench suite standard --method all,ndo-absc-projected,alos3d-bs
-	auvbench suite fin-vehicles --method all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc
+	auvbench suite fin-vehicles --method all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc,$(LEARNED)
 	auvbench report
 
 test: install

@@ -72,6 +72,10 @@ class PathFollowingVectorEnv(VectorEnv):
         bounds = np.linspace(0, N, k + 1).astype(int)
         self._chunks = [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
         self._lists = [None] * len(self._chunks)
+        if not stepped.is_compiled():
+            import sys
+
+            print("compiling the vector environment's step, once per install or upgrade (1-2 min) ...", file=sys.stderr)
         self._pool = None
         if len(self._chunks) > 1:
             from concurrent.futures import ThreadPoolExecutor

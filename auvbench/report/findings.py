@@ -12,6 +12,7 @@ from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_la
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.contenders import contender_finding
 from auvbench.report.evidence import Cell, paper_studies
+from auvbench.report.learned import learned_finding
 from auvbench.report.realism import realism_finding
 from auvbench.report.remus import remus_finding
 from auvbench.report.suite import suite_finding
@@ -132,5 +133,6 @@ def findings(out: Path) -> list[str]:
         ("Second vehicle", remus_finding(out)),
         ("Suite", suite_finding(out)),
         ("State of the art", contender_finding(out)),
+        ("Learned", learned_finding(out)),
     ]
     return [f"**{topic}**: {text[0].upper()}{text[1:]}" for topic, text in found if text]

@@ -64,15 +64,52 @@ def heldout_rows(heldout: dict[str, Any]) -> list[dict[str, str]]:
 LEARNED_TITLE = "A learned contender"
 
 
+def _order(heldout: dict[str, Any]) -> list[str]:
+    """The methods of a held-out record, fewest failed draws first, then the lowest mean y_e_rmse."""
+
+    def key(method: str) -> tuple[float, float]:
+        st = heldout["stats"][method]["y_e_rmse"]
+        mean = st["mean"]
+        return st["failure_rate"], float("inf") if mean is None else mean
+
+    return sorted(heldout["stats"], key=key)
+
+
+def _summaries(out: Path) -> list[dict[str, Any]]:
+    from auvbench.core.jsonfile import read_json
+
+    paths = sorted((Path(out) / "learned").glob("*-summary.json"))
+    return [read_json(p, {"type": "object"}, "learned policy summary") for p in paths]
+
+
+def learned_finding(out: Path) -> str | None:
+    """One sentence per committed policy: where it stands on its held-out draws, beside the best method."""
+    parts = []
+    for summary in _summaries(out):
+        h = summary.get("heldout")
+        if not h:
+            continue
+        order = _order(h)
+        learned = h["rankings"]["y_e_rmse"]["tuned"][0]
+        st = h["stats"][learned]["y_e_rmse"]
+        best = order[0] if order[0] != learned else order[1]
+        b = h["stats"][best]["y_e_rmse"]
+        parts.append(
+            f"on {summary['study']} the network trained with {summary['simulations']} simulations stands "
+            f"{order.index(learned) + 1} of {len(order)} on {h['runs']} held-out draws (y_e RMSE "
+            f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {best}: {mean_ci(b, 3)}, "
+            f"{b['failure_rate']:.0%} failed)"
+        )
+    return "; ".join(parts) + " (section 'A learned contender')" if parts else None
+
+
 def learned_blocks(out: Path) -> list[tuple[str, Any]]:
     """'A learned contender': per committed policy, its training, the held-out table beside the study's laws
     (default and tuned) and its training curve."""
     import pandas as pd
 
-    from auvbench.core.jsonfile import read_json
-
-    paths = sorted((Path(out) / "learned").glob("*-summary.json"))
-    if not paths:
+    summaries = _summaries(out)
+    if not summaries:
         return []
     blocks: list[tuple[str, Any]] = [
         ("h2", LEARNED_TITLE),
@@ -84,8 +121,7 @@ def learned_blocks(out: Path) -> list[tuple[str, Any]]:
             "rate is shown beside each mean; a mean is over the draws the method survived.",
         ),
     ]
-    for path in paths:
-        summary = read_json(path, {"type": "object"}, "learned policy summary")
+    for summary in summaries:
         t, s0, h = summary["training"], summary["initial"], summary.get("heldout")
         name = Path(summary["file"]).stem
         blocks.append(("h3", f"{name}: trained on {summary['study']}"))
@@ -109,12 +145,7 @@ def learned_blocks(out: Path) -> list[tuple[str, Any]]:
 def _standing(heldout: dict[str, Any]) -> str:
     """One sentence: the methods ordered by failure rate, then by mean y_e_rmse over the draws they survived."""
 
-    def key(method: str) -> tuple[float, float]:
-        st = heldout["stats"][method]["y_e_rmse"]
-        mean = st["mean"]
-        return st["failure_rate"], float("inf") if mean is None else mean
-
-    order = sorted(heldout["stats"], key=key)
+    order = _order(heldout)
     learned = heldout["rankings"]["y_e_rmse"]["tuned"][0]
     return (
         "Standing on the held-out draws (fewest failed draws first, then the lowest mean y_e_rmse): "

@@ -48,6 +48,11 @@ def march_all(inps, ctxs, X, n, last, resume, hold, limits, frame, obs, sig, sta
 MARCH_ALL = jit.compile_loop(march_all, cache=True)
 
 
+def is_compiled() -> bool:
+    """Whether :data:`MARCH_ALL` is in the on-disk cache (else its first call compiles it, 1-2 min)."""
+    return not jit.ENABLED or any(jit.cache_dir().rglob("stepped.march_all-*.nbi"))
+
+
 def typed_list(items: list):
     """``items`` as a numba typed list (interpreted: the list itself)."""
     if not jit.ENABLED:
@@ -60,4 +65,4 @@ def typed_list(items: list):
     return out
 
 
-__all__ = ["MARCH_ALL", "march_all", "typed_list"]
+__all__ = ["MARCH_ALL", "is_compiled", "march_all", "typed_list"]

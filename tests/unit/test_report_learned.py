@@ -2,7 +2,7 @@
 
 import json
 
-from auvbench.report.learned import heldout_rows, learned_blocks, learned_markdown
+from auvbench.report.learned import heldout_rows, learned_blocks, learned_finding, learned_markdown
 
 
 def _stats(mean, failure_rate):
@@ -47,7 +47,7 @@ def test_heldout_rows_have_one_row_per_method_and_no_nan():
 
 
 def test_report_section_reads_the_committed_summaries(tmp_path):
-    assert learned_blocks(tmp_path) == []  # nothing stored: no section
+    assert learned_blocks(tmp_path) == [] and learned_finding(tmp_path) is None  # nothing stored: no section
     folder = tmp_path / "learned"
     folder.mkdir()
     (folder / "policy-s-summary.json").write_text(json.dumps(_summary()))
@@ -60,3 +60,6 @@ def test_report_section_reads_the_committed_summaries(tmp_path):
         and ("image", ("learned/policy-s-curve.png", "policy-s: the training objective by generation")) in blocks
     )
     assert any(k == "p" and "is 1 of 4" in v for k, v in blocks)
+    finding = learned_finding(tmp_path)
+    assert finding.startswith("on s the network trained with 204 simulations stands 1 of 4 on 200 held-out draws")
+    assert "the best other, law: 0.500 [0.400, 0.600], 0% failed" in finding
