@@ -161,3 +161,18 @@ def lanes_on_demand(lanes_warm_up):
 def lanes_compiled(lanes_warm_up):
     """Wait for the background compile (if any) to finish; its failure is the test's."""
     lanes_warm_up.wait()
+
+
+@pytest.fixture(scope="session")
+def vector_env_compiled():
+    """The vector environment's compiled step (auvbench.sim.stepped), compiled by one test process at a time
+    (the others then load its cache) before a test uses it."""
+    from auvbench.sim import stepped
+
+    with compile_lock("stepped"):
+        if not stepped.is_compiled():
+            from auvbench.gym.vector import PathFollowingVectorEnv
+
+            env = PathFollowingVectorEnv(num_envs=1, scenario="remus-case2", threads=1)
+            _, info = env.reset(seed=0)
+            env.step(info["reference_action"])

@@ -17,7 +17,7 @@ def test_cold_compile_runs_its_setup_in_the_same_empty_cache(tmp_path):
     assert out["n"] == 2 and out["warm_process_median"] > 0.0
 
 
-def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
+def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled, vector_env_compiled):
     main(["--quick", "--out", str(tmp_path)])
     doc = json.loads((tmp_path / "bench-quick.json").read_text())
     for key in (
@@ -44,6 +44,8 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
     assert set(doc["contenders_us_per_step"]) == {"alos3d-bs", "alos3d-smc", "ilos-smc"}
     assert set(doc["gym_env_steps_per_s"]) == {"realistic-case2", "remus-case2"}  # gymnasium: a dev dependency
     assert all(v["median"] > 0 for v in doc["gym_env_steps_per_s"].values())
+    assert set(doc["gym_vector_env_steps_per_s"]) == {"8", "64"}
+    assert all(v["median"] > 0 for v in doc["gym_vector_env_steps_per_s"].values())
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
     assert set(doc["lanes_us_per_step"]) == set(doc["us_per_rk4_step"])
     assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp"].values())
@@ -53,7 +55,7 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled):
     assert doc["memory"]["stored_rows"] == 3001
     assert doc["robustness_study"]["simulations"] == 4 * 8 and doc["robustness_study"]["median"] > 0
     targets = doc["targets"]  # each figure beside its target (the quick mode has no cold compile)
-    assert {"us_per_rk4_step", "study_8_runs_s", "robustness_study"} <= set(targets)
+    assert {"us_per_rk4_step", "study_8_runs_s", "robustness_study", "gym_vector_env_steps_per_s"} <= set(targets)
     assert all(isinstance(t["met"], bool) and t["target"][:2] in ("<=", ">=") for t in targets.values())
     printed = capsys.readouterr().out
     assert "us/RK4 step" in printed and "against the targets" in printed

@@ -11,6 +11,11 @@ from auvbench.core.errors import ConfigError, UsageError  # noqa: E402
 from auvbench.gym.vector import PathFollowingVectorEnv  # noqa: E402
 
 
+@pytest.fixture(autouse=True)
+def _compiled(vector_env_compiled):
+    """The vector step compiled once per session (tests/conftest.py)."""
+
+
 def _single(**kw):
     return gymnasium.make("auvbench/PathFollowing-v0", **kw).unwrapped
 
