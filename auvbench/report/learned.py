@@ -82,6 +82,23 @@ def _summaries(out: Path) -> list[dict[str, Any]]:
     return [read_json(p, {"type": "object"}, "learned policy summary") for p in paths]
 
 
+#: The simulations per law of the committed tunings (Makefile: make tune), the equal-budget mark of a finding.
+TUNE_BUDGET = 1024
+
+
+def _best_within(out: Path, name: str, budget: int) -> float | None:
+    """The best mean objective of a policy's training curve (<out>/learned/<name>-curve.csv) within
+    ``budget`` simulations, or None without the curve."""
+    import pandas as pd
+
+    path = Path(out) / "learned" / f"{name}-curve.csv"
+    if not path.is_file():
+        return None
+    curve = pd.read_csv(path)
+    within = curve[curve["simulations"] <= budget]["mean"]
+    return float(within.min()) if len(within) else None
+
+
 def learned_finding(out: Path) -> str | None:
     """One sentence per committed policy: where it stands on its held-out draws, beside the best method."""
     parts = []
@@ -94,12 +111,20 @@ def learned_finding(out: Path) -> str | None:
         st = h["stats"][learned]["y_e_rmse"]
         best = order[0] if order[0] != learned else order[1]
         b = h["stats"][best]["y_e_rmse"]
-        parts.append(
+        text = (
             f"on {summary['study']} the network trained with {summary['simulations']} simulations stands "
             f"{order.index(learned) + 1} of {len(order)} on {h['runs']} held-out draws (y_e RMSE "
             f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {best}: {mean_ci(b, 3)}, "
             f"{b['failure_rate']:.0%} failed)"
         )
+        early = _best_within(out, Path(summary["file"]).stem, TUNE_BUDGET)
+        if early is not None and summary["simulations"] > TUNE_BUDGET:
+            text += (
+                f", but within the {TUNE_BUDGET} simulations `make tune` gives each law its training objective "
+                f"was still {early:.2f} (from {summary['initial']['objective']:.2f}; "
+                f"{summary['training']['objective']:.2f} at the end)"
+            )
+        parts.append(text)
     return "; ".join(parts) + " (section 'A learned contender')" if parts else None
 
 

@@ -24,7 +24,7 @@ def _summary():
         "seed": 0,
         "population": 16,
         "generations": 3,
-        "simulations": 204,
+        "simulations": 2040,
         "provenance": {"trained_from": "policy", "training_draws": 4, "training_seed": 12},
         "initial": {"objective": 19.0},
         "training": {"objective": 6.0, "study": 5.0, "shortfall": 0.1},
@@ -52,6 +52,7 @@ def test_report_section_reads_the_committed_summaries(tmp_path):
     folder.mkdir()
     (folder / "policy-s-summary.json").write_text(json.dumps(_summary()))
     (folder / "policy-s-curve.png").write_bytes(b"png")
+    (folder / "policy-s-curve.csv").write_text("generation,simulations,mean,best_direction\n0,68,19,18\n1,136,17,16\n")
     blocks = learned_blocks(tmp_path)
     kinds = [k for k, _ in blocks]
     assert (
@@ -61,5 +62,6 @@ def test_report_section_reads_the_committed_summaries(tmp_path):
     )
     assert any(k == "p" and "is 1 of 4" in v for k, v in blocks)
     finding = learned_finding(tmp_path)
-    assert finding.startswith("on s the network trained with 204 simulations stands 1 of 4 on 200 held-out draws")
+    assert finding.startswith("on s the network trained with 2040 simulations stands 1 of 4 on 200 held-out draws")
     assert "the best other, law: 0.500 [0.400, 0.600], 0% failed" in finding
+    assert "make tune` gives each law its training objective was still 17.00 (from 19.00; 6.00 at the end)" in finding
