@@ -235,8 +235,10 @@ SUITE_TITLE = "Where the methods stand across a suite"
 REPORTED_SUITES = {
     "standard": ("all,ndo-absc-projected,alos3d-bs", "every scenario family"),
     "fin-vehicles": (
-        "all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc",
-        "the vehicles with fins, where MSS's fin autopilots (alos3d-smc, ilos-smc) can fly too",
+        "all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc,"
+        "results/learned/policy-tuning-remus-case2.yaml,results/learned/policy-tuning-realistic-case2.yaml",
+        "the vehicles with fins, where MSS's fin autopilots (alos3d-smc, ilos-smc) and the two learned policies "
+        "of `make train` (each trained on one family's vehicle, and flown on every family) can fly too",
     ),
 }
 REPORTED_SUITE = "standard"  # the one the findings quote

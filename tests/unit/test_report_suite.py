@@ -71,3 +71,19 @@ def test_comparison_text_counts_and_names_the_significant(board):
     assert text.splitlines()[0].startswith("note: not the same draws")
     assert f"significant: fam / {row['method']} / IQM normalised score" in text
     assert text.splitlines()[-1].startswith("1 significant difference(s)")
+
+
+def test_the_reported_suites_methods_are_what_make_suite_runs():
+    """The report names each suite's methods as `make suite` runs them (the Makefile's variables expanded)."""
+    import re
+    from pathlib import Path
+
+    from auvbench.report.suite import REPORTED_SUITES
+
+    makefile = (Path(__file__).resolve().parents[2] / "Makefile").read_text()
+    variables = dict(re.findall(r"^(\w+) = (\S+)$", makefile, flags=re.M))
+    ran = {
+        name: re.sub(r"\$\((\w+)\)", lambda m: variables[m.group(1)], methods)
+        for name, methods in re.findall(r"auvbench suite (\S+) --method (\S+)", makefile)
+    }
+    assert ran == {name: methods for name, (methods, _) in REPORTED_SUITES.items()}
