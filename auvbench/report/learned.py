@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.report.tuning import _number, mean_ci
-from auvbench.studies.training import LEARNING_RATE, SIGMA
+from auvbench.studies.training import LEARNING_RATE, SIGMA, TUNE_BUDGET
 from auvbench.studies.tuning import RANK_METRICS
 
 
@@ -80,10 +80,6 @@ def _summaries(out: Path) -> list[dict[str, Any]]:
 
     paths = sorted((Path(out) / "learned").glob("*-summary.json"))
     return [read_json(p, {"type": "object"}, "learned policy summary") for p in paths]
-
-
-#: The simulations per law of the committed tunings (Makefile: make tune), the equal-budget mark of a finding.
-TUNE_BUDGET = 1024
 
 
 def _best_within(out: Path, name: str, budget: int) -> float | None:

@@ -49,6 +49,9 @@ POPULATION = 16  # directions x 2 per generation, as tune's population (the mean
 SIGMA = 0.05  # the search's noise on each weight
 LEARNING_RATE = 0.02  # Adam's step
 PROGRESS_WEIGHT = 10.0  # objective units (m of RMSE) per unit of progress shortfall
+#: The simulations per law of the committed tunings (Makefile: make tune): the equal-budget mark of the curve
+#: and of the report's finding.
+TUNE_BUDGET = 1024
 CRUISE = BACKSTEPPING_DEFAULTS["u_d"]  # m/s: the surge speed the paper's laws hold
 #: The objective's definition, in every checkpoint's key (a cache of another objective is not replayed).
 OBJECTIVE = "study objective + graded failure + progress (1)"
