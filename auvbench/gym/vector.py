@@ -80,7 +80,7 @@ class PathFollowingVectorEnv(VectorEnv):
         if len(self._chunks) > 1:
             from concurrent.futures import ThreadPoolExecutor
 
-            self._pool = ThreadPoolExecutor(len(self._chunks))
+            self._pool = ThreadPoolExecutor(len(self._chunks) - 1)
 
     # -------------------------------------------------------------------------------------------- reset
 
@@ -163,10 +163,10 @@ class PathFollowingVectorEnv(VectorEnv):
                 self._reference[a:b],
             )  # fmt: skip
 
-        if self._pool is None:
-            chunk(0)
-        else:
-            list(self._pool.map(chunk, range(len(self._chunks))))
+        others = [self._pool.submit(chunk, c) for c in range(1, len(self._chunks))] if self._pool else []
+        chunk(0)  # the first chunk in this thread, the others in the pool's
+        for f in others:
+            f.result()
 
     def _info(self) -> dict:
         return {
