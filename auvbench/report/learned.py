@@ -121,7 +121,7 @@ def learned_finding(out: Path) -> str | None:
                 f"{summary['training']['objective']:.2f} at the end)"
             )
         parts.append(text)
-    return "; ".join(parts) + " (section 'A learned contender')" if parts else None
+    return "; ".join(parts) + " ([a learned contender](#a-learned-contender))." if parts else None
 
 
 def learned_blocks(out: Path) -> list[tuple[str, Any]]:
