@@ -20,22 +20,26 @@ def env_speed(repeats: int, steps: int = 3000) -> dict[str, dict[str, float]]:
         import auvbench.gym  # noqa: F401
     except ImportError:
         return {}
-    out = {}
-    for name in ENV_SCENARIOS:
-        env = gymnasium.make("auvbench/PathFollowing-v0", scenario=name)
+    return {name: _rates(gymnasium.make(auvbench.gym.ENV_ID, scenario=name), repeats, steps) for name in ENV_SCENARIOS}
+
+
+def _rates(env, repeats: int, steps: int, n_envs: int = 0) -> dict[str, float]:
+    """Median, min and max env steps/s of ``steps`` steps of the method's own commands, ``repeats`` times
+    from the same reset; a single env (n_envs 0) is reset at an episode's end, a vector env of ``n_envs``
+    autoresets its sub-environments."""
+    _, info = env.reset(seed=0)
+    env.step(info["reference_action"])  # the first call loads the compiled code
+    rates = []
+    for _ in range(repeats):
         _, info = env.reset(seed=0)
-        env.step(info["reference_action"])  # the loops' first calls load their compiled code
-        rates = []
-        for _ in range(repeats):
-            _, info = env.reset(seed=0)
-            start = time.perf_counter()
-            for _ in range(steps):
-                _, _, term, trunc, info = env.step(info["reference_action"])
-                if term or trunc:
-                    _, info = env.reset()
-            rates.append(steps / (time.perf_counter() - start))
-        out[name] = {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
-    return out
+        start = time.perf_counter()
+        for _ in range(steps):
+            _, _, term, trunc, info = env.step(info["reference_action"])
+            if not n_envs and (term or trunc):
+                _, info = env.reset()
+        rates.append(max(n_envs, 1) * steps / (time.perf_counter() - start))
+    env.close()
+    return {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
 
 
 #: The vector environment's sizes in the bench (issue 29 asks for 8 and 64) and its scenario.
@@ -53,18 +57,7 @@ def vector_env_speed(repeats: int, steps: int = 300) -> dict[str, dict[str, floa
         import auvbench.gym  # noqa: F401
     except ImportError:
         return {}
-    out = {}
-    for n in VECTOR_SIZES:
-        env = gymnasium.make_vec("auvbench/PathFollowing-v0", num_envs=n, scenario=VECTOR_SCENARIO)
-        _, info = env.reset(seed=0)
-        env.step(info["reference_action"])  # the first call loads the compiled march
-        rates = []
-        for _ in range(repeats):
-            _, info = env.reset(seed=0)
-            start = time.perf_counter()
-            for _ in range(steps):
-                _, _, _, _, info = env.step(info["reference_action"])
-            rates.append(n * steps / (time.perf_counter() - start))
-        env.close()
-        out[str(n)] = {"median": float(np.median(rates)), "min": float(np.min(rates)), "max": float(np.max(rates))}
-    return out
+    return {
+        str(n): _rates(gymnasium.make_vec(auvbench.gym.ENV_ID, num_envs=n, scenario=VECTOR_SCENARIO), repeats, steps, n)
+        for n in VECTOR_SIZES
+    }

@@ -18,7 +18,7 @@ from gymnasium.vector.utils import batch_space
 
 from auvbench.core.errors import UsageError
 from auvbench.core.layout import N_SIGNALS, sx
-from auvbench.gym.env import CONTROL_RATE_HZ, PathFollowingEnv
+from auvbench.gym.env import PathFollowingEnv
 from auvbench.sim import stepped
 from auvbench.sim.observe import N_OBS
 
@@ -29,32 +29,24 @@ class PathFollowingVectorEnv(VectorEnv):
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
 
-    def __init__(
-        self,
-        num_envs: int = 8,
-        scenario: str | None = None,
-        method: str = "ilos-ndobs",
-        study: str | None = None,
-        control_rate_hz: float = CONTROL_RATE_HZ,
-        effort: float = 0.01,
-        failure_penalty: float = 100.0,
-        threads: int | None = None,
-        max_episode_steps: int | None = None,
-    ):
+    def __init__(self, num_envs: int = 8, threads: int | None = None, max_episode_steps: int | None = None, **kwargs):
+        """``kwargs``: :class:`PathFollowingEnv`'s (scenario, method, study, control_rate_hz, effort,
+        failure_penalty), the same for every sub-environment; ``threads``: default the machine's cores."""
         from auvbench.studies.batch import default_jobs
 
         if not isinstance(num_envs, int) or isinstance(num_envs, bool) or num_envs < 1:
             raise UsageError(f"num_envs: expected an integer >= 1, got {num_envs!r}")
         if max_episode_steps is not None:
             raise UsageError("max_episode_steps: the episode ends at the scenario's duration (set `duration`)")
-        kwargs = dict(scenario=scenario, method=method, study=study, control_rate_hz=control_rate_hz, effort=effort)
-        self.envs = [PathFollowingEnv(**kwargs, failure_penalty=failure_penalty) for _ in range(num_envs)]
+        if kwargs.get("render_mode") is not None:
+            raise UsageError("render_mode: the vector environment does not render (render a single one)")
+        self.envs = [PathFollowingEnv(**kwargs) for _ in range(num_envs)]
         first = self.envs[0]
         self.num_envs = num_envs
         self.single_observation_space, self.single_action_space = first.observation_space, first.action_space
         self.observation_space = batch_space(first.observation_space, num_envs)
         self.action_space = batch_space(first.action_space, num_envs)
-        self.effort, self.failure_penalty = float(effort), float(failure_penalty)
+        self.effort, self.failure_penalty = first.effort, first.failure_penalty
         self._limits = first._limits
         self._frame = first._stepper.inp.method.frame
         self._T = first._stepper.T

@@ -71,6 +71,8 @@ def test_a_vector_rollout_of_the_reference_law_reaches_the_duration_without_fail
 def test_bad_input_is_a_clear_error():
     with pytest.raises(UsageError, match="num_envs"):
         PathFollowingVectorEnv(num_envs=0, scenario="remus-case2")
+    with pytest.raises(UsageError, match="render"):
+        PathFollowingVectorEnv(num_envs=2, scenario="remus-case2", render_mode="rgb_array")
     venv = PathFollowingVectorEnv(num_envs=2, scenario="remus-case2", threads=1)
     with pytest.raises(UsageError, match="reset"):
         venv.step(np.zeros((2, 3)))
