@@ -109,9 +109,9 @@ def learned_finding(out: Path) -> str | None:
         b = h["stats"][best]["y_e_rmse"]
         text = (
             f"on {summary['study']} the network trained with {summary['simulations']} simulations stands "
-            f"{order.index(learned) + 1} of {len(order)} on {h['runs']} held-out draws (y_e RMSE "
+            f"{order.index(learned) + 1} of {len(order)} on {h['runs']} held-out draws by mean (y_e RMSE "
             f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {best}: {mean_ci(b, 3)}, "
-            f"{b['failure_rate']:.0%} failed)"
+            f"{b['failure_rate']:.0%} failed{_overlaps(h, learned, order)})"
         )
         early = _best_within(out, Path(summary["file"]).stem, TUNE_BUDGET)
         if early is not None and summary["simulations"] > TUNE_BUDGET:
@@ -171,5 +171,27 @@ def _standing(heldout: dict[str, Any]) -> str:
     return (
         "Standing on the held-out draws (fewest failed draws first, then the lowest mean y_e_rmse): "
         + ", ".join(order)
-        + f"; the learned policy ({learned}) is {order.index(learned) + 1} of {len(order)}."
+        + f"; the learned policy ({learned}) is {order.index(learned) + 1} of {len(order)}"
+        + _overlaps(heldout, learned, order)
+        + "."
     )
+
+
+def _overlaps(heldout: dict[str, Any], learned: str, order: list[str]) -> str:
+    """'; its y_e_rmse interval overlaps A's and B's (their order is not established)' for the methods next
+    to the policy in ``order`` with the same failure rate whose 95 % intervals of the mean overlap its own."""
+    stats = {m: heldout["stats"][m]["y_e_rmse"] for m in order}
+    own = stats[learned]
+    if own["mean"] is None:
+        return ""
+    near = []
+    i = order.index(learned)
+    for j in (i - 1, i + 1):
+        if 0 <= j < len(order):
+            other = stats[order[j]]
+            same = other["failure_rate"] == own["failure_rate"] and other["mean"] is not None
+            if same and other["mean_ci_low"] <= own["mean_ci_high"] and own["mean_ci_low"] <= other["mean_ci_high"]:
+                near.append(order[j])
+    if not near:
+        return ""
+    return f"; its y_e_rmse interval overlaps {' and '.join(near)}'s (the order between them is not established)"
