@@ -46,6 +46,22 @@ from auvbench.sim.observe import N_OBS, observation
 CONTROL_RATE_HZ = 10.0  # the control rate of a continuous-control scenario in the environment
 
 
+def action_commands(a, reference, limits):
+    """The action as rewarded and the commands held, for one action (3,) or a batch (N, 3): an action equal to
+    the reference commands over the limits holds the reference commands themselves (their exact inverse map,
+    module docstring), unclipped; any other is clipped to [-1, 1] and scaled by the limits."""
+    exact = np.all(a == reference / limits, axis=-1, keepdims=True)
+    a = np.where(exact, a, np.clip(a, -1.0, 1.0))
+    return a, np.where(exact, reference, a * limits)
+
+
+def step_reward(sig, a, failed, T: float, effort: float, failure_penalty: float):
+    """The reward of a step (module docstring) from the signals at its end, for one step or a batch (sig of
+    shape (N, N_SIGNALS), a (N, 3), failed (N,))."""
+    path = np.abs(sig[..., sx.y_e]) + np.abs(sig[..., sx.z_e])
+    return np.where(failed, -failure_penalty, -path * T - effort * np.sum(a * a, axis=-1) * T)
+
+
 class PathFollowingEnv(gymnasium.Env):
     """``scenario`` (a name or path) followed under ``method``'s guidance with the policy's commands."""
 
@@ -88,7 +104,6 @@ class PathFollowingEnv(gymnasium.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float64)
         self.observation_space = spaces.Box(-np.inf, np.inf, (N_OBS,), dtype=np.float64)
         self._track: list[np.ndarray] = []
-        self._reference = np.full(3, np.nan)
 
     def _study_stepper(self, run: int | None):
         """The stepper of the study's run ``run`` (its conditions drawn as a study draws them), or of a run
@@ -127,20 +142,15 @@ class PathFollowingEnv(gymnasium.Env):
         a = np.asarray(action, dtype=np.float64)
         if a.shape != (3,) or not np.isfinite(a).all():
             raise UsageError(f"action: expected 3 finite values in [-1, 1], got {np.asarray(action).tolist()!r}")
-        if np.array_equal(a, self._reference):  # the reference commands themselves (their exact inverse map)
-            commands = self._stepper.reference
-        else:
-            a = np.clip(a, -1.0, 1.0)
-            commands = a * self._limits
+        if self._stepper.sample is None:
+            raise UsageError("reset() the environment before stepping it")
+        a, commands = action_commands(a, self._stepper.reference, self._limits)
         sample = self._stepper.step(commands)
         self._track.append(sample.X[: ix.z + 1].copy())
-        T = self._stepper.T
         failed = sample.status != 0
-        reward = -(abs(sample.sig[sx.y_e]) + abs(sample.sig[sx.z_e])) * T - self.effort * float(a @ a) * T
-        if failed:
-            reward = -self.failure_penalty
+        reward = step_reward(sample.sig, a, failed, self._stepper.T, self.effort, self.failure_penalty)
         truncated = not failed and self._stepper.done
-        return self._observe(sample), float(reward), failed, truncated, self._info(sample)
+        return self._observe(sample), float(reward), bool(failed), truncated, self._info(sample)
 
     def _observe(self, sample) -> np.ndarray:
         obs = np.empty(N_OBS)
@@ -149,9 +159,8 @@ class PathFollowingEnv(gymnasium.Env):
         return obs
 
     def _info(self, sample) -> dict:
-        self._reference = self._stepper.reference / self._limits
         return {
-            "reference_action": self._reference.copy(),
+            "reference_action": self._stepper.reference / self._limits,
             "t": sample.t,
             "y_e": float(sample.sig[sx.y_e]),
             "z_e": float(sample.sig[sx.z_e]),

@@ -18,7 +18,7 @@ from gymnasium.vector.utils import batch_space
 
 from auvbench.core.errors import UsageError
 from auvbench.core.layout import N_SIGNALS, sx
-from auvbench.gym.env import PathFollowingEnv
+from auvbench.gym.env import PathFollowingEnv, action_commands, step_reward
 from auvbench.sim import stepped
 from auvbench.sim.observe import N_OBS
 
@@ -120,21 +120,14 @@ class PathFollowingVectorEnv(VectorEnv):
         a = np.asarray(actions, dtype=np.float64)
         if a.shape != (self.num_envs, 3) or not np.isfinite(a).all():
             raise UsageError(f"actions: expected shape ({self.num_envs}, 3) of finite values, got {a.shape}")
-        ref = self._reference / self._limits
-        exact = np.all(a == ref, axis=1)  # the reference commands themselves (as the single environment)
-        a = np.where(exact[:, None], a, np.clip(a, -1.0, 1.0))
-        self._hold[:] = np.where(exact[:, None], self._reference, a * self._limits)
+        a, self._hold[:] = action_commands(a, self._reference, self._limits)
         again = np.flatnonzero(self._autoreset)
         self._resume[:] = self._n
         self._last[:] = np.minimum(self._n + self._every, self._n_steps)
         self._resume[again] = self._last[again] = -2  # not marched (reset below)
         self._march()
         failed = self._status != 0
-        reward = (
-            -(np.abs(self._sig[:, sx.y_e]) + np.abs(self._sig[:, sx.z_e])) * self._T
-            - self.effort * np.einsum("ij,ij->i", a, a) * self._T
-        )
-        reward[failed] = -self.failure_penalty
+        reward = step_reward(self._sig, a, failed, self._T, self.effort, self.failure_penalty)
         truncated = ~failed & (self._n >= self._n_steps)
         terminated = failed.copy()
         if again.size:

@@ -28,13 +28,10 @@ def learned_markdown(summary: dict[str, Any]) -> str:
         f"auvbench/studies/training.py): {s0['objective']:.4f} at the start -> {t['objective']:.4f} "
         f"(its study part {t['study']:.4f}, progress shortfall {t['shortfall']:.3f}).",
     ]
-    if curve:
-        by = {c["simulations"]: c["mean"] for c in curve}
-        marks = [b for b in (1024, 4096) if b < summary["simulations"]]
-        for b in marks:
-            best = min((m for n, m in by.items() if n <= b), default=None)
-            if best is not None:
-                lines.append(f"- best mean within {b} simulations: {best:.4f}")
+    for b in (TUNE_BUDGET, 4 * TUNE_BUDGET):
+        best = best_within(curve, b) if b < summary["simulations"] else None
+        if best is not None:
+            lines.append(f"- best mean within {b} simulations: {best:.4f}")
     h = summary.get("heldout")
     if h:
         rows = heldout_rows(h)
@@ -82,17 +79,19 @@ def _summaries(out: Path) -> list[dict[str, Any]]:
     return [read_json(p, {"type": "object"}, "learned policy summary") for p in paths]
 
 
-def _best_within(out: Path, name: str, budget: int) -> float | None:
-    """The best mean objective of a policy's training curve (<out>/learned/<name>-curve.csv) within
-    ``budget`` simulations, or None without the curve."""
+def best_within(curve: list[dict], budget: int) -> float | None:
+    """The best mean objective of a training curve's generations within ``budget`` simulations (None if none
+    fits)."""
+    within = [c["mean"] for c in curve if c["simulations"] <= budget]
+    return float(min(within)) if within else None
+
+
+def _stored_best_within(out: Path, name: str, budget: int) -> float | None:
+    """:func:`best_within` of a committed curve (<out>/learned/<name>-curve.csv), or None without it."""
     import pandas as pd
 
     path = Path(out) / "learned" / f"{name}-curve.csv"
-    if not path.is_file():
-        return None
-    curve = pd.read_csv(path)
-    within = curve[curve["simulations"] <= budget]["mean"]
-    return float(within.min()) if len(within) else None
+    return best_within(pd.read_csv(path).to_dict("records"), budget) if path.is_file() else None
 
 
 def learned_finding(out: Path) -> str | None:
@@ -113,7 +112,7 @@ def learned_finding(out: Path) -> str | None:
             f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {best}: {mean_ci(b, 3)}, "
             f"{b['failure_rate']:.0%} failed{_overlaps(h, learned, order)})"
         )
-        early = _best_within(out, Path(summary["file"]).stem, TUNE_BUDGET)
+        early = _stored_best_within(out, Path(summary["file"]).stem, TUNE_BUDGET)
         if early is not None and summary["simulations"] > TUNE_BUDGET:
             text += (
                 f", but within the {TUNE_BUDGET} simulations `make tune` gives each law its training objective "

@@ -63,6 +63,8 @@ def test_bad_input_is_a_clear_exception():
     with pytest.raises(ConfigError):
         _make(scenario="no-such-scenario")
     env = _make(scenario="realistic-case2")
+    with pytest.raises(UsageError, match="reset"):
+        env.step(np.zeros(3))
     env.reset(seed=0)
     with pytest.raises(UsageError, match="action"):
         env.step(np.zeros(2))
