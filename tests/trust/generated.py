@@ -26,6 +26,7 @@ import resource
 import shutil
 import signal
 import sys
+import tempfile
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -59,6 +60,7 @@ MUTATIONS: dict[str, Callable[[Any], Any]] = {
     "delete": lambda v: DELETE,
 }
 UNKNOWN_KEY = "unknown-key"  # a mutation of a mapping: an extra key beside its own
+UNMUTATED = "unmutated"  # no mutation: the document as bundled (prime)
 
 
 @dataclass(frozen=True)
@@ -231,6 +233,8 @@ def fields(data: Any, prefix: tuple = ()) -> list[tuple]:
 def mutate(data: Any, path: tuple, mutation: str, value: Any = None) -> Any:
     """A copy of data with the field at path replaced by the mutation's value (or ``value``), or deleted."""
     out = copy.deepcopy(data)
+    if mutation == UNMUTATED:
+        return out
     parent = out
     for key in path[:-1]:
         parent = parent[key]
@@ -263,13 +267,28 @@ def cases() -> list[tuple[str, tuple, str]]:
 
 class _scratch:  # noqa: N801 - a temporary folder as a context
     def __enter__(self) -> Path:
-        import tempfile
-
         self.path = Path(tempfile.mkdtemp(prefix="auvbench-gen-"))
         return self.path
 
     def __exit__(self, *exc) -> None:
         shutil.rmtree(self.path, ignore_errors=True)
+
+
+_PRIMED: set[str] = set()
+
+
+def prime(doc_name: str) -> list[str]:
+    """Run a document's own command unmutated, once per process and without the alarm, before its first
+    timed case: whatever that process has still to compile or to load from the compile cache (the scalar
+    engine's loops, the lanes engine, a policy's network) is then done, and the 30 s of a case are its
+    command's. What the unmutated document broke of the promise (empty when it held; then never again)."""
+    if doc_name in _PRIMED:
+        return []
+    with _scratch() as sandbox:
+        problems = check(doc_name, (), UNMUTATED, sandbox, timeout=0)
+    if not problems:
+        _PRIMED.add(doc_name)
+    return problems
 
 
 class Hang(BaseException):
@@ -292,9 +311,11 @@ def _peak_gb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20  # Linux: kB
 
 
-def check(doc_name: str, path: tuple, mutation: str, sandbox: Path, value: Any = None) -> list[str]:
+def check(
+    doc_name: str, path: tuple, mutation: str, sandbox: Path, value: Any = None, timeout: int = TIMEOUT_S
+) -> list[str]:
     """Run one mutated document's command in-process in ``sandbox``; what it broke of the promise (empty
-    when it held)."""
+    when it held). ``timeout`` 0: no alarm (:func:`prime`)."""
     from typer.testing import CliRunner
 
     from auvbench.cli import app
@@ -322,13 +343,13 @@ def check(doc_name: str, path: tuple, mutation: str, sandbox: Path, value: Any =
         raise Hang
 
     old = signal.signal(signal.SIGALRM, alarm)
-    signal.alarm(TIMEOUT_S)
+    signal.alarm(timeout)
     try:
         res = CliRunner().invoke(app, argv)
     except Hang:
         for child in multiprocessing.active_children():  # a pool's workers would go on beside the next case
             child.terminate()
-        return [f"still running after {TIMEOUT_S} s (at {' < '.join(reversed(where))})"]
+        return [f"still running after {timeout} s (at {' < '.join(reversed(where))})"]
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)

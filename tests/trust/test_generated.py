@@ -3,7 +3,8 @@ method, vehicle, study, suite, scoreboard, a run's metrics and manifest) — wit
 (tests/trust/generated.MUTATIONS) or one of its own — and the command that reads it must keep the promise:
 exit 0 or 1 with results, or exit 2 with one line and nothing written; no traceback, no run past 30 s, no
 memory past 2 GB more, no write outside --out. The 30 s are the command's own: the compiled engines it may
-use are compiled before it is timed (a first compile under the alarm made the test depend on the machine's load).
+use are compiled before it is timed, and each document's own command runs once unmutated, untimed, before its
+first case (generated.prime): a first compile or cache load under the alarm made the test depend on the machine.
 
 The examples are derandomised, so CI draws the same ones every time; a deeper search, with fresh draws:
 ``pytest tests/trust/test_generated.py --hypothesis-profile=trust-deep``.
@@ -56,6 +57,7 @@ def test_a_mutated_field_of_any_file_kind_keeps_the_promise(data, lanes_on_deman
     doc = data.draw(st.sampled_from([d.name for d in generated.DOCUMENTS]), label="document")
     if doc.startswith(("study:", "suite:")):  # the 30 s are the command's, not the lanes engine's first compile
         lanes_on_demand()
+    assert generated.prime(doc) == [], f"{doc} unmutated"  # compiles and cache loads before the alarm
     path = data.draw(st.sampled_from(_fields()[doc]), label="field")
     mutation = data.draw(st.sampled_from([*generated.MUTATIONS, generated.UNKNOWN_KEY, "value"]), label="mutation")
     value = data.draw(VALUES, label="value") if mutation == "value" else None
