@@ -132,15 +132,21 @@ class Cell:
         d = wide[[a, b]].dropna()
         return d[~(np.isinf(d[a]) & np.isinf(d[b]))]
 
+    def win_rate(self, a: str, b: str) -> tuple[int, int, float, float]:
+        """Over the study's paired draws: the draws a wins, the draws one of them wins (ties left out), and the
+        95 % Wilson interval of a's share (nan, nan when there is none)."""
+        d = self.pairs(a, b)
+        wins_a, wins_b = int((d[a] < d[b]).sum()), int((d[b] < d[a]).sum())
+        n = wins_a + wins_b
+        lo, hi = wilson(wins_a, n)
+        return wins_a, n, lo, hi
+
     def compare(self, a: str, b: str) -> tuple[int, str]:
         """-1 if a is better (smaller), +1 if b is, 0 for a tie; and the evidence in words."""
         if self.study is not None:
-            d = self.pairs(a, b)
-            wins_a, wins_b = int((d[a] < d[b]).sum()), int((d[b] < d[a]).sum())
-            n = wins_a + wins_b
+            wins_a, n, lo, hi = self.win_rate(a, b)
             if n == 0:
                 return 0, f"{numeral(a)} and {numeral(b)}: no paired draw to compare"
-            lo, hi = wilson(wins_a, n)
             sign = -1 if lo > 0.5 else (1 if hi < 0.5 else 0)
             return sign, f"{numeral(a)} better than {numeral(b)} in {wins_a / n:.0%} [{lo:.0%}, {hi:.0%}] of {n} draws"
         va, vb = self.nominal[a], self.nominal[b]

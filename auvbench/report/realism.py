@@ -284,6 +284,13 @@ def claims_blocks(claims: list[dict[str, Any]], title: str, where: str) -> list[
             ("table", pd.DataFrame(claims))]  # fmt: skip
 
 
+def case_errors_image(case: str) -> tuple[str, Any]:
+    """A realistic case's one figure in the report, its errors against time (its inputs, pitch and the rest
+    are PNG files in its figures folder: near-identical from case to case, they would only lengthen the page)."""
+    return ("image", (f"{case}/figures/errors.png", f"{case}: the errors x_e, y_e, z_e against time; its inputs, "
+                      f"pitch and other figures are in `{case}/figures/`"))  # fmt: skip
+
+
 def realism_blocks(out: Path) -> list[tuple[str, Any]]:
     """The section, or nothing when no realistic case is stored."""
     pairs = realistic_cases(out)
@@ -346,8 +353,7 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
             blocks.append(("image", ((study.folder / "figures" / "boxes.png").as_posix(), f"{study.name}: box plots")))
         claims += judged_claims(by_key, case, study)
         blocks += factor_blocks(out, case)
-        for name in ("errors", "inputs", "pitch"):
-            blocks.append(("image", (f"{case}/figures/{name}.png", f"{case}: {name}")))
+        blocks.append(case_errors_image(case))
     realistic = {c for c, _ in pairs}
     blocks += sweep_blocks(out, lambda name: name in realistic or name.startswith(PREFIX))
     blocks += tuned_blocks(out)

@@ -20,6 +20,7 @@ from auvbench.report.factors import factor_blocks
 from auvbench.report.realism import (
     KEYS,
     PREFIX,
+    case_errors_image,
     claims_blocks,
     finished_studies,
     judged_claims,
@@ -146,8 +147,7 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
         if set(PAPER_METHODS) <= {m for c, m in by_key if c == case}:
             claims += judged_claims(by_key, case, study)
         blocks += factor_blocks(out, case)
-        for name in ("errors", "inputs", "pitch"):
-            blocks.append(("image", (f"{case}/figures/{name}.png", f"{case}: {name}")))
+        blocks.append(case_errors_image(case))
     closed_cases = set(found["closed"])
     blocks += sweep_blocks(out, lambda name: name in closed_cases)
     blocks += tuned_blocks(out, TUNED, "Gains tuned on REMUS 100")

@@ -2,6 +2,7 @@
 
 import base64
 import html
+import io
 import json
 import re
 import shutil
@@ -14,7 +15,8 @@ from typer.testing import CliRunner
 from auvbench.cli import app
 from auvbench.report import figures
 from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
-from auvbench.report.document import inline_html, slug
+from auvbench.report.document import GALLERY_PX, inline_html, report_blocks, slug
+from auvbench.report.front import SCREEN_PX
 
 ROOT = Path(__file__).resolve().parents[2]
 DURATION = 40.0
@@ -44,11 +46,13 @@ def out(tmp_path_factory):
     return out
 
 
-def test_the_report_opens_with_its_findings_then_the_claims(out):
+def test_the_report_opens_with_the_verdict_grid_then_its_findings_then_the_claims(out):
     md = (out / "report.md").read_text()
     heads = re.findall(r"^## (.+)$", md, re.M)
-    assert heads[:3] == ["Findings", "The paper's claims, checked", "How the ranking depends on tuning"]
-    assert md.index("Contents: [Findings](#findings)") < md.index("## Findings")
+    assert heads[:3] == ["Findings", "The evidence in figures", "The paper's claims, checked"]
+    assert md.index("![Figure 1](figures/verdict-grid.png)") < md.index("![Figure 2](figures/win-rates.png)")
+    assert md.index("figures/win-rates.png") < md.index("Contents: [Findings](#findings)") < md.index("## Findings")
+    assert re.search(r"Of \d+ judgements of the claim that IV has the smallest error, \d+ hold", md.split("##")[0])
     findings = re.search(r"## Findings\n\n(.*?)\n\n## ", md, re.S).group(1).splitlines()
     topics = [re.match(r"- \*\*(\w[\w-]*)\*\*: ", f).group(1) for f in findings]
     assert topics == ["Depth", "Cross-track", "Torque", "Tuning", "Robustness"]
@@ -78,14 +82,26 @@ def test_every_link_of_the_report_resolves(out):
             assert link[1:] in anchors, link
         else:
             assert (out / link).is_file(), link
-    assert "![" not in md  # the figures are in the HTML only (their PNG files are not committed)
+    shown = re.findall(r"!\[Figure (\d+)\]\(([^)]+)\)", md)
+    assert [int(n) for n, _ in shown] == list(range(1, len(shown) + 1))  # numbered in order
+    assert all(p.startswith("figures/") for _, p in shown)  # the committed key figures, nothing else
+    assert {p for _, p in shown} == {f"figures/{f.name}" for f in (out / "figures").glob("*.png")}
 
 
-def test_the_html_embeds_every_figure_and_keeps_no_markdown(out):
+def test_the_html_embeds_every_figure_small_and_keeps_no_markdown(out):
+    from PIL import Image
+
     text = (out / "report.html").read_text()
+    blocks = report_blocks(out)
+    shown = [v for k, v in blocks if k in ("figure", "image")]
     images = re.findall(r'src="data:image/png;base64,([^"]+)"', text)
-    assert len(images) == 2 * len(figures.FIGURES)
-    assert all(base64.b64decode(i)[:8] == b"\x89PNG\r\n\x1a\n" for i in images)
+    assert len(images) == len(shown) >= 2 * len(figures.FIGURES) + 2  # both cases' figures, the grid, the rates
+    widths = [Image.open(io.BytesIO(base64.b64decode(i))).width for i in images]
+    assert all(w <= SCREEN_PX for w in widths)
+    assert sum(w <= GALLERY_PX for w in widths) == sum(k == "image" for k, _ in blocks)  # galleries: smaller
+    captions = re.findall(r"<figcaption>(?:<strong>)?Figure (\d+)\.", text)
+    assert [int(n) for n in captions] == list(range(1, len(shown) + 1))
+    assert text.count("<details>") >= 2  # the cases' galleries, collapsed
     visible = html.unescape(re.sub(r"<[^>]+>", " ", re.sub(r'src="[^"]+"', "", text)))
     assert "`" not in visible and "**" not in visible and "](" not in visible
     assert 'class="held"' in text or 'class="not-held"' in text or 'class="tie"' in text
@@ -111,3 +127,35 @@ def test_a_study_of_another_version_of_the_case_is_no_evidence(out, tmp_path):
 def test_report_without_results(tmp_path):
     res = CliRunner().invoke(app, ["report", "--out", str(tmp_path)])
     assert res.exit_code == 2 and "no results found" in res.output
+
+
+def test_the_verdict_grid_gives_the_claims_verdicts_of_each_column(out):
+    from auvbench.report.verdicts import COLUMNS, NOT_JUDGED, VERDICTS, tally, verdict_grid
+
+    labels, cells = verdict_grid(out)
+    assert len(labels) == len(cells) == 8 and all(len(r) == len(COLUMNS) for r in cells)  # no suite stored
+    assert {v for r in cells for v in r} <= {*VERDICTS, NOT_JUDGED}
+    by_claim = {r["claim"]: r for r in claims(out)}
+    for lab, row in zip(labels, cells, strict=True):
+        case, what = lab.split(": smallest ")
+        claim = next(
+            c
+            for c in by_claim.values()
+            if c["claim"].startswith(f"{case}: the proposed method (IV) has the smallest {what} ")
+        )
+        judged_by_study = claim["judged"].startswith("paired Monte Carlo")
+        assert row[1] == (claim["verdict"] if judged_by_study else NOT_JUDGED), lab  # the claims table's verdict
+        if not judged_by_study:
+            assert row[0] == claim["verdict"], lab  # nominal: the same judgement
+        assert row[2:] == [NOT_JUDGED] * 3  # no realistic, REMUS or suite result stored
+    assert sum(tally(cells).values()) == sum(v != NOT_JUDGED for r in cells for v in r)
+
+
+def test_the_win_rates_are_the_paired_draws_of_the_study(out):
+    from auvbench.report.verdicts import win_rates
+
+    groups, panels = win_rates(out)
+    assert groups == [("case2, ideal", ["I", "II", "III"])]  # the small study is of case 2
+    for _, values in panels:
+        for share, lo, hi, n in values.values():
+            assert 0 < n <= 12 and lo <= share <= hi and 0 <= lo <= hi <= 1

@@ -70,10 +70,11 @@ def test_every_realistic_claim_is_classified_and_judged_with_failures(out):
     assert all("a failed draw loses to a survivor" in j for j in claims["judged by"])
 
 
-def test_the_html_shows_the_realistic_inputs_with_their_limits(out):
+def test_the_html_shows_a_realistic_cases_errors_and_points_to_its_other_figures(out):
     html = (out / "report.html").read_text()
-    assert re.search(r'alt="realistic-case2: inputs"', html)
-    assert (out / "realistic-case2" / "figures" / "inputs.png").is_file()
+    assert re.search(r'alt="realistic-case2: the errors x_e, y_e, z_e against time; its inputs, pitch', html)
+    assert "realistic-case2/figures/" in html
+    assert (out / "realistic-case2" / "figures" / "inputs.png").is_file()  # drawn, with its limits, not shown
 
 
 def _study(rows):

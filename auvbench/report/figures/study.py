@@ -31,11 +31,16 @@ def _grid(n: int, ncols: int = 3, size=(3.0, 2.5)):
 
 
 def fig_mc_boxes(df, metrics, methods, title: str):
-    """Box plots of each metric, one box per method, over the runs that did not fail (black medians)."""
+    """Box plots of each metric, one box per method, over the runs that did not fail (black medians); under
+    each box how many of its runs that is, and in the slot of a method that failed every run, "all failed"."""
     st = styles(methods)
     fig, axes = _grid(len(metrics))
+    ok = ~df["diverged"].astype(bool)
+    runs = [int((df["method"] == m).sum()) for m in methods]
+    names = [numeral(m) for m in methods]
+    turn = sum(len(n) for n in names) > 40  # long names: slanted, so that they do not run into each other
     for ax, metric in zip(axes, metrics, strict=True):
-        data = [df[(df["method"] == m) & ~df["diverged"].astype(bool)][metric].to_numpy() for m in methods]
+        data = [df[(df["method"] == m) & ok][metric].to_numpy() for m in methods]
         boxes = ax.boxplot(
             data,
             patch_artist=True,
@@ -47,10 +52,16 @@ def fig_mc_boxes(df, metrics, methods, title: str):
         for patch, m in zip(boxes["boxes"], methods, strict=True):
             patch.set_facecolor(st[m]["color"])
             patch.set_alpha(0.55)
-        ax.set_xticks(range(1, len(methods) + 1), [numeral(m) for m in methods])
+        for i, d in enumerate(data):
+            if d.size == 0:
+                ax.text(i + 1, 0.5, "all failed", transform=ax.get_xaxis_transform(), rotation=90, ha="center",
+                        va="center", fontsize=7, color="#b00020")  # fmt: skip
+        ticks = [f"{n}\n{d.size}/{r}" for n, d, r in zip(names, data, runs, strict=True)]
+        ax.set_xticks(range(1, len(methods) + 1), ticks, fontsize=7, rotation=30 if turn else 0,
+                      ha="right" if turn else "center")  # fmt: skip
         ax.set_ylabel(METRIC_LABELS.get(metric, metric))
         ax.grid(alpha=0.3, axis="y")
-    fig.suptitle(title, fontsize=10)
+    fig.suptitle(title + "; under each box: its runs that did not fail", fontsize=10)
     return fig
 
 
