@@ -20,6 +20,7 @@ from auvbench.report.evidence import paper_studies
 from auvbench.report.realism import PREFIX, finished_studies
 from auvbench.report.remus import REMUS_PREFIX
 from auvbench.report.verdicts import COLUMNS, tally_sentence, verdict_grid, win_rates
+from auvbench.studies.scoreboard import read_scoreboard
 
 FOLDER = "figures"  # under the results folder
 #: Screen width of a committed figure (px): the print PNGs (300 dpi, 7.2 in) reduced by an integer factor.
@@ -87,6 +88,18 @@ def _forest_figure(out: Path) -> tuple[bytes, str] | None:
     )
 
 
+def _suite_caption(board: dict[str, Any]) -> str:
+    from auvbench.report.suite import by_iqm, ranked
+
+    mean, iqm = ranked(board)[0]["method"], by_iqm(board["aggregate"])[0]["method"]
+    return (
+        f"The standard suite over its {len(board['common_families'])} families: each method's mean, IQM and "
+        "median normalised score with 95 % stratified-bootstrap intervals (1: no error; a failed run scores "
+        f"-1). {method_label(mean)} leads by the mean"
+        + ("." if iqm == mean else f", {method_label(iqm)} by the IQM, which does not see its failures.")
+    )
+
+
 def _copied(path: Path) -> Callable[[], bytes]:
     """How to make a copy of the print-resolution figure ``path`` at screen resolution."""
     from auvbench.core.errors import ResultsError
@@ -129,11 +142,10 @@ def key_figures(out: Path) -> list[tuple[str, Callable[[], bytes], str, str | No
                 f"Case 2 on {where}: the errors over {study.runs} paired draws ({study.name}); {_failures(study)}."
             )
             found.append((f"{study.name}-boxes.png", _copied(src), caption, src.relative_to(out).as_posix()))
-    poi = out / "suites" / "standard" / "poi.png"
-    if poi.with_name("scoreboard.json").is_file():
-        caption = ("The standard suite: the probability that the row's method beats the column's on a paired draw "
-                   "(failures lose), over every family.")  # fmt: skip
-        found.append(("suite-poi.png", _copied(poi), caption, "suites/standard/poi.png"))
+    board_path = out / "suites" / "standard" / "scoreboard.json"
+    if board_path.is_file():
+        found.append(("suite-aggregates.png", _copied(board_path.with_name("aggregates.png")),
+                      _suite_caption(read_scoreboard(board_path)), "suites/standard/aggregates.png"))  # fmt: skip
     curve = out / "learned" / "policy-tuning-remus-case2-curve.png"
     if curve.is_file():
         caption = "Training a learned policy for REMUS 100: its objective against the simulations spent."

@@ -11,7 +11,7 @@ from auvbench.core.io import atomic_write_text
 from auvbench.model.paper import method_label
 from auvbench.studies.scoreboard import read_scoreboard
 
-FIGURES = ("profiles", "ecdf", "poi")
+FIGURES = ("aggregates", "profiles", "ecdf", "poi")
 
 
 def _num(v, fmt: str = ".3f") -> str:
@@ -52,33 +52,85 @@ def _time(v) -> str:
     return "never" if v is None or not math.isfinite(v) else f"{v:.0f} s"
 
 
-def ranked(board: dict[str, Any]) -> list[dict[str, Any]]:
-    """The aggregate rows, best IQM normalised score first (undefined last)."""
-    return sorted(board["aggregate"], key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+PLANTS = {"ideal": "the ideal-plant families", "real": "the real-vehicle families (propeller and fins)"}
+
+
+def ranked(board: dict[str, Any] | None, rows: list[dict] | None = None) -> list[dict[str, Any]]:
+    """The aggregate rows (of ``board``, or ``rows``), best mean normalised score first, undefined last: a
+    failed run scores the floor (-1), so the mean counts every failure, where the IQM ignores up to a quarter."""
+    rows = board["aggregate"] if rows is None else rows
+    return sorted(rows, key=lambda r: -(r["score_mean"] if r["score_mean"] is not None else -math.inf))
+
+
+def by_iqm(rows: list[dict]) -> list[dict]:
+    """The aggregate rows, best IQM normalised score first, undefined last."""
+    return sorted(rows, key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+
+
+def standing(rows: list[dict]) -> tuple[list[str], list[list[str]]]:
+    """The standing table of aggregate rows: rank by the mean, beside it the IQM with its own rank."""
+    iqm_rank = {r["method"]: i + 1 for i, r in enumerate(by_iqm(rows))}
+    header = ["rank", "method", "mean score [95 % CI]", "IQM [CI] (its rank)", "median [CI]", "failed [Wilson 95 %]"]
+    body = [
+        [
+            str(i + 1),
+            method_label(r["method"]),
+            _ci(r, "score_mean"),
+            f"{_ci(r, 'score_iqm')} ({iqm_rank[r['method']]})",
+            _ci(r, "score_median"),
+            _failed(r),
+        ]
+        for i, r in enumerate(ranked(None, rows))
+    ]
+    return header, body
+
+
+def order_note(rows: list[dict]) -> str | None:
+    """A sentence when the IQM orders the methods otherwise than the mean does, else None."""
+    by_mean, iqm_order = [r["method"] for r in ranked(None, rows)], [r["method"] for r in by_iqm(rows)]
+    if by_mean == iqm_order:
+        return None
+    moved = [m for i, m in enumerate(iqm_order) if by_mean[i] != m]
+    return (
+        f"The IQM orders {', '.join(map(method_label, moved))} otherwise ({' > '.join(map(method_label, iqm_order))}): "
+        "it drops each method's worst quarter of runs, so failures in up to a quarter of the draws do not lower "
+        "it; the standing is by the mean, where a failed run scores -1."
+    )
 
 
 def headline(board: dict[str, Any]) -> list[str]:
-    """The aggregate table over the common families (used by scoreboard.md and the report)."""
+    """The standing over the common families, then split by plant (used by scoreboard.md and the report)."""
     common = board["common_families"]
-    rows = ranked(board)
+    header, body = standing(board["aggregate"])
     lines = [
         f"Over the {len(common)} of {len(board['families'])} families that every method ran "
-        f"({', '.join(common) or 'none'}), best first:",
+        f"({', '.join(common) or 'none'}), best mean score first:",
         "",
+        *_table(header, body),
     ]
-    lines += _table(
-        ["method", "IQM normalised score [95 % CI]", "mean score [CI]", "failed [Wilson 95 %]"],
-        [[method_label(r["method"]), _ci(r, "score_iqm"), _ci(r, "score_mean"), _failed(r)] for r in rows],
-    )
+    note = order_note(board["aggregate"])
+    if note:
+        lines += ["", note]
+    for plant, rows in board.get("aggregate_by_plant", {}).items():
+        if rows and rows[0]["families"] < len(common):
+            lines += ["", f"On {PLANTS.get(plant, plant)} alone ({rows[0]['families']}):", "", *_table(*standing(rows))]
+            note = order_note(rows)
+            if note:
+                lines += ["", note]
     lines += [
         "",
-        "Normalised score of a run: max(1 − e / w, −1), e its path error sqrt(y_e RMSE² + z_e RMSE²) and w the "
-        "family's largest mean path error among the baselines; 1 is zero error, 0 the worst baseline on average, "
-        "−1 twice as bad or a failed run. Intervals: stratified bootstrap over the families (2,000 resamples). "
-        "The IQM drops the best and the worst quarter of the runs, so failures in up to a quarter of the draws do "
-        "not move it: read it beside the mean and the failure rate.",
+        SCORE_NOTE,
     ]
     return lines
+
+
+SCORE_NOTE = (
+    "Normalised score of a run: max(1 − e / w, −1), e its path error sqrt(y_e RMSE² + z_e RMSE²) and w the "
+    "family's largest mean path error among the baselines; 1 is zero error, 0 the worst baseline on average, "
+    "−1 twice as bad or a failed run. Intervals: stratified bootstrap over the families (2,000 resamples). The "
+    "standing is by the mean, which counts every failure; the IQM (rliable's recommendation) drops the best and "
+    "the worst quarter of the runs, so failures in up to a quarter of the draws do not move it."
+)
 
 
 def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
@@ -170,7 +222,7 @@ def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
     if excluded:
         lines += ["", "## Not run", ""]
         lines += [f"- {name}: {e['why']}" for name, e in excluded]
-    lines += ["", "Figures: `profiles.png`, `ecdf.png`, `poi.png`.", ""]
+    lines += ["", "Figures: `aggregates.png`, `profiles.png`, `ecdf.png`, `poi.png`.", ""]
     if compared_note:
         lines += [compared_note, ""]
     return "\n".join(lines)
@@ -183,11 +235,12 @@ def write_suite_report(folder: Path, board: dict[str, Any]) -> list[Path]:
 
 
 def suite_figures(folder: Path, board: dict[str, Any]) -> list[Path]:
-    """profiles.png, ecdf.png and poi.png of a scoreboard, into its folder."""
+    """aggregates.png, profiles.png, ecdf.png and poi.png of a scoreboard, into its folder."""
     from auvbench.report import figures
 
     written = []
-    for name, draw in zip(FIGURES, (figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi), strict=True):
+    drawers = (figures.fig_aggregates, figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi)
+    for name, draw in zip(FIGURES, drawers, strict=True):
         fig = draw(board)
         try:
             written += figures.save(fig, folder / name, ("png",))
@@ -264,22 +317,27 @@ def suite_blocks(out: Path) -> list[tuple[str, Any]]:
     return [("h2", SUITE_TITLE), *blocks] if blocks else []
 
 
+def _plant_blocks(board: dict[str, Any]) -> list[tuple[str, Any]]:
+    """The standing on the ideal-plant and on the real-vehicle families alone, when the suite has both."""
+    import pandas as pd
+
+    blocks: list[tuple[str, Any]] = []
+    for plant, rows in board.get("aggregate_by_plant", {}).items():
+        if rows and rows[0]["families"] < len(board["common_families"]):
+            header, body = standing(rows)
+            blocks += [("p", f"**On {PLANTS.get(plant, plant)} alone ({rows[0]['families']})**"),
+                       ("table", pd.DataFrame(body, columns=header))]  # fmt: skip
+            blocks += [("p", n) for n in [order_note(rows)] if n]
+    return blocks
+
+
 def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> list[tuple[str, Any]]:
     """One scoreboard: its standing, each family's scores, the probability of improvement and the figures."""
     import pandas as pd
 
     methods = board["methods"]
-    head = pd.DataFrame(
-        [
-            {
-                "method": method_label(r["method"]),
-                "IQM normalised score [95 % CI]": _ci(r, "score_iqm"),
-                "mean score [CI]": _ci(r, "score_mean"),
-                "failed [Wilson 95 %]": _failed(r),
-            }
-            for r in ranked(board)
-        ]
-    )
+    header, body = standing(board["aggregate"])
+    head = pd.DataFrame(body, columns=header)
     by = {(r["family"], r["method"]): r for r in board["rows"]}
     per_family = pd.DataFrame(
         [
@@ -316,15 +374,18 @@ def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> lis
             f"{len(board['families'])} scenario families in "
             f"{len({f['group'] for f in board['families']})} groups, {', '.join(map(str, runs))} paired draws "
             f"each, every method on the same draws. Full scoreboard: `{folder.as_posix()}/scoreboard.md`. "
-            "The headline aggregates normalised scores only as an interquartile mean with stratified-bootstrap "
-            "intervals (rliable's recommendation); the families are always shown one by one beside it.",
+            "The standing is by the mean normalised score, in which a failed run scores -1; the IQM, median and "
+            "failure rate stand beside it, and the families are shown one by one below.",
         ),
         ("table", head),
-        ("p", headline(board)[-1]),
+        *[("p", n) for n in [order_note(board["aggregate"])] if n],
+        *_plant_blocks(board),
+        ("p", SCORE_NOTE),
         ("p", f"**Per family ({name}): IQM normalised score (failures of the draws)**"),
         ("table", per_family),
         ("p", f"**Probability of improvement ({name}, path error)**"),
         ("table", poi),
+        ("image", ((folder / "aggregates.png").as_posix(), f"{name}: mean, IQM and median normalised scores")),
         ("image", ((folder / "profiles.png").as_posix(), f"{name}: performance profiles of the path error")),
         ("image", ((folder / "ecdf.png").as_posix(), f"{name}: fixed-target ECDFs per family")),
         ("image", ((folder / "poi.png").as_posix(), f"{name}: probability-of-improvement matrix")),
@@ -338,19 +399,32 @@ def suite_finding(out: Path) -> str | None:
     if not path.is_file():
         return None
     board = read_scoreboard(path)
-    rows = [r for r in ranked(board) if r["score_iqm"] is not None]
+    rows = [r for r in ranked(board) if r["score_mean"] is not None]
     if not rows:
         return None
     base = [r for r in rows if r["method"] in board["baselines"]]
     text = (
         f"across the {len(board['common_families'])} scenario families of the standard suite "
         f"({board['families'][0]['runs']} paired draws each), {method_label(rows[0]['method'])} has the best "
-        f"IQM normalised score, {_ci(rows[0], 'score_iqm', '.2f')}"
+        f"mean normalised score, {_ci(rows[0], 'score_mean', '.2f')} (a failed run scores -1)"
     )
     if base and base[0] is not rows[0]:
-        text += f"; of the paper's four, {method_label(base[0]['method'])} ({_ci(base[0], 'score_iqm', '.2f')})"
+        text += f"; of the paper's four, {method_label(base[0]['method'])} ({_ci(base[0], 'score_mean', '.2f')})"
+    four_by_iqm = [r for r in by_iqm(rows) if r["method"] in board["baselines"]]
+    if base and four_by_iqm and four_by_iqm[0] is not base[0]:
+        text += (
+            f"; by the IQM, which drops the worst quarter of the runs, {method_label(four_by_iqm[0]['method'])} "
+            f"would lead the four ({_ci(four_by_iqm[0], 'score_iqm', '.2f')})"
+        )
     failing = [r for r in rows if r["failure_rate"] is not None and r["failure_rate"] > 0.05]
     if failing:
         text += "; " + ", ".join(f"{method_label(r['method'])} fails {r['failure_rate']:.0%}" for r in failing)
-        text += " of the draws, which the IQM (it drops the worst quarter) does not show"
+        text += " of the draws"
+    plants = board.get("aggregate_by_plant", {})
+    if len(plants) == 2:
+        leads = {p: ranked(None, [r for r in v if r["method"] in board["baselines"]]) for p, v in plants.items()}
+        text += (
+            f"; of the four, {method_label(leads['ideal'][0]['method'])} leads on the ideal-plant families and "
+            f"{method_label(leads['real'][0]['method'])} on the real-vehicle ones"
+        )
     return text + f" ([suite](#{SUITE_TITLE.lower().replace(' ', '-')}))."

@@ -11,8 +11,10 @@ and :mod:`auvbench.studies.stats` (Wilson interval, CVaR95). What this module fi
   the failure rate with its Wilson interval; the share of runs reaching each fixed target and the median
   time to it (inf when fewer than half reach it); median peak inputs; mean saturation shares (vehicle
   actuators only);
-- across families, only on the families every method ran (a python law cannot run sampled control): the IQM
-  and mean of the normalised scores with stratified-bootstrap intervals, the pooled failure rate, the
+- across families, only on the families every method ran (a python law cannot run sampled control): the
+  mean, IQM and median of the normalised scores with stratified-bootstrap intervals (a failed run scores the
+  floor, so the mean counts failures and the IQM does not see up to a quarter of them), the pooled failure
+  rate, the same split between the ideal-plant and the real-vehicle families (``aggregate_by_plant``), the
   probability of improvement of each method over each other (every family weighs the same), and the
   performance profiles over every paired draw.
 
@@ -36,6 +38,9 @@ from auvbench.studies.stats import cvar, wilson
 
 SCHEMA_ID = "auvbench-scoreboard/1"
 SCORED = ("failure_rate", "score_iqm", "score_mean")  # the statistics every row has, each with its interval
+AGGREGATES = ("mean", "iqm", "median")  # of the normalised scores across families
+#: Family groups on a vehicle with propeller and fins (the rest run the ideal plant): the standing is split so.
+REAL_VEHICLE_GROUPS = ("realism", "remus")
 ENDS = ("", "_low", "_high")
 REPS = 2000  # bootstrap resamples
 ERROR_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "path_rmse")
@@ -156,10 +161,10 @@ def build(suite, families_runs) -> dict[str, Any]:
     }
 
 
-def _across(suite, methods: list[str], common) -> dict[str, Any]:
-    """The cross-family part: aggregate scores, failure rates, probability of improvement and profiles."""
-    names = [fam.name for fam, _, _ in common]
-    seed = suite.seed
+def _aggregate(methods: list[str], common, seed: int) -> list[dict[str, Any]]:
+    """Per method over the families ``common`` [(family, errors, w)]: the pooled failure rate (Wilson) and the
+    IQM, mean and median of the normalised scores (stratified bootstrap). rliable's fourth aggregate, the
+    optimality gap, is 1 - the mean here (no normalised score exceeds 1), so it is not stored twice."""
     aggregate = []
     for j, name in enumerate(methods):
         scores = [agg.normalised_scores(e[:, j], w) for _, e, w in common]
@@ -168,10 +173,26 @@ def _across(suite, methods: list[str], common) -> dict[str, Any]:
         lo, hi = wilson(failed, n) if n else (math.nan, math.nan)
         entry = {"method": name, "families": len(common), "n": n, "failures": failed}
         entry.update(failure_rate=failed / n if n else math.nan, failure_rate_low=lo, failure_rate_high=hi)
-        for stat in ("iqm", "mean"):
+        for stat in AGGREGATES:
             p, low, high = agg.stratified_bootstrap_ci(scores, agg.LOCATIONS[stat], reps=REPS, seed=seed)
             entry[f"score_{stat}"], entry[f"score_{stat}_low"], entry[f"score_{stat}_high"] = p, low, high
         aggregate.append(entry)
+    return aggregate
+
+
+def _across(suite, methods: list[str], common) -> dict[str, Any]:
+    """The cross-family part: aggregate scores, failure rates, probability of improvement and profiles."""
+    names = [fam.name for fam, _, _ in common]
+    seed = suite.seed
+    aggregate = _aggregate(methods, common, seed)
+    by_plant = {
+        plant: _aggregate(methods, part, seed)
+        for plant, part in (
+            ("ideal", [c for c in common if c[0].group not in REAL_VEHICLE_GROUPS]),
+            ("real", [c for c in common if c[0].group in REAL_VEHICLE_GROUPS]),
+        )
+        if part
+    }
     weights = agg.equal_family_weights([e.shape[0] for _, e, _ in common])
 
     def weighted_mean(x, axis=1):
@@ -189,6 +210,7 @@ def _across(suite, methods: list[str], common) -> dict[str, Any]:
     return {
         "common_families": names,
         "aggregate": aggregate,
+        "aggregate_by_plant": by_plant,
         "poi": poi,
         "profiles": {"taus": agg.TAUS.tolist(), "curves": {m: profile[j].tolist() for j, m in enumerate(methods)}},
     }
@@ -230,6 +252,10 @@ def json_schema() -> dict[str, Any]:
         "required": ["family", "group", "method", "n", "failures", *(f"{k}{e}" for k in SCORED for e in ENDS)],
         "properties": {"family": {"type": "string"}, "group": {"type": "string"}, "method": {"type": "string"}},
         "additionalProperties": {"type": ["number", "integer", "null"]},
+    }
+    aggregate = {
+        "type": "array",
+        "items": row | {"required": ["method", "n", "failures", *(f"{k}{e}" for k in SCORED for e in ENDS)]},
     }
     family = {
         "type": "object",
@@ -283,10 +309,8 @@ def json_schema() -> dict[str, Any]:
             "families": {"type": "array", "items": family, "minItems": 1},
             "rows": {"type": "array", "items": row},
             "common_families": names,
-            "aggregate": {
-                "type": "array",
-                "items": row | {"required": ["method", "n", "failures", *(f"{k}{e}" for k in SCORED for e in ENDS)]},
-            },
+            "aggregate": aggregate,
+            "aggregate_by_plant": {"type": "object", "additionalProperties": aggregate},
             "poi": {
                 "type": "array",
                 "items": {
@@ -323,8 +347,10 @@ def read_scoreboard(path) -> dict[str, Any]:
 
 def _disagreement(board: dict[str, Any]) -> str | None:
     methods, families = board["methods"], {f["name"] for f in board["families"]}
-    for key in ("rows", "aggregate"):
-        for i, r in enumerate(board[key]):
+    parts = [("rows", board["rows"]), ("aggregate", board["aggregate"])]
+    parts += [(f"aggregate_by_plant.{k}", v) for k, v in board.get("aggregate_by_plant", {}).items()]
+    for key, items in parts:
+        for i, r in enumerate(items):
             if r["method"] not in methods:
                 return f"{key}[{i}].method: {r['method']!r} is not one of the scoreboard's methods"
             if key == "rows" and r["family"] not in families:

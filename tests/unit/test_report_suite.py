@@ -8,7 +8,9 @@ from auvbench.report import figures
 from auvbench.report.suite import (
     comparison_text,
     draw_missing_suite_figures,
+    order_note,
     scoreboard_markdown,
+    standing,
     suite_blocks,
     suite_finding,
     write_suite_report,
@@ -28,7 +30,7 @@ def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
     assert md.index("## Standing") < md.index("## Per family") < md.index("## Fixed targets")
     standing = md[md.index("## Standing") : md.index("## Per family")]
     rows = [line for line in standing.splitlines() if line.startswith("| ") and "method" not in line]
-    assert [r.split("|")[1].strip() for r in rows] == ["b1", "law", "b2"]  # best IQM score first (0, 0, -0.07)
+    assert [r.split("|")[2].strip() for r in rows] == ["b1", "law", "b2"]  # best mean score first (0, 0, -0.07)
     b2 = next(line for line in md.splitlines() if line.startswith("| g / fam") and "| b2 " in line)
     assert "1/2 [" in b2  # b2's failure with its Wilson interval
     assert "never" in md  # b1 never reaches the 0.1 m target
@@ -40,8 +42,9 @@ def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
 
 def test_figures_are_drawn_from_the_json(board, tmp_path):
     written = write_suite_report(tmp_path, board)
-    assert [p.name for p in written] == ["scoreboard.md", "profiles.png", "ecdf.png", "poi.png"]
-    for fig in (figures.fig_profiles(board), figures.fig_target_ecdf(board), figures.fig_poi(board)):
+    assert [p.name for p in written] == ["scoreboard.md", "aggregates.png", "profiles.png", "ecdf.png", "poi.png"]
+    drawers = (figures.fig_aggregates, figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi)
+    for fig in (draw(board) for draw in drawers):
         assert fig.axes
         figures.plt.close(fig)
 
@@ -52,13 +55,13 @@ def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
     folder.mkdir(parents=True)
     (folder / "scoreboard.json").write_text(json.dumps(board))
     draw_missing_suite_figures(tmp_path)
-    assert all((folder / f"{n}.png").is_file() for n in ("profiles", "ecdf", "poi"))
+    assert all((folder / f"{n}.png").is_file() for n in ("aggregates", "profiles", "ecdf", "poi"))
     blocks = suite_blocks(tmp_path)
     assert blocks[0] == ("h2", "Where the methods stand across a suite")
     tables = [v for k, v in blocks if k == "table"]
     assert list(tables[0]["method"]) == ["b1", "law", "b2"]
     assert set(tables[1].columns) == {"family", "b1", "b2", "law"}
-    finding = suite_finding(tmp_path)  # b1 and law tie at IQM 0; b2 fails half its draws
+    finding = suite_finding(tmp_path)  # b1 and law tie at a mean of 0; b2 fails half its draws
     assert finding.startswith("across the 1 scenario families") and "b2 fails 50%" in finding
 
 
@@ -87,3 +90,19 @@ def test_the_reported_suites_methods_are_what_make_suite_runs():
         for name, methods in re.findall(r"auvbench suite (\S+) --method (\S+)", makefile)
     }
     assert ran == {name: methods for name, (methods, _) in REPORTED_SUITES.items()}
+
+
+def test_the_standing_is_by_the_mean_and_says_when_the_iqm_orders_otherwise():
+    rows = [
+        {"method": "a", "score_mean": 0.1, "score_iqm": 0.6, "failures": 20, "n": 100},
+        {"method": "b", "score_mean": 0.3, "score_iqm": 0.4, "failures": 0, "n": 100},
+        {"method": "c", "score_mean": 0.2, "score_iqm": 0.2, "failures": 0, "n": 100},
+    ]
+    for r in rows:
+        r.update(failure_rate=r["failures"] / 100, failure_rate_low=0.0, failure_rate_high=0.3)
+    header, body = standing(rows)
+    assert [b[1] for b in body] == ["b", "c", "a"] and [b[0] for b in body] == ["1", "2", "3"]
+    assert [b[3].endswith(f"({k})") for b, k in zip(body, (2, 3, 1), strict=True)] == [True] * 3  # the IQM's own ranks
+    note = order_note(rows)
+    assert note.startswith("The IQM orders a, b, c otherwise (a > b > c)")
+    assert order_note([rows[1], rows[2]]) is None  # the same order both ways: nothing to say

@@ -137,3 +137,22 @@ def test_compare_by_hand(board):
     assert [(d["family"], d["method"], d["statistic"]) for d in found] == [("fam", "law", "IQM normalised score")]
     row["score_iqm_low"] = -10.0  # the intervals now overlap
     assert not [d for d in compare(a, b)["differences"] if d["verdict"] == "significant"]
+
+
+def test_the_median_and_the_split_between_ideal_plant_and_real_vehicle_families_by_hand():
+    """Scores (w = 7.5): b1 1/3, -1/3; b2 13/15 and a failure (-1); law 1, -1. A second family of the same
+    runs in a real-vehicle group: each part holds one family with the same statistics as the whole."""
+    suite, fam = _suite()
+    real = SimpleNamespace(name="fam2", group="realism", study=fam.study, excluded=())
+    board = build(suite, [(fam, _runs()), (real, _runs())])
+    whole = {a["method"]: a for a in board["aggregate"]}
+    assert whole["b1"]["score_median"] == pytest.approx(0.0) and whole["law"]["score_median"] == pytest.approx(0.0)
+    assert whole["b2"]["score_median"] == pytest.approx((13 / 15 - 1) / 2)
+    assert sorted(board["aggregate_by_plant"]) == ["ideal", "real"]
+    for part in board["aggregate_by_plant"].values():
+        assert [a["families"] for a in part] == [1, 1, 1]
+        for a in part:
+            for key in ("score_mean", "score_median", "failure_rate"):
+                assert a[key] == pytest.approx(whole[a["method"]][key])
+    alone = build(suite, [(fam, _runs())])
+    assert list(alone["aggregate_by_plant"]) == ["ideal"]  # no real-vehicle family: no such part

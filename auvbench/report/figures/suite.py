@@ -79,3 +79,36 @@ def fig_poi(board):
     fig.colorbar(im, ax=ax, shrink=0.8)
     ax.set_title(f"{board['suite']}: probability of improvement, path error", fontsize=9)
     return fig
+
+
+def fig_aggregates(board):
+    """rliable's aggregate-interval plot: per method, the mean, IQM and median of the normalised scores over
+    the common families with their 95 % stratified-bootstrap intervals (a failed run scores the floor, -1),
+    methods in the order of the mean."""
+    rows = sorted(board["aggregate"], key=lambda r: -(r["score_mean"] if r["score_mean"] is not None else -9))
+    stats = [("score_mean", "mean (failures count)"), ("score_iqm", "IQM (drops the worst quarter)"),
+             ("score_median", "median")]  # fmt: skip
+    stats = [s for s in stats if all(s[0] in r for r in rows)]
+    st = styles([r["method"] for r in rows])
+    fig, axes = plt.subplots(1, len(stats), figsize=(7.2, 0.32 * len(rows) + 1.2), sharey=True, squeeze=False,
+                             layout="constrained")  # fmt: skip
+    y = np.arange(len(rows))[::-1]
+    for ax, (key, title) in zip(axes[0], stats, strict=True):
+        for yk, r in zip(y, rows, strict=True):
+            if r[key] is None:
+                continue
+            colour = st[r["method"]]["color"]
+            ax.plot([r[f"{key}_low"], r[f"{key}_high"]], [yk, yk], color=colour, linewidth=5, alpha=0.55,
+                    solid_capstyle="butt")  # fmt: skip
+            ax.plot([r[key]], [yk], "|", color="black", markersize=9)
+        ax.set_title(title, fontsize=8)
+        ax.set_xlim(-1.05, 1.05)
+        ax.axvline(0.0, color="0.6", linewidth=0.7)
+        ax.grid(axis="x", alpha=0.3)
+        ax.tick_params(labelsize=7)
+        ax.set_xlabel("normalised score", fontsize=7.5)
+    axes[0][0].set_yticks(y, [label(r["method"]) for r in rows], fontsize=7)
+    n = len(board["common_families"])
+    fig.suptitle(f"{board['suite']}: aggregate scores over {n} families (1: no error; -1: a failed run)",
+                 fontsize=9)  # fmt: skip
+    return fig
