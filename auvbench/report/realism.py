@@ -361,24 +361,60 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
     return blocks
 
 
+def _and(items: list[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def vehicle_sentence(by_key, cases: list[str], mc: dict[str, Study], vehicle: str) -> str:
+    """What happened to the paper's four on a vehicle's cases, as a person would say it: which of them fail
+    (nominal runs, and the share of a study's draws), which survivor has the smallest y_e RMSE where, and
+    whether IV's projected anti-windup variant survives."""
+    four = [m for m in PAPER_METHODS if all((c, m) in by_key for c in cases)]
+    shares = []  # (study, failure share per method)
+    for c in cases:
+        study = mc.get(c)
+        if study is not None:
+            df = study.table[study.table["point"] == 0] if "point" in study.table else study.table
+            shares.append((study, df.groupby("method")["diverged"].mean()))
+    parts = []
+    for m in four:
+        k = sum(bool(by_key[c, m].get("diverged")) for c in cases)
+        if k:
+            n = "every nominal run" if k == len(cases) else f"{k} of {len(cases)} nominal runs"
+            rates = [f"{share[m]:.0%} of the {st.runs} draws of {st.name}" for st, share in shares if m in share]
+            parts.append(f"{numeral(m)} fails {n}" + (f" ({', '.join(rates)})" if rates else ""))
+    text = f"On {vehicle} ({', '.join(cases)}) "
+    text += _and(parts) if parts else "the paper's four finish every nominal run"
+    failing = [m for m in four if all(by_key[c, m].get("diverged") for c in cases)]
+    leaders: dict[str, list[str]] = {}
+    for c in cases:
+        alive = {m: by_key[c, m]["y_e_rmse"] for m in four if not by_key[c, m].get("diverged")}
+        if alive:
+            leaders.setdefault(numeral(min(alive, key=alive.get)), []).append(c)
+    if leaders:
+        text += "; of the survivors the smallest y_e RMSE is " + _and(
+            [f"{m}'s on {_and(cs)}" for m, cs in leaders.items()]
+        )
+    projected = "ndo-absc-projected"
+    runs = [by_key[c, projected] for c in cases if (c, projected) in by_key]
+    if runs and PROPOSED in failing:
+        survived = sum(not r.get("diverged") for r in runs)
+        text += f"; IV with the projected anti-windup remedy finishes {survived} of its {len(runs)}"
+    return text
+
+
 def realism_finding(out: Path) -> str | None:
-    """One sentence for the report's findings: what became of the ranking on the realistic cases."""
+    """One sentence for the report's findings: what became of the paper's four on the realistic cases."""
     pairs = realistic_cases(out)
     if not pairs:
         return None
     _, _, by_key = stored_metrics(out)
-    mc = finished_studies(out, "montecarlo")
-    parts = []
-    for case, ideal in pairs:
-        text = f"on {case} the y_e RMSE ranking is {ranking(by_key, case, 'y_e_rmse')}"
-        if ideal:
-            text += f" (ideal {ranking(by_key, ideal, 'y_e_rmse')})"
-        study = mc.get(case)
-        if study is not None and study.summary is not None:
-            s = study.summary
-            s = s[(s["point"] == 0) & (s["metric"] == "y_e_rmse")]
-            rates = ", ".join(f"{numeral(r['method'])} {r['failure_rate']:.0%}" for _, r in s.iterrows())
-            text += f"; over {study.runs} draws of {study.name} the failure rates are {rates}"
-        parts.append(text)
+    ideal = sorted({i for _, i in pairs if i})
+    text = vehicle_sentence(
+        by_key, [c for c, _ in pairs], finished_studies(out, "montecarlo"), "the realistic Table 1 vehicle"
+    )
+    if ideal:
+        best = _and([f"{ranking(by_key, i, 'y_e_rmse').split(' < ')[0]} on {i}" for i in ideal])
+        text += f" (on the ideal vehicle the smallest is {best})"
     slug_ = TITLE.lower().replace(" ", "-").replace("?", "")
-    return "; ".join(parts) + f" ([real vehicle](#{slug_}))."
+    return text + f" ([real vehicle](#{slug_}))."

@@ -30,6 +30,7 @@ from auvbench.report.realism import (
     run_status,
     study_table,
     tuned_blocks,
+    vehicle_sentence,
 )
 from auvbench.report.sweeps import sweep_blocks
 from auvbench.report.tables import stored_metrics
@@ -156,14 +157,14 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
 
 
 def remus_finding(out: Path) -> str | None:
-    """One sentence for the report's findings: the ranking on REMUS."""
+    """One sentence for the report's findings: what became of the paper's four on REMUS 100."""
     found = remus_cases(out)["closed"]
     if not found:
         return None
     _, _, by_key = stored_metrics(out)
-    parts = [f"on {case} the y_e RMSE ranking is {ranking(by_key, case, 'y_e_rmse')}" for case in found]
+    text = vehicle_sentence(by_key, found, finished_studies(out, "montecarlo"), "REMUS 100")
     anchor = TITLE.lower().replace(" ", "-").replace(":", "")
-    return "; ".join(parts) + f" (6-DOF, its published fins; [REMUS 100](#{anchor}))."
+    return text + f" ([REMUS 100](#{anchor}))."
 
 
 __all__ = ["TITLE", "numeral", "remus_blocks", "remus_cases", "remus_finding"]

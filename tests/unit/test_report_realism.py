@@ -161,3 +161,33 @@ def test_the_remedy_sentence_by_hand():
         "y_e_rmse II 0.8 < ndo-absc-projected 1.2; z_e_rmse II 0.2 < ndo-absc-projected 0.7 m."
     )
     assert remedy_sentence(Study("s", Path("x"), 10, None, "sc", ("los-ndobs",), ({},), summary)) is None
+
+
+def test_the_vehicle_finding_by_hand():
+    """I and IV fail (IV on one case only), III leads one case and II the other, the remedy finishes both."""
+    from auvbench.report.realism import vehicle_sentence
+
+    rec = {"y_e_rmse": 1.0}
+    by_key = {
+        ("a", "alos-bs"): {"diverged": True},
+        ("b", "alos-bs"): {"diverged": True},
+        ("a", "los-ndobs"): {"y_e_rmse": 2.0},
+        ("b", "los-ndobs"): {"y_e_rmse": 0.5},
+        ("a", "ilos-ndobs"): rec,
+        ("b", "ilos-ndobs"): rec,
+        ("a", "ndo-absc"): {"diverged": True},
+        ("b", "ndo-absc"): {"y_e_rmse": 3.0},
+        ("a", "ndo-absc-projected"): rec,
+        ("b", "ndo-absc-projected"): rec,
+    }
+    study = _study([(0, "alos-bs", None, True), (0, "ndo-absc", 1.0, False), (1, "alos-bs", None, True),
+                    (1, "ndo-absc", None, True)])  # fmt: skip
+    text = vehicle_sentence(by_key, ["a", "b"], {"a": study}, "V")
+    assert text == (
+        "On V (a, b) I fails every nominal run (100% of the 2 draws of s) and IV fails 1 of 2 nominal runs (50% of "
+        "the 2 draws of s); of the survivors the smallest y_e RMSE is III's on a and II's on b"
+    )
+    by_key["b", "ndo-absc"] = {"diverged": True}  # now IV fails both: the remedy is worth a word
+    assert vehicle_sentence(by_key, ["a", "b"], {}, "V").endswith(
+        "IV with the projected anti-windup remedy finishes 2 of its 2"
+    )
