@@ -172,6 +172,19 @@ def report_blocks(out: Path, figures=None) -> list[tuple[str, Any]]:
     return blocks
 
 
+EMPTY = ("-", "—", "·", "", "nan", "NaN", "None")
+
+
+def clean_table(df):
+    """A table as the report shows it: an undefined cell (NaN, None) as "—", and a column with nothing in
+    any row (every cell "-", "—", "·" or undefined) left out, but never the first (the rows' names)."""
+    import pandas as pd
+
+    cells = df.astype(object).where(pd.notna(df), "—")
+    empty = [c for c in cells.columns[1:] if all(str(v).strip() in EMPTY for v in cells[c])]
+    return cells.drop(columns=empty)
+
+
 def to_markdown(blocks) -> str:
     out, number = [], 0
     for kind, value in blocks:
@@ -184,7 +197,7 @@ def to_markdown(blocks) -> str:
         elif kind == "toc":
             out.append("Contents: " + " · ".join(f"[{title}](#{anchor})" for title, anchor in value))
         elif kind == "table":
-            cells = value.map(lambda v: v.replace("|", "\\|") if isinstance(v, str) else v)
+            cells = clean_table(value).map(lambda v: v.replace("|", "\\|") if isinstance(v, str) else v)
             out.append(cells.to_markdown(index=False))  # a | inside a cell would end it
         elif kind == "figure":
             number += 1
@@ -216,7 +229,7 @@ _VERDICT_CLASS = {HELD: "held", NOT_HELD: "not-held", TIE: "tie", IV_FAILED: "fa
 
 
 def _table_html(df) -> str:
-    text = df.to_html(index=False, border=0, classes="t", escape=True)
+    text = clean_table(df).to_html(index=False, border=0, classes="t", escape=True)
     for verdict, cls in _VERDICT_CLASS.items():
         text = text.replace(f"<td>{verdict}</td>", f'<td class="{cls}">{verdict}</td>')
     return text
@@ -238,7 +251,7 @@ def to_html(blocks, root: Path) -> str:
     from auvbench.core.errors import ResultsError
     from auvbench.core.io import read_bytes
 
-    body, gallery, number = [], [], 0
+    body, gallery, number, ids = [], [], 0, {}
 
     def close_gallery() -> None:
         if gallery:
@@ -249,7 +262,9 @@ def to_html(blocks, root: Path) -> str:
         if kind != "image":
             close_gallery()
         if kind in ("h1", "h2", "h3"):
-            body.append(f'<{kind} id="{slug(value)}">{_html.escape(value)}</{kind}>')
+            ids[slug(value)] = ids.get(slug(value), 0) + 1  # a repeated heading: -2, -3, ... (ids stay unique)
+            anchor = slug(value) + (f"-{ids[slug(value)]}" if ids[slug(value)] > 1 else "")
+            body.append(f'<{kind} id="{anchor}">{_html.escape(value)}</{kind}>')
         elif kind == "p":
             body.append(f"<p>{inline_html(value)}</p>")
         elif kind == "list":

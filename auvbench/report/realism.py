@@ -325,7 +325,7 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
         blocks += [("h3", "Can the vehicle follow the path?"), ("list", items)]
     claims: list[dict[str, Any]] = []
     for case, ideal in pairs:
-        blocks.append(("h3", f"{case} beside {ideal or 'no ideal case'}: nominal runs"))
+        blocks.append(("h3", f"{case}: nominal runs" + (f" beside {ideal} (ideal vehicle)" if ideal else "")))
         blocks.append(("table", _nominal_table(out, case, ideal, by_key)))
         ranks = [f"{key}: realistic {ranking(by_key, case, key)}" for key in KEYS]
         if ideal:

@@ -159,3 +159,22 @@ def test_the_win_rates_are_the_paired_draws_of_the_study(out):
     for _, values in panels:
         for share, lo, hi, n in values.values():
             assert 0 < n <= 12 and lo <= share <= hi and 0 <= lo <= hi <= 1
+
+
+def test_a_table_shows_no_undefined_cell_and_no_empty_column():
+    import pandas as pd
+
+    from auvbench.report.document import clean_table
+
+    df = pd.DataFrame({"method": ["a", "b"], "x": [1.0, float("nan")], "empty": ["-", "—"], "dots": ["·", None]})
+    got = clean_table(df)
+    assert list(got.columns) == ["method", "x"] and list(got["x"]) == [1.0, "—"]
+    names = pd.DataFrame({"case": ["-", "-"], "v": [1, 2]})
+    assert list(clean_table(names).columns) == ["case", "v"]  # the first column stays, whatever it holds
+
+
+def test_repeated_headings_get_unique_ids():
+    from auvbench.report.document import to_html
+
+    text = to_html([("h3", "Figures"), ("p", "x"), ("h3", "Figures")], Path("."))
+    assert 'id="figures"' in text and 'id="figures-2"' in text

@@ -283,9 +283,9 @@ def fig_angle_estimates(trajs: dict, case: str, ctx: dict | None = None):
         elif np.any(df["alpha_hat"].to_numpy() != 0.0) or np.any(df["beta_hat"].to_numpy() != 0.0):
             _draw(rows[0], t, np.degrees(df["alpha_hat"].to_numpy()), label=label(m), **st[m])
             _draw(rows[1], t, np.degrees(df["beta_hat"].to_numpy()), label=label(m), **st[m])
-    title = f"{case}: angle-of-attack and crab-angle estimates"
+    title = (f"{case}: angle-of-attack and crab-angle estimates\n"
+             r"($\hat\alpha$ converges to $-\alpha$ of eq. 7: the paper's sign slip)")  # fmt: skip
     _finish(fig, rows, [r"$\hat\alpha$ vs $-\alpha$ (deg)", r"$\hat\beta$ vs $\beta$ (deg)"], title, ctx)
-    fig.text(0.01, 0.995, r"$\hat\alpha$ converges to $-\alpha$ of eq. 7 (the paper's sign slip)", fontsize=7, va="top")
     return fig
 
 

@@ -38,6 +38,7 @@ WAYPOINT = {"marker": "s", "s": 28, "facecolors": "none", "edgecolors": "black",
 SWITCH = {"color": "0.45", "linestyle": ":", "linewidth": 0.8}
 FORMATS = ("png", "pdf", "svg")
 PNG_DPI = 300  # print resolution
+LEGEND_CHARS = 120  # characters of legend text (8 pt) across a 7.2-in figure, labels and their handles included
 T_START = 10.0  # s: the start-up transient is drawn in its own panel, before this time
 
 plt.rcParams.update({"mathtext.fontset": "dejavusans", "axes.titlesize": 9, "axes.labelsize": 9})
@@ -80,7 +81,8 @@ def legend(fig, axes) -> None:
                 labels.append(lab)
     if not labels:
         return
-    rows = -(-len(labels) // 5)
+    fit = max(1, min(5, LEGEND_CHARS // (max(len(lab) for lab in labels) + 6)))  # columns that fit the width
+    rows = -(-len(labels) // fit)
     fig.legend(handles, labels, loc="outside lower center", ncols=-(-len(labels) // rows), frameon=False, fontsize=8)
 
 
