@@ -7,7 +7,7 @@ Importing this package registers ``auvbench/PathFollowing-v0``::
     env = gymnasium.make("auvbench/PathFollowing-v0", scenario="remus-case2")
 
 The environment is :class:`auvbench.gym.env.PathFollowingEnv`; its observation, action and reward are
-documented there and in the README. ``gymnasium.make_vec(ENV_ID, num_envs=64, ...)`` gives
+documented there and in docs/tutorial.md. ``gymnasium.make_vec(ENV_ID, num_envs=64, ...)`` gives
 :class:`auvbench.gym.vector.PathFollowingVectorEnv`, every sub-environment stepped in one compiled call.
 """
 

@@ -66,8 +66,8 @@ def contender_blocks(out: Path) -> list[tuple[str, Any]]:
                 f"only the guidance, so IV's bounded ALOS (`{IV_BOUNDED}`) against it compares the guidance laws "
                 "alone. MSS's autopilots have no anti-windup: remus-case2 starts about 60° off its path, the "
                 "heading integral winds up while the rudder is at its limit and REMUS circles before it settles "
-                "(README, the contenders), so that study judges the start as much as the tracking; "
-                "remus-mss-waypoints starts on its path.",
+                "(docs/formats.md, the contenders' method files), so that study judges the start as much as the "
+                "tracking; remus-mss-waypoints starts on its path.",
             ),
         )
     return blocks

@@ -1,6 +1,6 @@
 """What breaks which method: a realistic scenario's realism factors switched on one at a time (issue 24).
 
-A realistic scenario changes three things from the paper's setting (README, "Does the ranking survive a real
+A realistic scenario changes three things from the paper's setting (docs/findings.md, "Does the ranking survive a real
 vehicle?"): the vehicle's propeller and fins (**A**ctuators), the controller sampled at ``control.rate_hz``
 (**S**ampling) and the **N**avigation errors of ``sensors:``. :func:`configurations` lists the runs that
 attribute a result to them: the ideal case, each factor alone, each pair, all three (the scenario as it is);
