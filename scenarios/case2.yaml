@@ -6,7 +6,7 @@ path:
   half_period: 50.0
   slope: 0.1
   s_range: [0.0, 100.0]
-current:                 # eq 39 (u_cx, v_cy, w_cz), applied in the earth frame like case 1 (SPEC §7)
+current:                 # eq 39 (u_cx, v_cy, w_cz), applied in the earth frame like case 1 (docs/model.md §7)
   u:
     - {start: 0.0,   terms: [{kind: sin, a: 0.2,  omega: 0.3}]}
     - {start: 100.0, terms: [{kind: cos, a: 0.3,  omega: 0.5}]}

@@ -32,8 +32,8 @@ duration: 300.0          # s (the paper gives none; its figures span 300 s)
 dt: 0.01                 # s, fixed RK4 step
 output_interval: 0.1     # s, stored trajectory rows (metrics use every step)
 metrics:
-  window_start: 0.0      # SPEC §8: the start-up transient is included
-limits:                  # a run that passes any of these has failed (SPEC §8)
+  window_start: 0.0      # docs/model.md §8: the start-up transient is included
+limits:                  # a run that passes any of these has failed (docs/model.md §8)
   cross_track: 50.0      # m
   vertical: 50.0         # m
   pitch_deg: 85.0        # deg

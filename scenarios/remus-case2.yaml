@@ -19,7 +19,7 @@ path:
   half_period: 300.0     # -m remus-turn`); eq 37's tightest bend is 5.1 m, scaled by 6 it is 30.6 m, about
   slope: 0.1             # 8 deg of rudder (5 deg gives 40 m)
   s_range: [0.0, 600.0]
-current:                 # eq 39 (u_cx, v_cy, w_cz), applied in the earth frame like case 1 (SPEC §7)
+current:                 # eq 39 (u_cx, v_cy, w_cz), applied in the earth frame like case 1 (docs/model.md §7)
   u:
     - {start: 0.0,   terms: [{kind: sin, a: 0.2,  omega: 0.3}]}
     - {start: 100.0, terms: [{kind: cos, a: 0.3,  omega: 0.5}]}

@@ -17,8 +17,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 #: The files whose snippets run, in this order, in one sandbox (the tutorial's steps build on each other).
-DOCS = [README, *(ROOT / "docs" / f"{name}.md" for name in ("findings", "reference", "formats", "tutorial", "speed",
-                                                              "development"))]  # fmt: skip
+DOCS = [README, *(ROOT / "docs" / f"{name}.md" for name in ("model", "findings", "reference", "formats", "tutorial",
+                                                              "speed", "development"))]  # fmt: skip
 FENCE = re.compile(r"(<!-- readme-test: skip: [^>]*-->\n)?```(\w+)\n(.*?)\n```", re.S)
 FILE_HEADER = re.compile(r"# ([\w./-]+\.(?:py|yaml))\n")
 

@@ -11,7 +11,7 @@ TWO_PI = 2.0 * math.pi
 
 @kernel
 def wrap(a: float) -> float:
-    """Wrap an angle into [-pi, pi) (SPEC §3: every yaw difference is wrapped).
+    """Wrap an angle into [-pi, pi) (docs/model.md §3: every yaw difference is wrapped).
 
     An angle already in range is returned exactly; one a few turns out is moved by whole turns (cheaper than
     a floating modulo, and exact in the common case); far-out angles take the modulo.

@@ -1,4 +1,4 @@
-"""Path-following metrics of SPEC §8: MAE and RMSE of the errors, peak inputs, and their accumulators.
+"""Path-following metrics of docs/model.md §8: MAE and RMSE of the errors, peak inputs, and their accumulators.
 
 The engine accumulates sums at every integration step (so the metrics never depend on how densely the
 trajectory is stored) into the slots named by :data:`ACC`; :func:`from_accumulators` turns them into the
@@ -57,13 +57,13 @@ ACTUATOR_METRIC_KEYS = tuple(
 
 
 def mae(e) -> float:
-    """Mean absolute error, mean |e| (SPEC §8)."""
+    """Mean absolute error, mean |e| (docs/model.md §8)."""
     e = np.asarray(e, dtype=float)
     return float(np.mean(np.abs(e)))
 
 
 def rmse(e) -> float:
-    """Root-mean-square error, sqrt(mean e^2) (SPEC §8), scaled by max |e| so tiny errors do not underflow."""
+    """Root-mean-square error, sqrt(mean e^2) (docs/model.md §8), scaled by max |e| so tiny errors do not underflow."""
     e = np.asarray(e, dtype=float)
     peak = float(np.max(np.abs(e)))
     if peak == 0.0 or not math.isfinite(peak):

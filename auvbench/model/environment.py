@@ -6,7 +6,7 @@ Time t inside a term is absolute simulation time, as the paper writes it.
 
 The engine evaluates a schedule at the time of an RK4 stage but picks the piece from the step's midpoint
 (``t_piece``), so that a step that ends exactly on a switch time uses the piece it started in: no step
-straddles a switch (SPEC §7; the scenario loader rejects a dt that does not divide the switch times).
+straddles a switch (docs/model.md §7; the scenario loader rejects a dt that does not divide the switch times).
 """
 
 from __future__ import annotations

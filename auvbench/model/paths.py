@@ -2,7 +2,7 @@
 
 A path is a type code and a small parameter vector (plain floats, so a compiled engine can use it). The
 registry :data:`PATH_TYPES` maps the names used in scenario files to codes and parameter names; the
-parameter s is not arc length in general, so the rates per unit arc length divide by |p'(s)| (SPEC §2).
+parameter s is not arc length in general, so the rates per unit arc length divide by |p'(s)| (docs/model.md §2).
 """
 
 from __future__ import annotations
@@ -152,7 +152,7 @@ def frame_angles(x1: float, y1: float, z1: float):
 
 @kernel
 def frame_rates(x1: float, y1: float, z1: float, x2: float, y2: float, z2: float):
-    """Rates of the path frame per unit arc length (c_f, c_u) and the speed |p'(s)|, eq. (6) and SPEC §2.
+    """Rates of the path frame per unit arc length (c_f, c_u) and the speed |p'(s)|, eq. (6) and docs/model.md §2.
 
     c_u = (d psi_f/ds)/|p'| and c_f = (d theta_f/ds)/|p'|, so that psi_f' = c_u u_F and theta_f' = c_f u_F
     when the virtual target moves with s' = u_F/|p'|.
@@ -168,7 +168,7 @@ def frame_rates(x1: float, y1: float, z1: float, x2: float, y2: float, z2: float
 
 FRAME_STANDARD = 0
 FRAME_PAPER_EQ8 = 1
-#: Variant `frame` of SPEC §2: names used in method files -> engine codes.
+#: Variant `frame` of docs/model.md §2: names used in method files -> engine codes.
 FRAMES = {"standard": FRAME_STANDARD, "paper-eq8": FRAME_PAPER_EQ8}
 
 
@@ -190,7 +190,7 @@ def position_error(frame: int, ct: float, st: float, cp: float, sp: float, dx: f
 
     (ct, st, cp, sp) are cos and sin of theta_f and psi_f (:func:`frame_axes`). ``frame`` selects R1:
     FRAME_STANDARD is (R_z(psi_f) R_y(theta_f))^T, whose first row is the path tangent; FRAME_PAPER_EQ8 is the
-    matrix exactly as eq. (8) prints it (SPEC §2 variant `frame`).
+    matrix exactly as eq. (8) prints it (docs/model.md §2 variant `frame`).
     """
     if frame == FRAME_STANDARD:
         xe = cp * ct * dx + sp * ct * dy - st * dz

@@ -1,7 +1,7 @@
 """User-defined control laws: `controller: {type: python, entry: "package.module:factory"}` in a method file,
 or a method file registered by an installed package under the entry-point group ``auvbench.methods``.
 
-The contract (see the README's tutorial, and tests/fixtures/auvbench_pid for a worked example):
+The contract (see docs/tutorial.md, and tests/fixtures/auvbench_pid for a worked example):
 
 ``factory(params: dict, vehicle: auvbench.model.vehicle.Vehicle) -> law``, where ``params`` is the method file's
 ``controller.params`` mapping and ``vehicle`` the controller's nominal model (Table 1 and m1..m5). The law:

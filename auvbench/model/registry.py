@@ -162,7 +162,7 @@ SGN_VARIANTS = {"tanh": SGN_TANH, "sign": SGN_SIGN}
 class Backstepping(LawSpec):
     """backstepping sliding mode, eqs (15), (20)-(35)"""
 
-    # SPEC §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none)
+    # docs/model.md §6: gains shared by the four methods (a faithful, untuned baseline; the paper gives none)
     type: Literal["backstepping"]
     observer: Annotated[bool, To(shared=True, absent=False)] = True  # the NDO of eqs (20)-(22)
     k_b: Annotated[float, GAIN] = 1.0  # eq. (15)

@@ -1,4 +1,4 @@
-"""The 5-DOF AUV: Table 1 parameters, derived masses, damping, and eqs (3)-(4) with SPEC §1's typo fixes.
+"""The 5-DOF AUV: Table 1 parameters, derived masses, damping, and eqs (3)-(4) with docs/model.md §1's typo fixes.
 
 Every function here works on plain floats so that the same code can serve an interpreted and a compiled
 engine. Angles are in radians, z points down, velocities are relative to the water.
@@ -18,7 +18,7 @@ TABLE1_FIELDS = tuple(
 
 
 class Vehicle(NamedTuple):
-    """Table 1 parameters plus the derived masses m1..m5 of SPEC §1 (build it with :func:`make_vehicle`).
+    """Table 1 parameters plus the derived masses m1..m5 of docs/model.md §1 (build it with :func:`make_vehicle`).
 
     A NamedTuple of floats: immutable, cheap to pass, and understood by numba.
     """
@@ -52,7 +52,7 @@ class Vehicle(NamedTuple):
 
 
 def make_vehicle(**table1: float) -> Vehicle:
-    """Vehicle from the 21 Table 1 entries, with the derived masses of SPEC §1 (after eq. 4)."""
+    """Vehicle from the 21 Table 1 entries, with the derived masses of docs/model.md §1 (after eq. 4)."""
     missing = [k for k in TABLE1_FIELDS if k not in table1]
     extra = [k for k in table1 if k not in TABLE1_FIELDS]
     if missing or extra:
@@ -68,7 +68,7 @@ def make_vehicle(**table1: float) -> Vehicle:
     )
 
 
-#: What makes a Table 1 vehicle physical (SPEC §1): positive mass, length, weight and inertias; positive
+#: What makes a Table 1 vehicle physical (docs/model.md §1): positive mass, length, weight and inertias; positive
 #: effective masses m1..m5 (label, entry, added-mass entry); and dissipative damping (<= 0, Fossen's sign).
 POSITIVE = ("m", "L", "G", "I_yy", "I_zz")
 EFFECTIVE = (
@@ -121,7 +121,7 @@ def table1_of(veh: Vehicle) -> dict[str, float]:
 
 @kernel
 def damping(veh: Vehicle, u_r: float, v_r: float, w_r: float, q: float, r: float):
-    """Nonlinear damping d1..d5 after eq. (4), on the relative velocities (SPEC §1)."""
+    """Nonlinear damping d1..d5 after eq. (4), on the relative velocities (docs/model.md §1)."""
     d1 = -veh.X_u - veh.X_uu * abs(u_r)
     d2 = -veh.Y_v - veh.Y_vv * abs(v_r)
     d3 = -veh.Z_w - veh.Z_ww * abs(w_r)
@@ -132,7 +132,7 @@ def damping(veh: Vehicle, u_r: float, v_r: float, w_r: float, q: float, r: float
 
 @kernel
 def model_terms(veh: Vehicle, theta: float, u_r: float, v_r: float, w_r: float, q: float, r: float):
-    """The known dynamics f1, f2, f3 of the actuated channels, eq. (21) with SPEC §1's fixes.
+    """The known dynamics f1, f2, f3 of the actuated channels, eq. (21) with docs/model.md §1's fixes.
 
     f2 uses m z_g for the coupling and the restoring moment z_g G sin(theta) in N m (the paper's m2 z_g and
     m4 M_g are typos). Returns (f1 [N], f2 [N m], f3 [N m]).
@@ -154,7 +154,7 @@ def kinematics(theta, psi, u_r, v_r, w_r, q, r, cu, cv, cw):
     """Earth-frame position and attitude rates, eq. (3); (cu, cv, cw) is the earth-frame current [m/s].
 
     Returns (xdot, ydot, zdot, thetadot, psidot). psidot = r / cos(theta) is singular at |theta| = 90 deg,
-    which is why the engine stops a run at |theta| = 85 deg (SPEC §8).
+    which is why the engine stops a run at |theta| = 85 deg (docs/model.md §8).
     """
     ct, st = math.cos(theta), math.sin(theta)
     cp, sp = math.cos(psi), math.sin(psi)
@@ -166,7 +166,7 @@ def kinematics(theta, psi, u_r, v_r, w_r, q, r, cu, cv, cw):
 
 @kernel
 def kinetics(veh: Vehicle, theta, u_r, v_r, w_r, q, r, X, Y, Z, M, N, tdu, tdv, tdw, tdq, tdr):
-    """Relative-velocity accelerations, eq. (4) with SPEC §1's fixes.
+    """Relative-velocity accelerations, eq. (4) with docs/model.md §1's fixes.
 
     X, M, N are the inputs X_tau [N], M_tau, N_tau [N m]; Y, Z the side forces [N] of the vehicle's fins (0
     with ideal actuators: eq. 4 has no sway or heave input); td* are the disturbances, as accelerations

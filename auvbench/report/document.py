@@ -44,7 +44,7 @@ def slug(title: str) -> str:
 
 
 def _provenance(out: Path, case: str):
-    """Per method: config hash, SPEC variants, window and step, peak inputs (a DataFrame)."""
+    """Per method: config hash, model variants (docs/model.md), window and step, peak inputs (a DataFrame)."""
     import pandas as pd
 
     _, methods, by_key = stored_metrics(out)

@@ -58,7 +58,8 @@ def _torque(out: Path, by_key) -> str | None:
         return None
     limits = read_manifest(out, *next(iter(by_key)))["scenario_config"]["vehicle"].get("actuator_limits")
     text = (
-        f"with SPEC's shared gains every method asks for a start-up yaw torque of {min(peaks):.0f}-{max(peaks):.0f} N m"
+        "with the shared untuned gains (docs/model.md §6) every method asks for a start-up yaw torque of "
+        f"{min(peaks):.0f}-{max(peaks):.0f} N m"
     )
     if limits:
         low, high = min(peaks) / limits["N"], max(peaks) / limits["N"]

@@ -12,13 +12,13 @@ key                meaning
 scenario, method   names of the run's scenario and method
 x_e_mae ...        MAE and RMSE of x_e, y_e, z_e [m] over the window (null if the run failed)
 peak_X/M/N         peak |X_tau| [N], |M_tau|, |N_tau| [N m] over the window (null if failed)
-diverged           true if the run failed (non-finite state, pitch limit, error limits; SPEC §8)
+diverged           true if the run failed (non-finite state, pitch limit, error limits; docs/model.md §8)
 t_diverged         time of the failure [s], or null
 failure            why the run failed, or null
 window_start/end   the metrics window [s]; every integration step inside it counts, both ends included
 n_samples          number of steps that entered the metrics
 dt                 the RK4 step [s]
-frame, sgn         the SPEC variants the method used
+frame, sgn         the model variants (docs/model.md) the method used
 config_hash        sha256 of the resolved scenario and method configuration (see manifest.json)
 =================  ==============================================================================
 """

@@ -61,7 +61,7 @@ class Problem(NamedTuple):
     path_prm: tuple  # the path's parameters (paths.pack_params)
     cf_max: float
     cu_max: float
-    y_max: float  # failure limits (SPEC §8)
+    y_max: float  # failure limits (docs/model.md §8)
     z_max: float
     theta_max: float
     actuation: int  # actuators.IDEAL or actuators.FINS
@@ -110,7 +110,7 @@ def force_controller(y, X, E, dX, sig, pr: Problem, mp: MethodParams, T: float):
     xe, ye, ze, theta_f, psi_f, speed, theta_d, psi_d, theta_e, psi_e, d_theta, d_psi = guidance_stage(y, X, dX, pr, mp)
     theta_d, psi_d = references(X, dX, theta_d, psi_d, mp, T)
 
-    # Kinematic control, eq. (15), with the command filters of SPEC §4.
+    # Kinematic control, eq. (15), with the command filters of docs/model.md §4.
     U_r = relative_speed(u, v, w)
     u_F = virtual_target_speed(cp.k_b, cp.k_1, U_r, psi_e, theta_e, xe)
     theta_d_dot = filter_rate(theta_d - X[ix.xi_theta], cp.T_f, T)

@@ -3,7 +3,7 @@ states.
 
 The fixed-step loop is written once, :func:`march`, for the scalar engine here and the lanes engine
 (:mod:`auvbench.sim.lanes`), which run it with hooks of their own: metrics accumulate at every step, the
-trajectory is stored every ``every`` steps, and a step that fails the checks of SPEC §8 ends the run. It
+trajectory is stored every ``every`` steps, and a step that fails the checks of docs/model.md §8 ends the run. It
 integrates whatever its ``STAGE`` evaluates, and calls ``SAMPLE`` before each step (sampled control: the
 discrete update, measurement and control of a sample); :func:`specialise` makes a copy of the scalar run
 around other hooks (the sampled closed loop here, the user-law loops of :mod:`auvbench.sim.external`). The
@@ -139,7 +139,7 @@ FAIL_REASONS = {
 
 @kernel
 def failure(X, sig, pr: Problem) -> int:
-    """The SPEC §8 check of one step: FAIL_NONE, or why the run has failed."""
+    """The docs/model.md §8 check of one step: FAIL_NONE, or why the run has failed."""
     # x * 0 is 0 for a finite x and NaN for an infinite or NaN one: one test for all the values
     probe = 0.0
     for j in range(X.shape[0]):
@@ -153,7 +153,7 @@ def failure(X, sig, pr: Problem) -> int:
 
 @kernel
 def limit_failure(X, sig, pr: Problem) -> int:
-    """The limits of SPEC §8 on finite values: FAIL_NONE, or which limit the step broke."""
+    """The limits of docs/model.md §8 on finite values: FAIL_NONE, or which limit the step broke."""
     if abs(X[ix.theta]) >= pr.theta_max:
         return FAIL_PITCH
     if abs(sig[sx.y_e]) > pr.y_max:
@@ -165,7 +165,7 @@ def limit_failure(X, sig, pr: Problem) -> int:
 
 @kernel
 def accumulate(acc, sig) -> None:
-    """Add one step's signals to the metric accumulators (metrics.ACC; SPEC §8)."""
+    """Add one step's signals to the metric accumulators (metrics.ACC; docs/model.md §8)."""
     acc[A_N] += 1.0
     for a_abs, a_sq, s in ((A_XE_ABS, A_XE_SQ, sx.x_e), (A_YE_ABS, A_YE_SQ, sx.y_e), (A_ZE_ABS, A_ZE_SQ, sx.z_e)):
         acc[a_abs] += abs(sig[s])
@@ -290,7 +290,7 @@ def march(X, dt: float, n_steps: int, tab: env.ScheduleTable, piece, ws: Workspa
 
     Each step first calls ``SAMPLE(n, X, E, sig0, problem, ctx)``; each stage of it then calls
     ``STAGE(t, X, E, dX, sig, problem, ctx)``, which writes the state derivative dX and the signals. After
-    the first stage (f at the step's own point) ``BOOK`` checks the step (SPEC §8), stores its row when due and
+    the first stage (f at the step's own point) ``BOOK`` checks the step (docs/model.md §8), stores its row when due and
     accumulates its metrics; a failure ends the run. The schedules' pieces are those in force at a step's
     midpoint (no step straddles a switch), and the environment is evaluated once per distinct stage time.
     The scalar engine runs it with the hooks above; the lanes engine (:mod:`auvbench.sim.lanes`) with hooks
@@ -423,7 +423,7 @@ def resume_sampled(inp: EngineInputs, ctx: Sampled) -> EngineOutput:
 
 def initialise(X0, pr: Problem, tab: env.ScheduleTable, mp: MethodParams, T: float = 0.0) -> None:
     """Complete an initial state in place: filters (and a LOS observer) start at the t = 0 commands, NDO states
-    at -p(x(0)) (SPEC §4-5), with p's gain that of control period T (0: continuous;
+    at -p(x(0)) (docs/model.md §4-5), with p's gain that of control period T (0: continuous;
     auvbench.model.control.discrete), so that tau_hat(0) = 0.
 
     ``X0`` holds the plant state and zeros. The signals at t = 0 come from zero-step runs, so no second

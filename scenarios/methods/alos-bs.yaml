@@ -6,8 +6,8 @@ guidance:
   k_ct: 1.0
   k_cu: 1.0
 controller:
-  type: backstepping     # eqs 15, 20-35; the other gains take SPEC §6's shared defaults
-  observer: false        # every tau_hat = 0; the sliding term stays (SPEC §5)
+  type: backstepping     # eqs 15, 20-35; the other gains take docs/model.md §6's shared defaults
+  observer: false        # every tau_hat = 0; the sliding term stays (docs/model.md §5)
 variants:
   frame: standard        # R1 of eq 8: standard | paper-eq8
   sgn: tanh              # sgn(x) ~ tanh(x/epsilon) | sign

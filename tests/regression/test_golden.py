@@ -28,7 +28,7 @@ def test_metrics_match_golden(paper_runs, case, method):
 @pytest.mark.parametrize("case", CASES)
 @pytest.mark.parametrize("method", PAPER_METHODS)
 def test_fidelity_to_the_paper_is_within_an_order_of_magnitude(paper_runs, case, method):
-    """Loose on purpose: it measures reproduction, not drift (SPEC §9 expects partial agreement).
+    """Loose on purpose: it measures reproduction, not drift (docs/model.md §9 expects partial agreement).
 
     A unit slip, a sign error in a guidance law or a diverging loop would put a cell off by far more than
     a factor of 10; the honest deviations are reported by `auvbench table --paper`.

@@ -1,4 +1,4 @@
-"""Kinematic control (eq 15), filters (SPEC §4), NDO and dynamic control (eqs 19-35)."""
+"""Kinematic control (eq 15), filters (docs/model.md §4), NDO and dynamic control (eqs 19-35)."""
 
 import math
 

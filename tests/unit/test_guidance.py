@@ -1,4 +1,4 @@
-"""Guidance laws: eqs (11), (12), (16), LOS and ILOS of SPEC §3."""
+"""Guidance laws: eqs (11), (12), (16), LOS and ILOS of docs/model.md §3."""
 
 import math
 

@@ -13,7 +13,7 @@ from auvbench.model.control.dynamic import ndo_estimate, ndo_rate
 from auvbench.model.control.kinematic import filter_rate
 from auvbench.runs.runner import run
 
-T, T_F = 0.1, 0.05  # 10 Hz control, SPEC §6's filter time constant
+T, T_F = 0.1, 0.05  # 10 Hz control, docs/model.md §6's filter time constant
 
 
 def test_zoh_gain_is_the_exact_recursion_and_its_continuous_limit():

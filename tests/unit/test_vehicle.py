@@ -1,4 +1,4 @@
-"""Eqs (3)-(4) and the derived quantities of SPEC §1, against hand-computed values."""
+"""Eqs (3)-(4) and the derived quantities of docs/model.md §1, against hand-computed values."""
 
 import math
 
@@ -72,7 +72,7 @@ def test_kinetics_coupling_terms(table1):
 
 
 def test_kinetics_restoring_moment_in_newton_metres(table1):
-    # SPEC §1: M_g = z_g G sin(theta) is a moment divided by m4 like the others.
+    # docs/model.md §1: M_g = z_g G sin(theta) is a moment divided by m4 like the others.
     qdot = kinetics(table1, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)[3]
     assert qdot == pytest.approx(-0.02 * 347.9 * math.sin(0.1) / 8.42)
 

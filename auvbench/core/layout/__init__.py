@@ -21,12 +21,12 @@ STATE_TABLE = (
     ("w_r", "m/s", "heave velocity relative to the water"),
     ("q", "rad/s", "pitch rate"),
     ("r", "rad/s", "yaw rate"),
-    ("s", "-", "path parameter of the virtual target, s' = u_F/|p'(s)| (SPEC §2)"),
+    ("s", "-", "path parameter of the virtual target, s' = u_F/|p'(s)| (docs/model.md §2)"),
     ("alpha_hat", "rad", "ALOS angle-of-attack estimate, eq. (16)"),
     ("beta_hat", "rad", "ALOS crab-angle estimate, eq. (16)"),
-    ("y_i", "m", "ILOS integral state, horizontal (SPEC §3)"),
+    ("y_i", "m", "ILOS integral state, horizontal (docs/model.md §3)"),
     ("z_i", "m", "ILOS integral state, vertical"),
-    ("xi_theta", "rad", "command filter of theta_d (SPEC §4)"),
+    ("xi_theta", "rad", "command filter of theta_d (docs/model.md §4)"),
     ("xi_psi", "rad", "command filter of psi_d"),
     ("xi_q", "rad/s", "command filter of q_d"),
     ("xi_r", "rad/s", "command filter of r_d"),
@@ -66,7 +66,7 @@ N_CONTENDER_STATES = len(STATES)
 PLANT_STATES = STATES[: STATES.index("r") + 1]
 
 # The flat names of earlier versions (IX, ..., S_YE, ...), kept for the user laws written against them
-# (README, "Compare your own law"); auvbench itself reads ix and sx.
+# (docs/tutorial.md, "Compare your own law"); auvbench itself reads ix and sx.
 IX = STATES.index("x")
 IY = STATES.index("y")
 IZ = STATES.index("z")
@@ -109,15 +109,15 @@ SIGNAL_TABLE = (
     ("psi_f", "rad", "path-frame yaw, eq. (5)"),
     ("theta_d", "rad", "desired pitch (guidance)"),
     ("psi_d", "rad", "desired yaw (guidance)"),
-    ("theta_e", "rad", "estimated pitch error angle (SPEC §3)"),
-    ("psi_e", "rad", "estimated yaw error angle (SPEC §3)"),
+    ("theta_e", "rad", "estimated pitch error angle (docs/model.md §3)"),
+    ("psi_e", "rad", "estimated yaw error angle (docs/model.md §3)"),
     ("delta_theta", "m", "look-ahead distance in use, pitch"),
     ("delta_psi", "m", "look-ahead distance in use, yaw"),
     ("U_r", "m/s", "speed through the water"),
     ("u_F", "m/s", "virtual-target speed, eq. (15)"),
     ("q_d", "rad/s", "virtual pitch rate, eq. (15)"),
     ("r_d", "rad/s", "virtual yaw rate, eq. (15)"),
-    ("theta_d_dot", "rad/s", "filtered derivative of theta_d (SPEC §4)"),
+    ("theta_d_dot", "rad/s", "filtered derivative of theta_d (docs/model.md §4)"),
     ("psi_d_dot", "rad/s", "filtered derivative of psi_d"),
     ("q_d_dot", "rad/s^2", "filtered derivative of q_d"),
     ("r_d_dot", "rad/s^2", "filtered derivative of r_d"),

@@ -1,4 +1,4 @@
-"""Ideal actuators: the commanded forces and moments, with symmetric saturation (SPEC §5) and rate limits
+"""Ideal actuators: the commanded forces and moments, with symmetric saturation (docs/model.md §5) and rate limits
 (a first-order actuator with bounded slew) when a method declares them."""
 
 from __future__ import annotations

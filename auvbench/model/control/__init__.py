@@ -1,7 +1,7 @@
 """Controllers: kinematic (eq. 15) and dynamic (eqs 20-35) backstepping, the NDO, and input schedules.
 
 The controllers are declared in :mod:`auvbench.model.registry` (:data:`CONTROLLERS`: each one's engine code
-and its parameters, a pydantic model with SPEC §6's defaults, from which the engine record
+and its parameters, a pydantic model with docs/model.md §6's defaults, from which the engine record
 :data:`ControlParams` is generated); :func:`dynamic_inputs` evaluates the law a record names. A new
 controller is one file with its equations, its class and entry in the registry, and its branch in
 :func:`dynamic_inputs`.

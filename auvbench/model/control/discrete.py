@@ -5,7 +5,7 @@ A first-order law x' = a (c - x) run at period T on a held input c has the exact
 x_{k+1} = e^(-aT) x_k + (1 - e^(-aT)) c_k. Written as x_{k+1} = x_k + T g (c_k - x_k), its mean slope over the
 period is g (c_k - x_k) with g = (1 - e^(-aT))/T: the law itself with its gain a replaced by g. So the sampled
 controller runs the continuous formulas with that gain and advances every state by forward Euler,
-x += T x', and what a law reports as its derivative (a command filter's xi', eq. SPEC §4) is then exactly the
+x += T x', and what a law reports as its derivative (a command filter's xi', eq. docs/model.md §4) is then exactly the
 slope of its own update. For the NDO of eqs (22)/(27)/(32), replacing h by g everywhere makes
 tau_hat_{k+1} = e^(-hT) tau_hat_k + (1 - e^(-hT)) ((x_{k+1} - x_k)/T - (f_k + tau_k)/m): the exact
 zero-order hold of tau_hat' = h (d - tau_hat) for the mean disturbance of the period, unbiased while the vehicle

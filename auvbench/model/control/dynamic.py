@@ -5,14 +5,14 @@ from __future__ import annotations
 import math
 
 from auvbench.core.jit import kernel
-from auvbench.model.registry import SGN_SIGN, SGN_TANH, SGN_VARIANTS  # variant `sgn` of SPEC §5
+from auvbench.model.registry import SGN_SIGN, SGN_TANH, SGN_VARIANTS  # variant `sgn` of docs/model.md §5
 
 __all__ = ["SGN_SIGN", "SGN_TANH", "SGN_VARIANTS"]
 
 
 @kernel
 def smooth_sign(x: float, variant: int, eps: float) -> float:
-    """sgn of eqs (24), (29), (34): tanh(x/eps) (variant 'tanh', SPEC §5) or the pure sign ('sign')."""
+    """sgn of eqs (24), (29), (34): tanh(x/eps) (variant 'tanh', docs/model.md §5) or the pure sign ('sign')."""
     if variant == SGN_TANH:
         return math.tanh(x / eps)
     return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
@@ -49,6 +49,6 @@ def backstepping_input(
 def adaptive_bound_rate(k_delta: float, e: float) -> float:
     """Rate of the observation-error bound estimate, eqs (24), (29), (34): delta_hat' = k_delta |e|.
 
-    Eq. (35)'s |q_e| in the yaw channel means |r_e| (SPEC §5).
+    Eq. (35)'s |q_e| in the yaw channel means |r_e| (docs/model.md §5).
     """
     return k_delta * abs(e)

@@ -1,4 +1,4 @@
-"""Kinematic backstepping control, eq. (15), and the first-order command filters of SPEC §4."""
+"""Kinematic backstepping control, eq. (15), and the first-order command filters of docs/model.md §4."""
 
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ def virtual_rates(
 
 @kernel
 def filter_rate(difference: float, T_f: float, T: float) -> float:
-    """First-order command filter, SPEC §4: xi' = (c - xi)/T_f, which is also the estimate of c'.
+    """First-order command filter, docs/model.md §4: xi' = (c - xi)/T_f, which is also the estimate of c'.
 
     ``difference`` is c - xi (wrapped for yaw by the caller). Under sampled control of period T > 0 the gain
     1/T_f becomes :func:`~auvbench.model.control.discrete.zoh_gain`: xi' is then the mean slope of the exact

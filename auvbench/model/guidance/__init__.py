@@ -1,7 +1,7 @@
-"""Guidance laws: desired pitch and yaw from the path errors (eqs 11, 12, 16; LOS and ILOS of SPEC §3).
+"""Guidance laws: desired pitch and yaw from the path errors (eqs 11, 12, 16; LOS and ILOS of docs/model.md §3).
 
 The laws are declared in :mod:`auvbench.model.registry` (:data:`GUIDANCE`: each one's engine code and its
-parameters, a pydantic model with SPEC §6's defaults, from which the engine record :data:`GuidanceParams` is
+parameters, a pydantic model with docs/model.md §6's defaults, from which the engine record :data:`GuidanceParams` is
 generated); :func:`guide` evaluates the law a record names. A new law is one file with its equations, its
 class and entry in the registry, and its branch in :func:`guide`.
 """

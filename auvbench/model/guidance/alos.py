@@ -1,4 +1,4 @@
-"""Adaptive line-of-sight guidance, eqs (11), (12), (16), and its error angles (SPEC §3)."""
+"""Adaptive line-of-sight guidance, eqs (11), (12), (16), and its error angles (docs/model.md §3)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ def lookahead_distance(l: float, k_c: float, c: float, c_max: float) -> float:
     """Curvature-adaptive look-ahead distance, eq. (12): l (2.5 - sat(k_c |c| / c_max)).
 
     Lies in [1.5 l, 2.5 l]; where c_max is 0 (no curvature in this channel) the ratio is 0 and the result is
-    2.5 l (SPEC §3).
+    2.5 l (docs/model.md §3).
     """
     ratio = 0.0 if c_max == 0.0 else k_c * abs(c) / c_max
     return l * (2.5 - sat(ratio))
@@ -34,7 +34,7 @@ def alos_adaptation(ye: float, ze: float, d_theta: float, d_psi: float, theta_e:
     """Rates of the angle-of-attack and crab-angle estimates, eq. (16), as printed.
 
     With eq. (11) this is a correctly signed integral action; alpha_hat then converges to -alpha of
-    eq. (7) (the paper's sign slip, SPEC §3).
+    eq. (7) (the paper's sign slip, docs/model.md §3).
     """
     alpha_dot = k_alpha * ze * d_theta / math.sqrt(d_theta * d_theta + ze * ze)
     beta_dot = k_beta * ye * d_psi * math.cos(theta_e) / math.sqrt(d_psi * d_psi + ye * ye)
@@ -45,7 +45,7 @@ def alos_adaptation(ye: float, ze: float, d_theta: float, d_psi: float, theta_e:
 def alos_error_angles(theta: float, psi: float, theta_f: float, psi_f: float, alpha_hat: float, beta_hat: float):
     """Estimated error angles of ALOS: theta_e = theta - alpha_hat - theta_f, psi_e = wrap(psi + beta_hat - psi_f).
 
-    SPEC §3: eq. (9)'s theta + alpha - theta_f with the unknown alpha replaced by its estimate -alpha_hat.
+    docs/model.md §3: eq. (9)'s theta + alpha - theta_f with the unknown alpha replaced by its estimate -alpha_hat.
     """
     return theta - alpha_hat - theta_f, wrap(psi + beta_hat - psi_f)
 

@@ -1,4 +1,4 @@
-"""Integral line-of-sight guidance in the Borhaug-Caharija form (method III, SPEC §3)."""
+"""Integral line-of-sight guidance in the Borhaug-Caharija form (method III, docs/model.md §3)."""
 
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ def ilos_desired_angles(
 
 @kernel
 def ilos_integral_rates(ye: float, ze: float, yi: float, zi: float, delta: float, sigma_y: float, sigma_z: float):
-    """Rates of the ILOS integral states: D e / ((e + sigma e_i)^2 + D^2) for e = y_e, z_e (SPEC §3)."""
+    """Rates of the ILOS integral states: D e / ((e + sigma e_i)^2 + D^2) for e = y_e, z_e (docs/model.md §3)."""
     ey = ye + sigma_y * yi
     ez = ze + sigma_z * zi
     return delta * ye / (ey * ey + delta * delta), delta * ze / (ez * ez + delta * delta)

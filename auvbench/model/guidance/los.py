@@ -1,4 +1,4 @@
-"""Conventional line-of-sight guidance with a constant look-ahead distance (method II, SPEC §3)."""
+"""Conventional line-of-sight guidance with a constant look-ahead distance (method II, docs/model.md §3)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from auvbench.core.jit import kernel
 
 @kernel
 def los_desired_angles(theta_f: float, psi_f: float, ye: float, ze: float, delta: float):
-    """Desired pitch and yaw of LOS: theta_f + atan(z_e/Delta), psi_f - atan(y_e/Delta) (SPEC §3)."""
+    """Desired pitch and yaw of LOS: theta_f + atan(z_e/Delta), psi_f - atan(y_e/Delta) (docs/model.md §3)."""
     return theta_f + math.atan(ze / delta), psi_f - math.atan(ye / delta)
 
 
