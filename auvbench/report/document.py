@@ -63,7 +63,7 @@ def _provenance(out: Path, case: str):
                 "window (s)": f"[{r['window_start']:g}, {r['window_end']:g}]",
                 "dt (s)": f"{r['dt']:g}",
                 "peak X / M / N (N, N m)": peaks,
-                "status": f"failed at {r['t_diverged']:.2f} s" if r.get("diverged") else "ok",
+                "status": f"failed at {r['t_diverged']:.2f} s" if r.get("diverged") else "finished",
             }
         )
     return pd.DataFrame(rows)
@@ -149,7 +149,9 @@ def report_blocks(out: Path, figures=None) -> list[tuple[str, Any]]:
             "A claim about an order of methods is judged pair by pair: over the paired Monte Carlo draws of "
             "the case where a study was run (one method better when its win rate's 95 % interval lies above "
             "one half), else on the nominal values with a relative tolerance; a reversed pair makes it NOT "
-            "HELD, an undecided one a TIE.",
+            "HELD, an undecided one a TIE. A percentage beside two nominal values is the first's difference from "
+            "the second relative to the smaller, signed as the deviations from the paper are: + means the "
+            "first's error is the larger.",
         ),
         ("table", _claims_table(checked)),
     ]

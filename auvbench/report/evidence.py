@@ -8,7 +8,8 @@ better or that they are tied, and why:
   out), with its 95 % Wilson interval; one is better if the interval lies above one half, a tie if it
   contains one half;
 - without a study: the nominal values; within :data:`TOLERANCE` of each other (relative to the smaller)
-  they are a tie.
+  they are a tie. The evidence gives a's difference from b relative to the smaller value, with the sign the
+  paper-deviation columns use: + means a's error is the larger one (a is worse), − the smaller.
 """
 
 from __future__ import annotations
@@ -150,7 +151,7 @@ class Cell:
             sign = -1 if lo > 0.5 else (1 if hi < 0.5 else 0)
             return sign, f"{numeral(a)} better than {numeral(b)} in {wins_a / n:.0%} [{lo:.0%}, {hi:.0%}] of {n} draws"
         va, vb = self.nominal[a], self.nominal[b]
-        rel = (vb - va) / min(abs(va), abs(vb)) if min(abs(va), abs(vb)) > 0 else 0.0
+        rel = (va - vb) / min(abs(va), abs(vb)) if min(abs(va), abs(vb)) > 0 else 0.0  # + : a larger (worse)
         sign = 0 if abs(rel) <= TOLERANCE else (-1 if va < vb else 1)
         return sign, f"{numeral(a)} {va:.4f} vs {numeral(b)} {vb:.4f} ({rel:+.1%})"
 

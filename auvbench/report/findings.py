@@ -103,7 +103,20 @@ def _tuning(out: Path) -> str | None:
             f"; IV's median peak |N_tau| goes from {stats[PROPOSED]['peak_N']['median']:.0f} to "
             f"{stats[tuned_iv]['peak_N']['median']:.0f} N m"
         )
+        limit = _yaw_limit(out)
+        if limit is not None and stats[tuned_iv]["peak_N"]["median"] > limit:
+            text += f", still above the {limit:g} N m the vehicle file allows (the penalty is not a limit)"
     return text + " ([tuning](#how-the-ranking-depends-on-tuning))."
+
+
+def _yaw_limit(out: Path) -> float | None:
+    """The yaw-moment limit N of the paper cases' vehicle file (None without one)."""
+    _, _, by_key = stored_metrics(out)
+    keys = [k for k in by_key if k[0] in PAPER_CASES]
+    if not keys:
+        return None
+    limits = read_manifest(out, *keys[0])["scenario_config"]["vehicle"].get("actuator_limits")
+    return float(limits["N"]) if limits else None
 
 
 def _robustness(studies: dict[str, Any]) -> str | None:

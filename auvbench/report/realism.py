@@ -76,9 +76,10 @@ def finished_studies(out: Path, kind: str) -> dict[str, Study]:
 
 
 def run_status(rec: dict[str, Any] | None) -> str:
+    """What a run came to: when and why it failed, or "finished" (its status, not a verdict on its errors)."""
     if rec is None:
         return "-"
-    return f"failed at {rec['t_diverged']:.1f} s ({rec['failure']})" if rec.get("diverged") else "ok"
+    return f"failed at {rec['t_diverged']:.1f} s ({rec['failure']})" if rec.get("diverged") else "finished"
 
 
 def metric_value(rec: dict[str, Any] | None, key: str, fmt: str = ".4f") -> str:

@@ -191,3 +191,11 @@ def test_the_vehicle_finding_by_hand():
     assert vehicle_sentence(by_key, ["a", "b"], {}, "V").endswith(
         "IV with the projected anti-windup remedy finishes 2 of its 2"
     )
+
+
+def test_a_nominal_comparison_is_signed_as_the_paper_deviations_are():
+    """+ means the first value is the larger error (worse), relative to the smaller; within 5 % a tie."""
+    cell = Cell("c", "y_e_rmse", {"alos-bs": 2.0, "los-ndobs": 1.0, "ilos-ndobs": 1.04})
+    assert cell.compare("alos-bs", "los-ndobs") == (1, "I 2.0000 vs II 1.0000 (+100.0%)")
+    assert cell.compare("los-ndobs", "alos-bs") == (-1, "II 1.0000 vs I 2.0000 (-100.0%)")
+    assert cell.compare("ilos-ndobs", "los-ndobs")[0] == 0  # 4 % apart
