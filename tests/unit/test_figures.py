@@ -213,6 +213,30 @@ def test_monte_carlo_medians_are_black():
     assert len(medians) == 2 and all(ln.get_color() == "black" for ln in medians)  # visible on coloured boxes
 
 
+def test_box_plots_count_the_survivors_and_mark_a_method_that_failed_every_run():
+    import pandas as pd
+
+    df = pd.DataFrame({"method": ["alos-bs", "ndo-absc", "los-ndobs"] * 4, "y_e_rmse": np.arange(12.0)})
+    df["diverged"] = [False, True, False, True, True, False, False, True, False, False, True, False]
+    fig = figures.fig_mc_boxes(df, ["y_e_rmse"], ["alos-bs", "ndo-absc", "los-ndobs"], "t")
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["I\n3/4", "IV\n0/4", "II\n4/4"]
+    assert [t.get_text() for t in ax.texts] == ["all failed"]
+    assert "under each box: its runs that did not fail" in fig._suptitle.get_text()
+    plt.close(fig)
+
+
+def test_a_sweep_names_a_method_that_failed_every_run():
+    import pandas as pd
+
+    df = pd.DataFrame({"method": ["alos-bs", "ndo-absc"] * 2, "p": [1.0, 1.0, 2.0, 2.0], "y_e_rmse": [1.0] * 4})
+    df["diverged"] = [False, True, False, True]
+    fig = figures.fig_sweep(df, ["y_e_rmse"], ["alos-bs", "ndo-absc"], "p", "t", band=False)
+    names = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert names == ["I ALOS+BS", "IV NDO-ABSC (failed every run)"]
+    plt.close(fig)
+
+
 def test_every_figure_file_is_written(out):
     for case in ("case1", "case2"):
         folder = out / case / "figures"
@@ -246,3 +270,25 @@ def test_plot_errors(out, args, message):
 def test_figure_table_maps_every_drawing():
     assert set(figures.FIGURES) == set(figures.DRAW)
     assert Path(figures.__file__).parent.name == "figures"
+
+
+def test_fin_inputs_are_window_means_with_their_range_and_the_propeller_axis_starts_at_zero():
+    """A fin that chatters between its limits at the control rate is drawn, after the start-up, as 2-s means
+    (here 0) inside a band of their range (here the limits); the propeller's axis has no negative half."""
+    import pandas as pd
+
+    t = np.round(np.arange(0.0, 50.0 + 1e-9, 0.1), 10)
+    chatter = np.where(np.arange(t.size) % 2 == 0, 0.26, -0.26)
+    df = pd.DataFrame({"t": t, "n_prop": np.full(t.size, 1000.0), "delta_s": chatter, "delta_r": chatter})
+    ctx = {"fins": {"n_prop": 1525.0, "delta_s": 0.26, "delta_r": 0.26}}
+    fig = figures.fig_inputs({"ndo-absc": df}, "c", ctx)
+    rows = _rows(fig)
+    (_, prop), (_, stern) = rows[0], rows[1]
+    assert prop.get_ylim()[0] == 0.0
+    assert [ln.get_ydata()[0] for ln in prop.get_lines() if ln.get_label() in ("actuator limit", "_limit")] == [1525.0]
+    mean = next(ln for ln in stern.get_lines() if ln.get_label() == "IV NDO-ABSC")
+    assert np.allclose(mean.get_ydata(), 0.0, atol=0.03) and len(mean.get_ydata()) == 20  # 40 s in 2-s windows
+    band = stern.collections[0].get_paths()[0].vertices[:, 1]
+    assert band.min() == pytest.approx(-0.26) and band.max() == pytest.approx(0.26)
+    assert "2-s means" in fig._suptitle.get_text()
+    plt.close(fig)

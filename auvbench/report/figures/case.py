@@ -116,7 +116,10 @@ def _time_figure(trajs, columns, title, ctx, reference=None, limits=None):
     for pair, col in zip(rows, columns, strict=True):
         for m in st:
             df = trajs[m]
-            _draw(pair, df["t"].to_numpy(), df[col].to_numpy(), label=label(m), **st[m])
+            if col in BANDED:
+                _draw_banded(pair, df["t"].to_numpy(), df[col].to_numpy(), label=label(m), **st[m])
+            else:
+                _draw(pair, df["t"].to_numpy(), df[col].to_numpy(), label=label(m), **st[m])
         if reference and col in reference:
             ref_col, df = reference[col]
             _draw(pair, df["t"].to_numpy(), df[ref_col].to_numpy(), label="true", **REFERENCE)
@@ -125,9 +128,44 @@ def _time_figure(trajs, columns, title, ctx, reference=None, limits=None):
             for ax in pair:
                 if ax is not None:
                     ax.axhline(limit, label="actuator limit", **LIMIT)
-                    ax.axhline(-limit, label="_limit", **LIMIT)
+                    if col in ONE_SIDED:  # a propeller that does not reverse: no negative half to show
+                        ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
+                    else:
+                        ax.axhline(-limit, label="_limit", **LIMIT)
+    if any(c in BANDED for c in columns):
+        title += f" (fins after {T_START:g} s: {BAND_S:g}-s means, the band their range)"
     _finish(fig, rows, [LABELS.get(c, c) for c in columns], title, ctx)
     return fig
+
+
+#: Inputs that switch at the control rate and fill a 300-s panel solid: drawn after the start-up as
+#: BAND_S-long means with the range of each window as a band.
+BANDED = ("delta_s", "delta_r")
+ONE_SIDED = ("n_prop",)
+BAND_S = 2.0
+
+
+def _draw_banded(pair, t, y, **kw) -> None:
+    """A fast-switching input: the start-up as it is (left panel), then BAND_S-s window means as the line and
+    each window's min-max as a light band (right panel)."""
+    start, main = pair
+    if start is not None:
+        early = t <= T_START
+        start.plot(t[early], y[early], **{**kw, "label": "_" + str(kw.get("label", ""))})
+    late = t >= T_START if start is not None else np.ones(t.size, bool)
+    tl, yl = t[late], y[late]
+    if tl.size == 0:
+        return
+    n = max(1, int((tl[-1] - tl[0]) // BAND_S))  # whole windows; the last one takes the remainder
+    k = np.minimum(np.floor((tl - tl[0]) / BAND_S).astype(int), n - 1)
+    counts = np.maximum(np.bincount(k, minlength=n), 1)
+    mean = np.bincount(k, weights=yl, minlength=n) / counts
+    lo, hi = np.full(n, np.inf), np.full(n, -np.inf)
+    np.minimum.at(lo, k, yl)
+    np.maximum.at(hi, k, yl)
+    centre = np.bincount(k, weights=tl, minlength=n) / counts
+    main.plot(centre, mean, **kw)
+    main.fill_between(centre, lo, hi, color=kw.get("color"), alpha=0.15, linewidth=0)
 
 
 def _waypoints(ctx: dict | None):

@@ -87,15 +87,19 @@ def fig_mc_ecdf(df, metrics, methods, title: str):
 
 
 def fig_sweep(df, metrics, methods, param: str, title: str, band: bool):
-    """Each metric against a swept parameter: the median over the runs per method, and where the study
-    draws random conditions, a band from the 10th to the 90th percentile."""
+    """Each metric against a swept parameter: the median over the runs per method (failed runs left out), and
+    where the study draws random conditions, a band from the 10th to the 90th percentile; a method that failed
+    every run is named so in the legend (it has no line)."""
     st = styles(methods)
     fig, axes = _grid(len(metrics))
+    ok = ~df["diverged"].astype(bool)
+    failed_all = {m for m in methods if not (ok & (df["method"] == m)).any()}  # drawn as nothing: say so
     for ax, metric in zip(axes, metrics, strict=True):
         for m in methods:
-            g = df[(df["method"] == m) & ~df["diverged"].astype(bool)].groupby(param)[metric]
+            g = df[(df["method"] == m) & ok].groupby(param)[metric]
             x = np.array(sorted(g.groups))
-            ax.plot(x, g.median().reindex(x).to_numpy(), marker="o", markersize=3, label=label(m), **st[m])
+            name = label(m) + (" (failed every run)" if m in failed_all else "")
+            ax.plot(x, g.median().reindex(x).to_numpy(), marker="o", markersize=3, label=name, **st[m])
             if band:
                 lo, hi = g.quantile(0.1).reindex(x).to_numpy(), g.quantile(0.9).reindex(x).to_numpy()
                 ax.fill_between(x, lo, hi, color=st[m]["color"], alpha=0.15, linewidth=0)
