@@ -149,7 +149,9 @@ def report_blocks(out: Path, figures=None) -> list[tuple[str, Any]]:
             "A claim about an order of methods is judged pair by pair: over the paired Monte Carlo draws of "
             "the case where a study was run (one method better when its win rate's 95 % interval lies above "
             "one half), else on the nominal values with a relative tolerance; a reversed pair makes it NOT "
-            "HELD, an undecided one a TIE. A percentage beside two nominal values is the first's difference from "
+            "HELD, an undecided one a TIE. So one question can get three answers in this report, and the verdict "
+            "is the paired draws' where a study exists: the nominal tables answer it for one draw, the tuning "
+            "section for other gains. A percentage beside two nominal values is the first's difference from "
             "the second relative to the smaller, signed as the deviations from the paper are: + means the "
             "first's error is the larger.",
         ),
