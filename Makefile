@@ -53,9 +53,9 @@ tune: install
 # The learned contender: the policy network of scenarios/methods/policy.yaml trained by OpenAI-ES on the REMUS
 # and the realistic Table-1 training draws (tune's), each judged on 200 held-out draws; rewrites the committed
 # results/learned/ (its policies, curves and summaries), beside the laws make tune tuned on the same draws.
-# TRAIN_BUDGET simulations each (tune spends 1024 per method: the summaries say what the network had reached at
-# that budget too).
-TRAIN_BUDGET ?= 20400
+# TRAIN_BUDGET simulations each, 450 generations (tune spends 1024 per method: the summaries say what the network
+# had reached at that budget too; at 300 generations the Table-1 network had only just left its plateau).
+TRAIN_BUDGET ?= 30600
 REMUS_TUNED = results/remus/tuned/alos-bs.yaml,results/remus/tuned/los-ndobs.yaml,results/remus/tuned/ilos-ndobs.yaml,results/remus/tuned/ndo-absc.yaml
 REALISM_TUNED = results/realism/tuned/alos-bs.yaml,results/realism/tuned/los-ndobs.yaml,results/realism/tuned/ilos-ndobs.yaml,results/realism/tuned/ndo-absc.yaml
 train: install

@@ -9,12 +9,13 @@ integrate with the engine's RK4, exactly as the method's own commands are in ``a
 commands as fractions of their limits (``max_rpm``, ``max_deg``); on an ideal vehicle the surge force and the
 pitch and yaw moments X, M, N as fractions of the vehicle file's ``actuator_limits``.
 
-**Observation** (15 values, float64, SI units and radians), all measured through the scenario's sensors at
-the sample (:mod:`auvbench.sim.observe`, the one the engine's policy controller sees): 0-2 the errors x_e,
-y_e, z_e to the virtual target in its path frame; 3-4 the path frame's pitch and heading less the vehicle's
+**Observation** (19 values, float64, SI units and radians; :mod:`auvbench.sim.observe`, the one the engine's
+policy controller sees), measured through the scenario's sensors at the sample: 0-2 the errors x_e, y_e, z_e
+to the virtual target in its path frame; 3-4 the path frame's pitch and heading less the vehicle's
 (wrapped); 5-6 the method's guidance angles theta_d - theta and psi_d - psi (wrapped); 7-11 u_r, v_r, w_r, q,
 r; 12-14 the actuator states as fractions of their limits (rpm, delta_s, delta_r; on an ideal vehicle the
-applied X, M, N where the method's actuators are rate-limited, else 0).
+applied X, M, N where the method's actuators are rate-limited, else 0); and of the path itself, 15-18 its
+curvature c_u, c_f (eq 6, rad/m) at the virtual target and about 10 m of arc ahead of it.
 
 **Reward** per step: ``-(|y_e| + |z_e|) T - effort * |a|^2 T`` with the true errors at the step's end and
 T the control period (so a return does not depend on the rate), and ``-failure_penalty`` once when the run

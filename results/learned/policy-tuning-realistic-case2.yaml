@@ -1,5 +1,5 @@
 # Written by auvbench; the provenance section says how these gains were found.
-description: 'A learned policy: a 15-16-3 tanh network from the observations to the
+description: 'A learned policy: a 19-16-3 tanh network from the observations to the
   propeller and fin commands (or X, M, N), behind method III''s integral LOS; untrained
   here (its seeded start), trained by `auvbench train` -- trained by auvbench train
   on tuning-realistic-case2'
@@ -27,15 +27,15 @@ provenance:
   training_draws: 4
   training_seed: 12
   search: {kind: openai-es, population: 16, sigma: 0.05, learning_rate: 0.02, seed: 0}
-  budget: 20400
-  simulations: 20400
-  generations: 300
+  budget: 30600
+  simulations: 30600
+  generations: 450
   objective:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
   progress_weight: 10.0
-  objective_value: 1.0484502740630912
-  initial_objective_value: 20.094400277857048
-  weights_sha256: ebf4f737dd81d56222cd615cc6a668495a40ffbd5bdfa739180e94a78927f430
+  objective_value: 0.9250203118558438
+  initial_objective_value: 19.24565927834547
+  weights_sha256: c8dcf8ba52b586cbe994bd130a09ad36daa3e3f0ec73e8a91b7228095f3ade10
   auvbench_version: 0.1.0

@@ -1,5 +1,5 @@
 # Written by auvbench; the provenance section says how these gains were found.
-description: 'A learned policy: a 15-16-3 tanh network from the observations to the
+description: 'A learned policy: a 19-16-3 tanh network from the observations to the
   propeller and fin commands (or X, M, N), behind method III''s integral LOS; untrained
   here (its seeded start), trained by `auvbench train` -- trained by auvbench train
   on tuning-remus-case2'
@@ -27,15 +27,15 @@ provenance:
   training_draws: 4
   training_seed: 12
   search: {kind: openai-es, population: 16, sigma: 0.05, learning_rate: 0.02, seed: 0}
-  budget: 20400
-  simulations: 20400
-  generations: 300
+  budget: 30600
+  simulations: 30600
+  generations: 450
   objective:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
   progress_weight: 10.0
-  objective_value: 2.646704395252208
-  initial_objective_value: 19.291333941446823
-  weights_sha256: fca92fc220a074fdd4c55d847cd1b35c737c7c8e4c8d919fff6f4d1528446730
+  objective_value: 2.4212669515665253
+  initial_objective_value: 19.17547008114673
+  weights_sha256: e167b2a233c4361ecd804fb0630b82edfe40d0fd824b644788320458b17c2be7
   auvbench_version: 0.1.0

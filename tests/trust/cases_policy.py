@@ -24,13 +24,13 @@ def _policy(sb: Path, arrays: dict | None = None, **controller) -> list[str]:
     return [*RUN, "-m", _yaml(sb / "m.yaml", data), "--out", str(sb / "out")]
 
 
-def _layers(hidden=16, n_in=15, fill=0.0) -> dict:
+def _layers(hidden=16, n_in=19, fill=0.0) -> dict:
     return {"W0": np.full((hidden, n_in), fill), "b0": np.zeros(hidden), "W1": np.zeros((3, hidden)), "b1": np.zeros(3)}
 
 
 @case("policy", "weights-of-the-wrong-shape")
 def _wrong_shape(sb):
-    return _policy(sb, _layers(n_in=14)), 2, r"m.yaml: controller.weights: .*W0 \(16, 14\).*expected W0 \(16, 15\)"
+    return _policy(sb, _layers(n_in=18)), 2, r"m.yaml: controller.weights: .*W0 \(16, 18\).*expected W0 \(16, 19\)"
 
 
 @case("policy", "weights-with-nan")

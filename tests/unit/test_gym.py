@@ -128,3 +128,34 @@ def test_the_engines_policy_sees_the_envs_observation(scenario):
     res = run(load_scenario(scenario, {"output_interval": 0.1}), method)
     cols = [res.signal_names.index("y_e"), res.signal_names.index("z_e")]
     assert np.array_equal(np.array(errors), res.signals[: len(errors), cols])
+
+
+@pytest.mark.parametrize("scenario", ["realistic-case2", "remus-case2"])
+def test_the_curvature_observations_are_the_path_frames_turn_rates_per_metre(scenario):
+    """Observations 15-18, c_u and c_f at the virtual target and 10 m of arc ahead, against central finite
+    differences of the path frame's angles (eq. 5) along the arc: d(psi_f)/d(arc), d(theta_f)/d(arc)."""
+    from auvbench.core.layout import ix
+    from auvbench.model.paths import frame_angles, path_point
+    from auvbench.sim.observe import CURVATURE_AHEAD
+
+    env = _make(scenario=scenario)
+    pr = env._pr
+    obs, info = env.reset(seed=0)
+    for _ in range(400):  # 40 s on: into the S-curve's bend
+        obs, *_, info = env.step(info["reference_action"])
+    s = env._stepper.sample.X[ix.s]
+
+    def turn_rates(s0):
+        def angles(s_):
+            p = path_point(pr.path_kind, pr.path_prm, s_)
+            return np.array(frame_angles(p[3], p[4], p[5])), np.linalg.norm(p[3:6])
+
+        h = 1e-4
+        (a_plus, _), (a_minus, _), (_, speed) = angles(s0 + h), angles(s0 - h), angles(s0)
+        d_theta, d_psi = (a_plus - a_minus) / (2 * h) / speed  # per metre of arc
+        return d_psi, d_theta, speed
+
+    cu, cf, speed = turn_rates(s)
+    cu_ahead, cf_ahead, _ = turn_rates(s + CURVATURE_AHEAD / speed)
+    np.testing.assert_allclose(obs[15:19], [cu, cf, cu_ahead, cf_ahead], rtol=1e-6, atol=1e-10)
+    assert abs(obs[15]) > 1e-4  # the bend: a curvature the test can see

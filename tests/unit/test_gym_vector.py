@@ -26,7 +26,7 @@ def test_sub_environment_i_is_the_single_environment_seeded_seed_plus_i():
     step; each is its single environment, observation, reward and flags, bit for bit."""
     kw = dict(study="remus-case2")
     venv = gymnasium.make_vec("auvbench/PathFollowing-v0", num_envs=3, threads=2, **kw)
-    assert isinstance(venv, PathFollowingVectorEnv) and venv.observation_space.shape == (3, 15)
+    assert isinstance(venv, PathFollowingVectorEnv) and venv.observation_space.shape == (3, 19)
     singles = [_single(**kw) for _ in range(3)]
     obs, info = venv.reset(seed=7)
     infos = []

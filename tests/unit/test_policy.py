@@ -47,12 +47,12 @@ def test_the_engines_network_is_the_matrix_products(activation, code):
 
 
 def test_a_hand_computed_network():
-    """15 inputs, one hidden unit, 3 outputs: tanh(w . x + b) by hand."""
-    sizes = (15, 1, 3)
-    W0, b0 = np.full((1, 15), 0.1), np.array([0.2])
+    """19 inputs, one hidden unit, 3 outputs: tanh(w . x + b) by hand."""
+    sizes = (19, 1, 3)
+    W0, b0 = np.full((1, 19), 0.1), np.array([0.2])
     W1, b1 = np.array([[1.0], [-2.0], [0.0]]), np.array([0.0, 0.0, 0.5])
-    x = np.arange(15.0) / 15.0  # sum = 7, so the hidden unit is tanh(0.7 + 0.2)
-    h = np.tanh(0.9)
+    x = np.arange(19.0) / 19.0  # sum = 9, so the hidden unit is tanh(0.9 + 0.2)
+    h = np.tanh(1.1)
     expected = np.tanh([h, -2.0 * h, 0.5])
     p = policy_record(flatten([(W0, b0), (W1, b1)]), sizes, TANH, np.ones(3))
     np.testing.assert_allclose(forward(p, x), expected, rtol=1e-15)
@@ -98,12 +98,12 @@ def _npz(path, **arrays):
     [
         (lambda p: p / "none.npz", "no weights file at"),
         (lambda p: _text(p / "bad.npz", "not a zip"), "not a readable .npz"),
-        (lambda p: _npz(p / "w.npz", W0=np.zeros((4, 15))), r"holds W0; expected W0 \(4, 15\), b0 \(4,\), W1 \(3, 4\)"),
+        (lambda p: _npz(p / "w.npz", W0=np.zeros((4, 19))), r"holds W0; expected W0 \(4, 19\), b0 \(4,\), W1 \(3, 4\)"),
         (lambda p: _npz(p / "w.npz", W0=np.zeros((4, 14)), b0=np.zeros(4), W1=np.zeros((3, 4)), b1=np.zeros(3)),
          r"W0 \(4, 14\), b0 \(4,\); expected"),
-        (lambda p: _npz(p / "w.npz", W0=np.full((4, 15), np.nan), b0=np.zeros(4), W1=np.zeros((3, 4)), b1=np.zeros(3)),
+        (lambda p: _npz(p / "w.npz", W0=np.full((4, 19), np.nan), b0=np.zeros(4), W1=np.zeros((3, 4)), b1=np.zeros(3)),
          "not finite"),
-        (lambda p: _npz(p / "w.npz", W0=np.zeros((4, 15), bool), b0=np.zeros(4), W1=np.zeros((3, 4)), b1=np.zeros(3)),
+        (lambda p: _npz(p / "w.npz", W0=np.zeros((4, 19), bool), b0=np.zeros(4), W1=np.zeros((3, 4)), b1=np.zeros(3)),
          "must be numbers"),
     ],
 )  # fmt: skip
@@ -115,14 +115,14 @@ def test_a_bad_weights_file_is_one_line_naming_the_key(tmp_path, make, message):
 
 def test_the_bundled_policy_loads_and_its_weights_are_recorded(tmp_path):
     m = load_method("policy")
-    assert m.controller == "policy" and m.policy.sizes == (15, 16, 3)
+    assert m.controller == "policy" and m.policy.sizes == (19, 16, 3)
     assert m.resolved["controller"]["weights_sha256"] == m.policy.digest
     other = m.with_policy(np.zeros(n_weights(m.policy.sizes)))
     assert other.policy.digest != m.policy.digest and other.resolved != m.resolved
     write_weights(tmp_path / "w.npz", np.zeros(n_weights(layer_sizes([8]))), layer_sizes([8]))
     doc = {"description": "d", "guidance": {"type": "ilos"}, "controller": {"type": "policy", "weights": "w.npz"}}
     (tmp_path / "m.yaml").write_text(str(doc).replace("'", '"'))
-    with pytest.raises(ConfigError, match=r"m.yaml: controller.weights: .* expected W0 \(16, 15\)"):
+    with pytest.raises(ConfigError, match=r"m.yaml: controller.weights: .* expected W0 \(16, 19\)"):
         load_method(tmp_path / "m.yaml")  # the file's network has 8 hidden units, the method declares 16
     doc["controller"]["hidden"] = [8]
     (tmp_path / "m.yaml").write_text(str(doc).replace("'", '"'))

@@ -1,6 +1,6 @@
 """A learned controller: a small multilayer perceptron from the observation vector to normalised commands.
 
-The network maps the 15 observations of :mod:`auvbench.sim.observe` (divided by their declared scales,
+The network maps the 19 observations of :mod:`auvbench.sim.observe` (divided by their declared scales,
 ``OBS_SCALE`` there) through ``hidden`` layers of ``tanh`` or ``relu`` units to 3 outputs squashed by tanh into
 [-1, 1]: the propeller rpm, stern-plane and rudder commands as fractions of their limits on a vehicle with
 actuators, X, M, N as fractions of the vehicle's ``actuator_limits`` on an ideal one — the actions of the
@@ -22,7 +22,7 @@ import numpy as np
 from auvbench.core.errors import ConfigError
 from auvbench.core.jit import kernel
 
-N_INPUTS = 15  # the observation (auvbench.sim.observe.N_OBS)
+N_INPUTS = 19  # the observation (auvbench.sim.observe.N_OBS)
 N_OUTPUTS = 3  # rpm, delta_s, delta_r (or X, M, N) as fractions of their limits
 TANH = 0
 RELU = 1
