@@ -52,7 +52,7 @@ def suite(
     ] = False,
 ) -> None:
     """Every method on the same draws of every family of a suite; write results/suites/<suite>/ (scoreboard.md,
-    .csv, .json, profiles.png, ecdf.png, poi.png)."""
+    .csv, .json and the figures aggregates.png, profiles.png, ecdf.png, poi.png)."""
     if compare is not None:
         if name is not None:
             raise UsageError("give a suite to run or --compare A.json B.json, not both")
@@ -61,6 +61,7 @@ def suite(
     if name is None:
         raise UsageError("expected a suite (standard, quick or a path), or --compare A.json B.json")
     from auvbench import api
+    from auvbench.report.suite import FIGURES as SUITE_FIGURES
     from auvbench.report.suite import headline
 
     ex = execution(jobs, scheduler, connect_timeout, engine)
@@ -81,7 +82,8 @@ def suite(
             typer.echo(f"not run on {fam.name}: {why}", err=True)
     typer.echo("\n".join(headline(result.board)[:-2]))
     typer.echo(
-        f"wrote {result.folder}/ (scoreboard.md, scoreboard.csv, scoreboard.json, profiles.png, ecdf.png, poi.png)"
+        f"wrote {result.folder}/ (scoreboard.md, scoreboard.csv, scoreboard.json, "
+        f"{', '.join(f'{n}.png' for n in SUITE_FIGURES)})"
     )
 
 

@@ -1,4 +1,4 @@
-"""What a suite leaves for a reader: scoreboard.md and its figures (profiles.png, ecdf.png, poi.png), from
+"""What a suite leaves for a reader: scoreboard.md and its figures (aggregates, profiles, ecdf, poi), from
 scoreboard.json alone; and the text of `auvbench suite --compare`."""
 
 from __future__ import annotations
@@ -63,8 +63,11 @@ def ranked(board: dict[str, Any] | None, rows: list[dict] | None = None) -> list
 
 
 def by_iqm(rows: list[dict]) -> list[dict]:
-    """The aggregate rows, best IQM normalised score first, undefined last."""
-    return sorted(rows, key=lambda r: -(r["score_iqm"] if r["score_iqm"] is not None else -math.inf))
+    """The aggregate rows, best IQM normalised score first, undefined last; equal IQMs (two methods that fail
+    more than a quarter of their runs both sit at the floor) keep the mean's order."""
+    mean_rank = {r["method"]: i for i, r in enumerate(ranked(None, rows))}
+    return sorted(rows, key=lambda r: (-(r["score_iqm"] if r["score_iqm"] is not None else -math.inf),
+                                      mean_rank[r["method"]]))  # fmt: skip
 
 
 def standing(rows: list[dict]) -> tuple[list[str], list[list[str]]]:

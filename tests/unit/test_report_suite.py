@@ -106,3 +106,13 @@ def test_the_standing_is_by_the_mean_and_says_when_the_iqm_orders_otherwise():
     note = order_note(rows)
     assert note.startswith("The IQM orders a, b, c otherwise (a > b > c)")
     assert order_note([rows[1], rows[2]]) is None  # the same order both ways: nothing to say
+
+
+def test_equal_iqms_keep_the_means_order_and_say_nothing():
+    """Two methods failing most runs both sit at the IQM floor: not a disagreement with the mean."""
+    rows = [
+        {"method": "x", "score_mean": -0.98, "score_iqm": -1.0},
+        {"method": "y", "score_mean": -0.99, "score_iqm": -1.0},
+        {"method": "z", "score_mean": 0.5, "score_iqm": 0.5},
+    ]
+    assert order_note(rows) is None
