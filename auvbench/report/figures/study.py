@@ -56,9 +56,10 @@ def fig_mc_boxes(df, metrics, methods, title: str):
             if d.size == 0:
                 ax.text(i + 1, 0.5, "all failed", transform=ax.get_xaxis_transform(), rotation=90, ha="center",
                         va="center", fontsize=7, color="#b00020")  # fmt: skip
-        ticks = [f"{n}\n{d.size}/{r}" for n, d, r in zip(names, data, runs, strict=True)]
-        ax.set_xticks(range(1, len(methods) + 1), ticks, fontsize=7, rotation=30 if turn else 0,
-                      ha="right" if turn else "center")  # fmt: skip
+        sep = "  " if turn else "\n"  # slanted labels on one line each, so that neighbours do not overlap
+        ticks = [f"{n}{sep}{d.size}/{r}" for n, d, r in zip(names, data, runs, strict=True)]
+        ax.set_xticks(range(1, len(methods) + 1), ticks, fontsize=7, rotation=40 if turn else 0,
+                      ha="right" if turn else "center", rotation_mode="anchor")  # fmt: skip
         ax.set_ylabel(METRIC_LABELS.get(metric, metric))
         ax.grid(alpha=0.3, axis="y")
     fig.suptitle(title + "; under each box: its runs that did not fail", fontsize=10)
