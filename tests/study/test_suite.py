@@ -171,9 +171,10 @@ def test_suite_command_writes_the_scoreboard_and_compares(tmp_path):
     runner = CliRunner()
     res = runner.invoke(app, ["suite", path, "--out", str(tmp_path / "a"), "--jobs", "1"])
     assert res.exit_code == 0, res.output
-    assert "IQM normalised score" in res.output
+    assert "best mean score first" in res.output and "IQM [CI] (its rank)" in res.output  # the standing, both ways
     folder = tmp_path / "a" / "suites" / "mini"
-    for name in ("scoreboard.md", "scoreboard.csv", "scoreboard.json", "profiles.png", "ecdf.png", "poi.png"):
+    for name in ("scoreboard.md", "scoreboard.csv", "scoreboard.json", "aggregates.png", "profiles.png", "ecdf.png",
+                 "poi.png"):  # fmt: skip
         assert (folder / name).is_file(), name
     same = runner.invoke(app, ["suite", "--compare", str(folder), str(folder / "scoreboard.json")])
     assert same.exit_code == 0 and "0 significant difference(s)" in same.output
