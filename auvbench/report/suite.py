@@ -48,6 +48,11 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
     return pd.DataFrame(rows, columns=header).to_markdown(index=False).splitlines()
 
 
+def _dwell(board: dict[str, Any]) -> str:
+    dwell = board.get("target_dwell_s")
+    return "a tenth of the run" if dwell is None else f"{dwell:g} s (or a tenth of the run, if shorter)"
+
+
 def _time(v) -> str:
     return "never" if v is None or not math.isfinite(v) else f"{v:.0f} s"
 
@@ -191,8 +196,9 @@ def scoreboard_markdown(board: dict[str, Any], compared_note: str = "") -> str:
         "",
         "## Fixed targets",
         "",
-        "Share of runs that enter and then stay within |y_e| ≤ ε and |z_e| ≤ ε (from t = 0), and the median "
-        "time to it (never: fewer than half do). ECDFs per family in `ecdf.png`.",
+        "Share of runs that enter and then stay within |y_e| ≤ ε and |z_e| ≤ ε (from t = 0) to the end, "
+        f"entering at least {_dwell(board)} before it (a later entry is censored: not reached), and the median "
+        "time to it (never: fewer than half do). ECDFs per family, and pooled on a log time axis, in `ecdf.png`.",
         "",
     ]
     rows = []

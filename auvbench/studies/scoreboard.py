@@ -8,8 +8,9 @@ and :mod:`auvbench.studies.stats` (Wilson interval, CVaR95). What this module fi
   normalised scores, the probability of improvement and the performance profiles are of this error;
 - per family and method: mean, median and IQM of y_e, z_e (RMSE and MAE) and of the path error over the
   finished runs, each with a 95 % bootstrap interval (2,000 resamples seeded by the family's seed); CVaR95;
-  the failure rate with its Wilson interval; the share of runs reaching each fixed target and the median
-  time to it (inf when fewer than half reach it); median peak inputs; mean saturation shares (vehicle
+  the failure rate with its Wilson interval; the share of runs reaching each fixed target (entering it for
+  good at least DWELL_S before the end: a later entry is censored) and the median time to it (inf when fewer
+  than half reach it); median peak inputs; mean saturation shares (vehicle
   actuators only);
 - across families, only on the families every method ran (a python law cannot run sampled control): the
   mean, IQM and median of the normalised scores with stratified-bootstrap intervals (a failed run scores the
@@ -47,6 +48,9 @@ ERROR_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "path_rmse")
 PEAKS = ("peak_X", "peak_M", "peak_N")
 SATURATION = ("sat_prop", "sat_stern", "sat_rudder")
 ECDF_POINTS = 61  # time grid of the stored fixed-target ECDFs, 0 to the scenario's duration
+#: A target counts as reached when the run enters it for good at least this long before its end (s), or a
+#: tenth of the run if that is shorter.
+DWELL_S = 20.0
 
 
 def path_errors(df) -> np.ndarray:
@@ -84,8 +88,9 @@ def _method_row(fam, name: str, g, w: float, seed: int) -> dict[str, Any]:
         row[f"score_{stat}"], row[f"score_{stat}_low"], row[f"score_{stat}_high"] = _ci(
             scores, agg.LOCATIONS[stat], seed
         )
-    for key, eps in zip(TARGET_KEYS, TARGETS, strict=True):
-        t = g[key].to_numpy(dtype=float)
+    times = reached_times(g, fam.study.scenario.duration)
+    for j, eps in enumerate(TARGETS):
+        t = times[:, j]
         row[f"reached_{eps:g}"] = float(np.mean(np.isfinite(t)))
         row[f"median_t_{eps:g}"] = float(np.median(t))  # inf when fewer than half reach it
     for peak in PEAKS:
@@ -108,9 +113,17 @@ def worst_baseline_mean(df, baselines) -> float:
     return max(means) if means else math.nan
 
 
+def reached_times(g, duration: float) -> np.ndarray:
+    """(runs, targets): when each run entered each target for good (TARGET_KEYS), or inf where it never did,
+    failed, or entered less than DWELL_S (or a tenth of the run) before the end: censored, since a run that
+    is inside only for its last seconds has not shown that it stays."""
+    t = g[list(TARGET_KEYS)].to_numpy(dtype=float)
+    return np.where(t <= duration - min(DWELL_S, 0.1 * duration), t, np.inf)
+
+
 def _ecdf(fam, g) -> list[float]:
     grid = np.linspace(0.0, fam.study.scenario.duration, ECDF_POINTS)
-    return agg.reached_fraction(g[list(TARGET_KEYS)].to_numpy(dtype=float), grid).tolist()
+    return agg.reached_fraction(reached_times(g, fam.study.scenario.duration), grid).tolist()
 
 
 def build(suite, families_runs) -> dict[str, Any]:
@@ -150,6 +163,7 @@ def build(suite, families_runs) -> dict[str, Any]:
         "baselines": list(suite.baselines),
         "methods": methods,
         "targets_m": list(TARGETS),
+        "target_dwell_s": DWELL_S,
         "score": {
             "error": "path_rmse = sqrt(y_e_rmse^2 + z_e_rmse^2), inf for a failed run",
             "normalisation": "max(1 - e / w, -1), w the family's largest baseline mean path_rmse",

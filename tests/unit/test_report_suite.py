@@ -116,3 +116,21 @@ def test_equal_iqms_keep_the_means_order_and_say_nothing():
         {"method": "z", "score_mean": 0.5, "score_iqm": 0.5},
     ]
     assert order_note(rows) is None
+
+
+def test_the_target_ecdf_pools_families_of_one_duration_on_a_log_axis():
+    from types import SimpleNamespace
+
+    from auvbench.report import figures
+
+    suite, fam = _suite()
+    other = SimpleNamespace(name="fam2", group="g2", study=fam.study, excluded=())
+    board = to_json_data(build(suite, [(fam, _runs()), (other, _runs())]))
+    fig = figures.fig_target_ecdf(board)
+    first = fig.axes[0]
+    assert first.get_title() == "all 2 families pooled (log t)" and first.get_xscale() == "log"
+    assert [ax.get_title() for ax in fig.axes[1:3]] == ["fam", "fam2"]
+    line = first.get_lines()[0]  # the pooled curve of two identical families is each family's own
+    own = board["families"][0]["ecdf"][board["families"][0]["methods"][0]]
+    assert list(line.get_ydata()) == pytest.approx(own[1:])
+    figures.plt.close(fig)

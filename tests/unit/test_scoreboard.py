@@ -156,3 +156,19 @@ def test_the_median_and_the_split_between_ideal_plant_and_real_vehicle_families_
                 assert a[key] == pytest.approx(whole[a["method"]][key])
     alone = build(suite, [(fam, _runs())])
     assert list(alone["aggregate_by_plant"]) == ["ideal"]  # no real-vehicle family: no such part
+
+
+def test_a_target_entered_in_the_last_20_s_is_censored():
+    """law enters the 0.5-m target at 0 s on draw 0 and at 285 s on draw 1 of a 300-s run: only the first counts
+    (20 s of dwell); in a 100-s run the dwell is a tenth, 10 s, so 85 s would count."""
+    suite, fam = _suite()
+    runs = _runs()
+    key = scoreboard.TARGET_KEYS[0]
+    runs.loc[(runs["run"] == 1) & (runs["method"] == "law"), key] = 285.0
+    law = next(r for r in build(suite, [(fam, runs)])["rows"] if r["method"] == "law")
+    assert law["reached_0.5"] == 0.5 and law["median_t_0.5"] == INF
+    t = scoreboard.reached_times(runs[runs["method"] == "law"], 300.0)[:, 0]
+    assert list(t) == [0.0, INF]
+    runs.loc[(runs["run"] == 1) & (runs["method"] == "law"), key] = 85.0
+    assert list(scoreboard.reached_times(runs[runs["method"] == "law"], 100.0)[:, 0]) == [0.0, 85.0]
+    assert build(suite, [(fam, runs)])["target_dwell_s"] == 20.0

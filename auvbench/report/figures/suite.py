@@ -33,11 +33,29 @@ def fig_profiles(board):
 
 def fig_target_ecdf(board):
     """Per family: the fraction of (run, target) pairs whose run is within the target for good by time t
-    (targets |y_e|, |z_e| <= 0.5, 0.2, 0.1 m; COCO-style runtime ECDFs, never aggregated across families)."""
+    (targets |y_e|, |z_e| <= 0.5, 0.2, 0.1 m; COCO-style runtime ECDFs; an entry too close to the end is
+    censored, auvbench.studies.scoreboard.DWELL_S), and first, when every family runs as long, their mean
+    (each family weighing the same) on a log time axis."""
     families = board["families"]
     methods = board["methods"]
     st = styles(methods)
-    fig, axes = _grid(len(families))
+    pooled = len({f["duration"] for f in families}) == 1 and len(families) > 1
+    fig, axes = _grid(len(families) + pooled)
+    if pooled:  # every family weighs the same, as in the probability of improvement; log t shows the early part
+        ax = axes[0]
+        t = np.linspace(0.0, families[0]["duration"], len(families[0]["ecdf"][methods[0]]))
+        for m in methods:
+            curves = [np.asarray([np.nan if v is None else v for v in f["ecdf"][m]], dtype=float)
+                      for f in families if m in f["ecdf"]]  # fmt: skip
+            if len(curves) == len(families):
+                ax.step(t[1:], np.mean(curves, axis=0)[1:], where="post", label=label(m), **st[m])
+        ax.set_xscale("log")
+        ax.set_title(f"all {len(families)} families pooled (log t)", fontsize=9)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("(run, target) pairs reached")
+        ax.set_ylim(0, 1.02)
+        ax.grid(alpha=0.3, which="both")
+        axes = axes[1:]
     for ax, fam in zip(axes, families, strict=True):
         for m in fam["methods"]:
             y = np.asarray([np.nan if v is None else v for v in fam["ecdf"][m]], dtype=float)
@@ -49,7 +67,7 @@ def fig_target_ecdf(board):
         ax.set_ylim(0, 1.02)
         ax.grid(alpha=0.3)
     targets = ", ".join(f"{e:g}" for e in board["targets_m"])
-    fig.suptitle(f"{board['suite']}: time to stay within |y_e|, |z_e| <= {targets} m", fontsize=10)
+    fig.suptitle(f"{board['suite']}: time to stay within |y_e|, |z_e| <= {targets} m to the end", fontsize=10)
     legend(fig, axes)
     return fig
 
