@@ -23,7 +23,9 @@ def _num(v, fmt: str = ".3f") -> str:
 
 
 def _ci(row: dict, key: str, fmt: str = ".3f") -> str:
-    if row.get(key) is None:
+    """'point [low, high]', or "—" when the point is undefined (None in the JSON, NaN before it is written)."""
+    v = row.get(key)
+    if v is None or (isinstance(v, float) and math.isnan(v)):
         return "—"
     return f"{_num(row[key], fmt)} [{_num(row.get(key + '_low'), fmt)}, {_num(row.get(key + '_high'), fmt)}]"
 

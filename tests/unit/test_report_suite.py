@@ -134,3 +134,10 @@ def test_the_target_ecdf_pools_families_of_one_duration_on_a_log_axis():
     own = board["families"][0]["ecdf"][board["families"][0]["methods"][0]]
     assert list(line.get_ydata()) == pytest.approx(own[1:])
     figures.plt.close(fig)
+
+
+def test_an_undefined_statistic_reads_the_same_before_and_after_json():
+    from auvbench.report.suite import _ci
+
+    assert _ci({"k": float("nan"), "k_low": float("nan"), "k_high": float("nan")}, "k") == "—"
+    assert _ci({"k": None}, "k") == "—" and _ci({"k": 1.0, "k_low": 0.5, "k_high": 2.0}, "k") == "1.000 [0.500, 2.000]"
