@@ -11,10 +11,12 @@ from __future__ import annotations
 from auvbench.model.paper import PROPOSED, numeral
 from auvbench.report.evidence import Study
 
+#: IV with its ALOS estimates projected onto a bound: the remedy that saves it on the real vehicles.
+PROJECTED = "ndo-absc-projected"
 #: IV and its remedies: method name -> what it changes in eq. (16).
 REMEDIES = {
     PROPOSED: "as printed",
-    "ndo-absc-projected": "projection",
+    PROJECTED: "projection",
     "ndo-absc-leakage": "sigma-modification",
     "ndo-absc-conditional": "conditional integration",
 }

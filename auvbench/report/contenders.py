@@ -16,14 +16,15 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.model.paper import PROPOSED, method_label
+from auvbench.report.antiwindup import PROJECTED
 from auvbench.report.claims import HELD, judge
 from auvbench.report.evidence import Cell
 from auvbench.report.realism import KEYS, claims_blocks, finished_studies
 
 STATE_OF_THE_ART = "alos3d-smc"  # MSS's REMUS 100 configuration
 GUIDANCE_2024 = "alos3d-bs"  # the 2024 ALOS with the paper's controller
-IV_FORMS = (PROPOSED, "ndo-absc-projected", "ndo-absc-conditional")  # as published, bounded, conditional
-IV_BOUNDED = "ndo-absc-projected"
+IV_FORMS = (PROPOSED, PROJECTED, "ndo-absc-conditional")  # as published, bounded, conditional
+IV_BOUNDED = PROJECTED
 LABELS = {"y_e_rmse": "y_e RMSE", "z_e_rmse": "z_e RMSE"}
 TITLE = "Is IV better than the current state of the art?"
 

@@ -46,6 +46,15 @@ class Study:
     def summary_link(self) -> str:
         return (self.folder / "summary.md").as_posix()
 
+    @property
+    def first_point(self):
+        """The runs table of the study's first point (a Monte Carlo study has only that one)."""
+        return self.table[self.table["point"] == 0] if "point" in self.table else self.table
+
+    def failure_shares(self):
+        """Per method, the share of its draws (of the first point) that failed."""
+        return self.first_point.groupby("method")["diverged"].mean()
+
 
 def _read_table(path: Path):
     """A stored table (CSV or Parquet) through the checked reader (a regular file within the size limit)."""
@@ -122,8 +131,7 @@ class Cell:
         ``failed_loses``, a failed run counts as +inf (draws in which both failed are left out)."""
         import numpy as np
 
-        df = self.study.table
-        df = df[df["point"] == 0] if "point" in df else df
+        df = self.study.first_point
         failed = df["diverged"].astype(bool)
         if self.failed_loses:
             df = df.assign(**{self.key: df[self.key].where(~failed, np.inf)})

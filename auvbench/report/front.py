@@ -51,17 +51,15 @@ def _drawn(fig) -> bytes:
 
 
 def _failures(study) -> str:
-    df = study.table
-    df = df[df["point"] == 0] if "point" in df else df
-    rate = df.groupby("method")["diverged"].mean()
+    rate = study.failure_shares()
     failed = [f"{numeral(m)} {rate[m]:.0%}" for m in study.methods if m in rate and rate[m] > 0]
     return ("failed: " + ", ".join(failed)) if failed else "no method failed a draw"
 
 
-def _grid_figure(out: Path) -> tuple[bytes, str]:
+def _grid_figure(grid) -> tuple[bytes, str]:
     from auvbench.report.figures.verdicts import fig_verdict_grid
 
-    labels, cells = verdict_grid(out)
+    labels, cells = grid
     fig = fig_verdict_grid(labels, list(COLUMNS), cells, "Does IV have the smallest error? (the paper's claim)")
     return _drawn(fig), (
         "Where the paper's claim that IV has the smallest error holds, from its own setting (left) to real "
@@ -70,13 +68,13 @@ def _grid_figure(out: Path) -> tuple[bytes, str]:
 
 
 def _forest_figure(out: Path) -> tuple[bytes, str] | None:
+    from auvbench.report.figures import METRIC_LABELS
     from auvbench.report.figures.verdicts import fig_win_rates
 
     groups, panels = win_rates(out)
     if not groups:
         return None
     signs = [(lo > 0.5) - (hi < 0.5) for _, values in panels for _, lo, hi, _ in values.values()]
-    from auvbench.report.figures import METRIC_LABELS
 
     panels = [(METRIC_LABELS.get(k, k), v) for k, v in panels]
     fig = fig_win_rates(groups, panels, "IV against each method, draw by draw")
@@ -91,7 +89,7 @@ def _forest_figure(out: Path) -> tuple[bytes, str] | None:
 def _suite_caption(board: dict[str, Any]) -> str:
     from auvbench.report.suite import by_iqm, ranked
 
-    mean, iqm = ranked(board)[0]["method"], by_iqm(board["aggregate"])[0]["method"]
+    mean, iqm = ranked(board["aggregate"])[0]["method"], by_iqm(board["aggregate"])[0]["method"]
     return (
         f"The standard suite over its {len(board['common_families'])} families: each method's mean, IQM and "
         "median normalised score with 95 % stratified-bootstrap intervals (1: no error; a failed run scores "
@@ -107,9 +105,10 @@ def _copied(path: Path) -> Callable[[], bytes]:
     return lambda: screen_png(read_bytes(path, "RESULT_MB", ResultsError), SCREEN_PX)
 
 
-def key_figures(out: Path) -> list[tuple[str, Callable[[], bytes], str, str | None]]:
+def key_figures(out: Path, grid=None) -> list[tuple[str, Callable[[], bytes], str, str | None]]:
     """The committed figures: (file name, how to make its bytes, caption, the figure it copies relative to
-    ``out`` or None when drawn here), in the order the report shows them;
+    ``out`` or None when drawn here), in the order the report shows them (``grid``: verdict_grid(out), read
+    when not given);
     a figure whose source is not stored is left out. A case's and a suite's figures count as stored when the
     case or the scoreboard is (`auvbench report` draws those that are missing before it copies them)."""
     from auvbench.report.figures import FIGURES
@@ -117,18 +116,19 @@ def key_figures(out: Path) -> list[tuple[str, Callable[[], bytes], str, str | No
 
     out = Path(out)
     found: list[tuple[str, Callable[[], bytes], str, str | None]] = []
-    drawn = [("verdict-grid.png", _grid_figure(out))]
+    drawn = [("verdict-grid.png", _grid_figure(verdict_grid(out) if grid is None else grid))]
     forest = _forest_figure(out)
     if forest:
         drawn.append(("win-rates.png", forest))
     for name, (data, caption) in drawn:
         found.append((name, lambda data=data: data, caption, None))
+    case2_stored = "case2" in stored_metrics(out)[0]
     for fig, message in (
         ("path-3d", "the four methods' paths beside the S-curve"),
         ("errors", "cross-track and vertical errors against time"),
     ):
         src = out / "case2" / "figures" / f"{fig}.png"
-        if "case2" in stored_metrics(out)[0]:
+        if case2_stored:
             what, _, paper = FIGURES[fig]
             caption = f"Case 2 (time-varying current), {message} ({what}; the paper's Fig. {paper})."
             found.append((f"case2-{fig}.png", _copied(src), caption, f"case2/figures/{fig}.png"))
@@ -167,9 +167,10 @@ def write_key_figures(out: Path, figures) -> None:
             atomic_write_bytes(folder / name, data)
 
 
-def front_blocks(out: Path, figures: list[tuple[str, str]]) -> list[tuple[str, Any]]:
-    """Screen one: what was compared, the tally, the verdict grid and the forest plot."""
-    _, cells = verdict_grid(out)
+def front_blocks(grid, figures: list[tuple[str, str]]) -> list[tuple[str, Any]]:
+    """Screen one (``grid``: verdict_grid's): what was compared, the tally, the verdict grid and the forest
+    plot."""
+    _, cells = grid
     first = [f for f in figures if f[0].endswith(("verdict-grid.png", "win-rates.png"))]
     methods = ", ".join(method_label(m) for m in PAPER_METHODS)
     return [

@@ -22,7 +22,7 @@ from typing import Any
 
 from auvbench.core.jsonfile import read_json, reading
 from auvbench.model.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
-from auvbench.report.antiwindup import remedy_sentence
+from auvbench.report.antiwindup import PROJECTED, remedy_sentence
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
 from auvbench.report.evidence import Cell, Study, read_study
 from auvbench.report.factors import factor_blocks
@@ -375,8 +375,7 @@ def vehicle_sentence(by_key, cases: list[str], mc: dict[str, Study], vehicle: st
     for c in cases:
         study = mc.get(c)
         if study is not None:
-            df = study.table[study.table["point"] == 0] if "point" in study.table else study.table
-            shares.append((study, df.groupby("method")["diverged"].mean()))
+            shares.append((study, study.failure_shares()))
     parts = []
     for m in four:
         k = sum(bool(by_key[c, m].get("diverged")) for c in cases)
@@ -396,8 +395,7 @@ def vehicle_sentence(by_key, cases: list[str], mc: dict[str, Study], vehicle: st
         text += "; of the survivors the smallest y_e RMSE is " + _and(
             [f"{m}'s on {_and(cs)}" for m, cs in leaders.items()]
         )
-    projected = "ndo-absc-projected"
-    runs = [by_key[c, projected] for c in cases if (c, projected) in by_key]
+    runs = [by_key[c, PROJECTED] for c in cases if (c, PROJECTED) in by_key]
     if runs and PROPOSED in failing:
         survived = sum(not r.get("diverged") for r in runs)
         text += f"; IV with the projected anti-windup remedy finishes {survived} of its {len(runs)}"

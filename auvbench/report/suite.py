@@ -62,17 +62,16 @@ def _time(v) -> str:
 PLANTS = {"ideal": "the ideal-plant families", "real": "the real-vehicle families (propeller and fins)"}
 
 
-def ranked(board: dict[str, Any] | None, rows: list[dict] | None = None) -> list[dict[str, Any]]:
-    """The aggregate rows (of ``board``, or ``rows``), best mean normalised score first, undefined last: a
-    failed run scores the floor (-1), so the mean counts every failure, where the IQM ignores up to a quarter."""
-    rows = board["aggregate"] if rows is None else rows
+def ranked(rows: list[dict]) -> list[dict[str, Any]]:
+    """Aggregate rows, best mean normalised score first, undefined last: a failed run scores the floor (-1),
+    so the mean counts every failure, where the IQM ignores up to a quarter."""
     return sorted(rows, key=lambda r: -(r["score_mean"] if r["score_mean"] is not None else -math.inf))
 
 
 def by_iqm(rows: list[dict]) -> list[dict]:
     """The aggregate rows, best IQM normalised score first, undefined last; equal IQMs (two methods that fail
     more than a quarter of their runs both sit at the floor) keep the mean's order."""
-    mean_rank = {r["method"]: i for i, r in enumerate(ranked(None, rows))}
+    mean_rank = {r["method"]: i for i, r in enumerate(ranked(rows))}
     return sorted(rows, key=lambda r: (-(r["score_iqm"] if r["score_iqm"] is not None else -math.inf),
                                       mean_rank[r["method"]]))  # fmt: skip
 
@@ -90,14 +89,14 @@ def standing(rows: list[dict]) -> tuple[list[str], list[list[str]]]:
             _ci(r, "score_median"),
             _failed(r),
         ]
-        for i, r in enumerate(ranked(None, rows))
+        for i, r in enumerate(ranked(rows))
     ]
     return header, body
 
 
 def order_note(rows: list[dict]) -> str | None:
     """A sentence when the IQM orders the methods otherwise than the mean does, else None."""
-    by_mean, iqm_order = [r["method"] for r in ranked(None, rows)], [r["method"] for r in by_iqm(rows)]
+    by_mean, iqm_order = [r["method"] for r in ranked(rows)], [r["method"] for r in by_iqm(rows)]
     if by_mean == iqm_order:
         return None
     moved = [m for i, m in enumerate(iqm_order) if by_mean[i] != m]
@@ -410,7 +409,7 @@ def suite_finding(out: Path) -> str | None:
     if not path.is_file():
         return None
     board = read_scoreboard(path)
-    rows = [r for r in ranked(board) if r["score_mean"] is not None]
+    rows = [r for r in ranked(board["aggregate"]) if r["score_mean"] is not None]
     if not rows:
         return None
     base = [r for r in rows if r["method"] in board["baselines"]]
@@ -433,7 +432,7 @@ def suite_finding(out: Path) -> str | None:
         text += " of the draws"
     plants = board.get("aggregate_by_plant", {})
     if len(plants) == 2:
-        leads = {p: ranked(None, [r for r in v if r["method"] in board["baselines"]]) for p, v in plants.items()}
+        leads = {p: ranked([r for r in v if r["method"] in board["baselines"]]) for p, v in plants.items()}
         text += (
             f"; of the four, {method_label(leads['ideal'][0]['method'])} leads on the ideal-plant families and "
             f"{method_label(leads['real'][0]['method'])} on the real-vehicle ones"

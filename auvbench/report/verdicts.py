@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, numeral
+from auvbench.report.antiwindup import REMEDIES
 from auvbench.report.claims import HELD, NOT_HELD, TIE, cell_values, judge
 from auvbench.report.evidence import Cell, Study, paper_studies
 from auvbench.report.realism import PREFIX, finished_studies, judged_claims
@@ -26,6 +27,16 @@ from auvbench.studies.scoreboard import read_scoreboard
 
 IV_FAILED, NOT_JUDGED = "IV failed", "·"
 VERDICTS = (HELD, NOT_HELD, TIE, IV_FAILED)
+#: A verdict's cell colour and text colour, in the grid figure and in the HTML tables alike.
+VERDICT_COLOURS = {
+    HELD: ("#b7e1b7", "black"),
+    NOT_HELD: ("#f2b8b8", "black"),
+    TIE: ("#f7e3a8", "black"),
+    IV_FAILED: ("#8b1a1a", "white"),
+    NOT_JUDGED: ("#f2f2f2", "#999999"),
+}
+#: IV counts as failed where it failed at least this share of the draws (or its one nominal run).
+IV_FAILS_AT = 0.5
 NOMINAL, PAIRED, REALISTIC, REMUS, SUITE = (
     "ideal, nominal",
     "ideal, paired draws",
@@ -39,11 +50,10 @@ SUITES = (("standard", "all 9 standard-suite families"), ("fin-vehicles", "the 3
 
 
 def _iv_failed(by_key, case: str, study: Study | None) -> bool:
-    """IV failed there: half or more of the study's draws, or (no study) its nominal run."""
+    """IV failed there: IV_FAILS_AT of the study's draws or more, or (no study) its nominal run."""
     if study is not None and PROPOSED in study.methods:
-        df = study.table
-        df = df[(df["point"] == 0) & (df["method"] == PROPOSED)] if "point" in df else df[df["method"] == PROPOSED]
-        return len(df) > 0 and df["diverged"].astype(bool).mean() >= 0.5
+        shares = study.failure_shares()
+        return PROPOSED in shares and shares[PROPOSED] >= IV_FAILS_AT
     rec = by_key.get((case, PROPOSED))
     return rec is not None and bool(rec.get("diverged"))
 
@@ -65,7 +75,7 @@ def suite_verdict(board: dict[str, Any]) -> str:
     if not set(PAPER_METHODS) <= set(methods):
         return NOT_JUDGED
     agg = {r["method"]: r for r in board["aggregate"]}
-    if (agg[PROPOSED].get("failure_rate") or 0.0) >= 0.5:
+    if (agg[PROPOSED].get("failure_rate") or 0.0) >= IV_FAILS_AT:
         return IV_FAILED
     over = next(r["over"] for r in board["poi"] if r["method"] == PROPOSED)
     ci = [over[methods.index(m)] for m in PAPER_METHODS if m != PROPOSED]
@@ -80,7 +90,8 @@ def _boards(out: Path) -> list[tuple[str, dict[str, Any]]]:
 
 
 def verdict_grid(out: Path) -> tuple[list[str], list[list[str]]]:
-    """The grid: row labels and, per row, one verdict per column of :data:`COLUMNS`."""
+    """The grid: row labels and, per row, one verdict per column of :data:`COLUMNS` (the report computes it
+    once and hands it to the first screen, its figure and the claims section)."""
     _, _, by_key = stored_metrics(out)
     studies, mc = paper_studies(out), finished_studies(out, "montecarlo")
     labels, cells = [], []
@@ -130,7 +141,7 @@ def win_rates(out: Path, keys=("y_e_rmse", "z_e_rmse")):
     for where, study, failed_loses in places:
         if study is None or PROPOSED not in study.methods:
             continue
-        against = [m for m in study.methods if m != PROPOSED and (m in PAPER_METHODS or not m.startswith(PROPOSED))]
+        against = [m for m in study.methods if m not in REMEDIES]  # IV against the others, not its own remedies
         groups.append((where, [numeral(m) for m in against]))
         for key, values in panels:
             cell = Cell(study.scenario, key, {}, study, failed_loses=failed_loses)

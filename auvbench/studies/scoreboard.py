@@ -48,9 +48,9 @@ ERROR_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "path_rmse")
 PEAKS = ("peak_X", "peak_M", "peak_N")
 SATURATION = ("sat_prop", "sat_stern", "sat_rudder")
 ECDF_POINTS = 61  # time grid of the stored fixed-target ECDFs, 0 to the scenario's duration
-#: A target counts as reached when the run enters it for good at least this long before its end (s), or a
-#: tenth of the run if that is shorter.
-DWELL_S = 20.0
+#: A target counts as reached when the run enters it for good at least DWELL_S before its end, or DWELL_SHARE
+#: of the run if that is shorter (a short tutorial run).
+DWELL_S, DWELL_SHARE = 20.0, 0.1
 
 
 def path_errors(df) -> np.ndarray:
@@ -118,7 +118,7 @@ def reached_times(g, duration: float) -> np.ndarray:
     failed, or entered less than DWELL_S (or a tenth of the run) before the end: censored, since a run that
     is inside only for its last seconds has not shown that it stays."""
     t = g[list(TARGET_KEYS)].to_numpy(dtype=float)
-    return np.where(t <= duration - min(DWELL_S, 0.1 * duration), t, np.inf)
+    return np.where(t <= duration - min(DWELL_S, DWELL_SHARE * duration), t, np.inf)
 
 
 def _ecdf(fam, g) -> list[float]:

@@ -9,9 +9,17 @@ import pytest
 from PIL import Image
 
 from auvbench.report.claims import HELD, NOT_HELD, TIE
-from auvbench.report.figures.verdicts import VERDICT_COLOURS, fig_verdict_grid, fig_win_rates
+from auvbench.report.figures.verdicts import fig_verdict_grid, fig_win_rates
 from auvbench.report.front import screen_png, write_key_figures
-from auvbench.report.verdicts import IV_FAILED, NOT_JUDGED, VERDICTS, suite_verdict, tally, tally_sentence
+from auvbench.report.verdicts import (
+    IV_FAILED,
+    NOT_JUDGED,
+    VERDICT_COLOURS,
+    VERDICTS,
+    suite_verdict,
+    tally,
+    tally_sentence,
+)
 
 METHODS = ["alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc", "other"]
 
@@ -118,3 +126,15 @@ def test_the_committed_key_figures_fit_the_repository_page():
     for f in files:
         with Image.open(f) as img:
             assert img.width <= SCREEN_PX, f.name
+
+
+def test_the_html_colours_a_verdict_as_the_grid_figure_does():
+    from auvbench.report.document import _STYLE, _table_html
+
+    for verdict in VERDICTS:
+        face, ink = VERDICT_COLOURS[verdict]
+        assert f"background:{face};color:{ink}" in _STYLE
+    import pandas as pd
+
+    html = _table_html(pd.DataFrame({"claim": ["a"], "where": [IV_FAILED]}))
+    assert f'<td class="failed">{IV_FAILED}</td>' in html

@@ -7,15 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from auvbench.report.figures.style import plt
-
-#: A verdict's colour in the grid (the HTML table's colours: auvbench.report.document), and its text colour.
-VERDICT_COLOURS = {
-    "HELD": ("#b7e1b7", "black"),
-    "NOT HELD": ("#f2b8b8", "black"),
-    "TIE": ("#f7e3a8", "black"),
-    "IV failed": ("#8b1a1a", "white"),
-    "·": ("#f2f2f2", "#999999"),
-}
+from auvbench.report.verdicts import NOT_JUDGED, VERDICT_COLOURS
 
 
 def fig_verdict_grid(rows: list[str], columns: list[str], cells: list[list[str]], title: str):
@@ -27,7 +19,7 @@ def fig_verdict_grid(rows: list[str], columns: list[str], cells: list[list[str]]
             face, ink = VERDICT_COLOURS[verdict]
             ax.add_patch(plt.Rectangle((j, n_r - 1 - i), 1, 1, facecolor=face, edgecolor="white", linewidth=2))
             ax.text(j + 0.5, n_r - 0.5 - i, verdict, ha="center", va="center", fontsize=7.5, color=ink,
-                    fontweight="bold" if verdict != "·" else "normal")  # fmt: skip
+                    fontweight="bold" if verdict != NOT_JUDGED else "normal")  # fmt: skip
     ax.set_xlim(0, n_c)
     ax.set_ylim(0, n_r)
     ax.set_xticks(np.arange(n_c) + 0.5, [c.replace(", ", ",\n") for c in columns], fontsize=7.5)
