@@ -13,10 +13,11 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from auvbench.config import labels
 from auvbench.config.files import check_name, overridden, read_source
 from auvbench.config.messages import show, validate
 from auvbench.config.scenario import dump_schedule, parse_schedule
-from auvbench.config.schema import MethodFile
+from auvbench.config.schema import LABEL_CHARS, MethodFile
 from auvbench.core.errors import ConfigError, PluginError
 from auvbench.core.io import atomic_write_text, dump_yaml
 from auvbench.core.spec import LawSpec
@@ -64,6 +65,7 @@ class Method:
     schedules: dict[str, Any] = field(default_factory=dict)  # open loop: its schedules as given, for the record
     search: dict[str, dict[str, Any]] = field(default_factory=dict)  # name -> {keys, bounds, scale}
     thrust_rates: dict[str, float | None] = field(default_factory=lambda: {"X": None, "M": None, "N": None})
+    label: str = ""  # what reports call it (its file's `label:`, else its name): not part of what is run
     actuator_time_constant: float = 0.05
     law_folder: str | None = None  # a python law: the absolute folder its module is imported from first
     observer_input: str = "achieved"  # variant: what the NDO is told the plant received
@@ -251,10 +253,12 @@ def load_method(ref, overrides: dict[str, Any] | None = None) -> Method:
     policy = _policy(cparams, path, source) if ctype == "policy" else None
     search = _search(spec, gparams, cparams, ctype, source)
     name = check_name(spec.name, source) if spec.name is not None else check_name(path.stem, source, path)
+    labels.register({name: spec.label or name})  # so that a figure drawn from its results shows its label
     return Method(
         name=name,
         source=str(path),
         description=spec.description,
+        label=spec.label or name,
         guidance=gtype,
         guidance_spec=spec.guidance,
         controller=ctype,
@@ -288,7 +292,9 @@ def _policy(cparams: dict[str, Any], path: Path, source: str) -> Policy:
     return Policy.of(sizes, cparams["activation"], read_weights(weights, sizes, f"{source}: controller.weights"))
 
 
-def write_method_file(method: Method, path: Path, name: str, provenance: dict[str, Any], description: str) -> Path:
+def write_method_file(
+    method: Method, path: Path, name: str, provenance: dict[str, Any], description: str, label: str
+) -> Path:
     """Write a method file (loadable by load_method) with the method's resolved gains and a provenance record."""
     g = {"type": method.guidance, **{k: v for k, v in method.guidance_params.items() if v is not None}}
     c = {"type": method.controller, **{k: v for k, v in method.controller_params.items() if v is not None}}
@@ -297,6 +303,7 @@ def write_method_file(method: Method, path: Path, name: str, provenance: dict[st
     doc: dict[str, Any] = {
         "description": description,
         "name": name,
+        "label": label if len(label) <= LABEL_CHARS else label[: LABEL_CHARS - 3] + "...",
         "guidance": g,
         "controller": c,
         **({"los_observer": method.los_observer.model_dump()} if method.los_observer is not None else {}),

@@ -139,9 +139,15 @@ class SearchParam(_Strict):
     scale: Literal["linear", "log"] = "linear"
 
 
+#: A method's label: what tables, legends and prose call it (one line, short enough for a legend).
+LABEL_CHARS = 40
+Label = Annotated[str, Field(min_length=1, max_length=LABEL_CHARS, pattern=r"^[^\n\r]*\S[^\n\r]*$")]
+
+
 class MethodFile(_Strict):
     description: str
     name: str | None = None  # defaults to the file's stem
+    label: Label | None = None  # what reports call it; defaults to the name
     guidance: GuidanceSpec
     controller: ControllerSpec
     los_observer: LosObserverSpec | None = None  # MSS's LOS observer between guidance and control (issue 28)

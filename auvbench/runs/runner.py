@@ -362,6 +362,7 @@ def run(scenario: Scenario, method: Method) -> RunResult:
     manifest = {
         "scenario": scenario.name,
         "method": method.name,
+        "label": method.label,  # what a report calls it (auvbench.config.labels)
         "config_hash": metrics["config_hash"],
         "auvbench_version": __version__,
         "dt": scenario.dt,

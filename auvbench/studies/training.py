@@ -238,7 +238,8 @@ def train(
     trained = method.with_policy(found["weights"])
     trained = _with_weights_file(trained, weights.name)
     description = f"{method.description} -- trained by auvbench train on {study.name}"
-    path = write_method_file(trained, folder / f"{name}.yaml", name, provenance, description)
+    label = f"{method.label} ({study.scenario.name})"
+    path = write_method_file(trained, folder / f"{name}.yaml", name, provenance, description, label)
     curve_path = folder / f"{name}-curve.csv"
     rows = [f"{c['generation']},{c['simulations']},{c['mean']!r},{c['best_direction']!r}\n" for c in found["curve"]]
     atomic_write_text(curve_path, "generation,simulations,mean,best_direction\n" + "".join(rows))

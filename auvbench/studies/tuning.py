@@ -310,7 +310,8 @@ def tune(
         "auvbench_version": __version__,
     }
     description = f"{method.description} -- tuned by auvbench tune on {study.name}"
-    path = write_method_file(tuned, folder / f"{method.name}.yaml", f"{method.name}-tuned", provenance, description)
+    name, label = f"{method.name}-tuned", f"{method.label}, tuned"
+    path = write_method_file(tuned, folder / f"{method.name}.yaml", name, provenance, description, label)
     return {**found, "method": method.name, "file": str(path), "default_objective": default, "provenance": provenance}
 
 
@@ -345,8 +346,8 @@ def calibrate(
         "auvbench_version": __version__,
     }
     description = f"{method.description} -- calibrated to the paper's Tables 2-3"
-    name = f"{method.name}-calibrated"
-    path = write_method_file(calibrated, folder / f"{method.name}.yaml", name, provenance, description)
+    name, label = f"{method.name}-calibrated", f"{method.label}, calibrated"
+    path = write_method_file(calibrated, folder / f"{method.name}.yaml", name, provenance, description, label)
     return {**found, "method": method.name, "paper_name": paper_name, "file": str(path), "cells": cells}
 
 

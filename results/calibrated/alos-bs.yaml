@@ -2,6 +2,7 @@
 description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
   observer -- calibrated to the paper''s Tables 2-3'
 name: alos-bs-calibrated
+label: I ALOS+BS, calibrated
 guidance: {type: alos, k_alpha: 0.05000000000004077, k_beta: 0.798087373486936, k_ct: 1.0,
   k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 2.557971619176393,

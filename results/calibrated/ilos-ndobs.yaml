@@ -2,6 +2,7 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- calibrated to the paper''s Tables 2-3'
 name: ilos-ndobs-calibrated
+label: III ILOS+NDOBS, calibrated
 guidance: {type: ilos, lookahead: 1.5942896471085495, sigma_y: 0.08340475796027533,
   sigma_z: 0.08340475796027533}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.5000217796061119,

@@ -2,6 +2,7 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- calibrated to the paper''s Tables 2-3'
 name: los-ndobs-calibrated
+label: II LOS+NDOBS, calibrated
 guidance: {type: los, lookahead: 2.193459685466359}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.7846544808148547,
   k_psi: 1.6808867837725252, k_u: 1.0, k_q: 0.8250500748419822, k_r: 1.8252249894323909,

@@ -2,6 +2,7 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- calibrated to the paper''s Tables 2-3'
 name: ndo-absc-calibrated
+label: IV NDO-ABSC, calibrated
 guidance: {type: alos, k_alpha: 0.38889184786954584, k_beta: 0.6064209872897928, k_ct: 1.0,
   k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.500000000001765,

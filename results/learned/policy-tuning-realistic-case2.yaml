@@ -4,6 +4,7 @@ description: 'A learned policy: a 19-16-3 tanh network from the observations to 
   here (its seeded start), trained by `auvbench train` -- trained by auvbench train
   on tuning-realistic-case2'
 name: policy-tuning-realistic-case2
+label: learned policy (realistic-case2)
 guidance: {type: ilos, lookahead: 2.5, sigma_y: 0.3, sigma_z: 0.3}
 controller:
   type: policy

@@ -4,6 +4,7 @@ description: 'A learned policy: a 19-16-3 tanh network from the observations to 
   here (its seeded start), trained by `auvbench train` -- trained by auvbench train
   on tuning-remus-case2'
 name: policy-tuning-remus-case2
+label: learned policy (remus-case2)
 guidance: {type: ilos, lookahead: 2.5, sigma_y: 0.3, sigma_z: 0.3}
 controller:
   type: policy

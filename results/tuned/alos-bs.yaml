@@ -2,6 +2,7 @@
 description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
   observer -- tuned by auvbench tune on tuning-case2'
 name: alos-bs-tuned
+label: I ALOS+BS, tuned
 guidance: {type: alos, k_alpha: 0.15290013911188602, k_beta: 0.05031835863742311,
   k_ct: 1.0, k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 5.0163230785430635,

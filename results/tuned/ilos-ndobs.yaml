@@ -2,6 +2,7 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-case2'
 name: ilos-ndobs-tuned
+label: III ILOS+NDOBS, tuned
 guidance: {type: ilos, lookahead: 3.8473582572692293, sigma_y: 0.0578400413711083,
   sigma_z: 0.0578400413711083}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9514768729322963,

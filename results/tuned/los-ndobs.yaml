@@ -2,6 +2,7 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-case2'
 name: los-ndobs-tuned
+label: II LOS+NDOBS, tuned
 guidance: {type: los, lookahead: 3.565469037437982}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 2.5541872909520955,
   k_psi: 0.6242738711056557, k_u: 1.0, k_q: 2.0388362752120606, k_r: 0.20177819052080934,

@@ -2,6 +2,7 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- tuned by auvbench tune on tuning-case2'
 name: ndo-absc-tuned
+label: IV NDO-ABSC, tuned
 guidance: {type: alos, k_alpha: 0.27594694664301084, k_beta: 0.05310662661905874,
   k_ct: 1.0, k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 5.536262320586928,

@@ -1,4 +1,5 @@
 description: "Method I: ALOS guidance + backstepping sliding-mode control, no disturbance observer"
+label: "I ALOS+BS"
 guidance:
   type: alos             # eqs 11, 12, 16
   k_alpha: 0.5

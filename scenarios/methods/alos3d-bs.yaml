@@ -1,4 +1,5 @@
 description: "The 2024 ALOS (Fossen & Aguiar) with the paper's NDO backstepping: guidance compared with the controller fixed"
+label: "ALOS3D+NDOBS"
 # Source: T. I. Fossen, A. P. Aguiar, "A uniform semiglobal exponential stable adaptive line-of-sight (ALOS)
 # guidance law for 3-D path following", Automatica 163 (2024) 111556; the law of MSS GNC/ALOS3D.m
 # (github.com/cybergalactic/MSS). Beside IV (NDO-ABSC) only the guidance differs: constant look-aheads instead

@@ -1,4 +1,5 @@
 description: "MSS's REMUS 100 configuration: the 2024 ALOS, the LOS observer, integral-SMC heading and PID pitch on the fins"
+label: "ALOS3D+SMC (MSS)"
 # Source: Fossen's MSS toolbox (github.com/cybergalactic/MSS), CRAFT/AUV/SIMremus100.m in its 3-D ALOS mode
 # (ControlFlag 4): GNC/ALOS3D.m (Fossen & Aguiar, Automatica 163, 2024, 111556) with Delta = 20 m,
 # gamma = 0.001, M_theta = 20 deg and MSS's projection (the estimate stops at the bound); GNC/LOSobserver.m

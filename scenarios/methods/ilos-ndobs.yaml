@@ -1,4 +1,5 @@
 description: "Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping sliding-mode control"
+label: "III ILOS+NDOBS"
 guidance:
   type: ilos
   lookahead: 2.5         # Delta in vehicle lengths L

@@ -1,4 +1,5 @@
 description: "Integral LOS (Borhaug, Pavlov, Pettersen 2008) through MSS's LOS observer into its REMUS 100 fin autopilots"
+label: "ILOS+SMC (MSS)"
 # Source: E. Borhaug, A. Pavlov, K. Y. Pettersen, "Integral LOS control for path following of underactuated
 # marine surface vessels in the presence of constant ocean currents", IEEE CDC 2008; MSS GNC/ILOSpsi.m (the
 # same law as method III's ILOS: psi_d = pi_h - atan((y_e + kappa y_int)/Delta), y_int' = Delta y_e /

@@ -1,4 +1,5 @@
 description: "Method II: conventional LOS (constant look-ahead) + NDO-based backstepping sliding-mode control"
+label: "II LOS+NDOBS"
 guidance:
   type: los
   lookahead: 2.5         # Delta in vehicle lengths L

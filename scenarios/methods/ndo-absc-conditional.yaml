@@ -1,4 +1,5 @@
 description: "Method IV with conditional integration of its ALOS estimates (frozen while the fins saturate): an anti-windup remedy of eq. (16)"
+label: "IV conditional"
 # The paper's law (eq. 16) integrates alpha_hat and beta_hat without bound; while the fins saturate the errors
 # persist and the estimates wind up. Conditional integration, the classic anti-windup of an integrator (Astrom
 # & Hagglund 2006, Sec. 3.5), freezes each estimate while the input acting on its error is at its limit:

@@ -1,4 +1,5 @@
 description: "Method IV with a sigma-modification (leakage) of its ALOS estimates: an anti-windup remedy of eq. (16)"
+label: "IV leakage"
 # The paper's law (eq. 16) integrates alpha_hat and beta_hat without bound; while the fins saturate the errors
 # persist and the estimates wind up. sigma-modification (Ioannou & Kokotovic 1983; Ioannou & Sun 1996, Sec.
 # 8.4.1) adds -sigma x estimate to each rate, so an estimate settles where the error's drive and the leakage

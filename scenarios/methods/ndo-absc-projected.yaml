@@ -1,4 +1,5 @@
 description: "Method IV with its ALOS estimates projected onto [-0.3, 0.3] rad: the safeguard a real vehicle needs"
+label: "IV projected"
 # The paper's law (eq. 16) integrates alpha_hat and beta_hat without bound. On a vehicle whose fins cannot
 # turn it at start-up (no lift at u_r = 0.15 m/s), the errors persist, the estimates wind up (past 5 rad in
 # realistic-case2) and the pitch command runs away. A projection, the usual safeguard of an adaptive law,

@@ -1,4 +1,5 @@
 description: "Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode control (NDO-ABSC)"
+label: "IV NDO-ABSC"
 guidance:
   type: alos
   k_alpha: 0.5

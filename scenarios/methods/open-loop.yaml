@@ -1,4 +1,5 @@
 description: "Open loop: a fixed thrust schedule, to check the plant on its own (no guidance, no feedback)"
+label: "open loop"
 guidance:
   type: none
 controller:

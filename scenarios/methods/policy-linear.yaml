@@ -1,4 +1,5 @@
 description: "A learned linear policy: the 19 observations straight to the 3 tanh outputs (no hidden layer), behind method III's integral LOS; untrained here (its seeded start), trained by `auvbench train`"
+label: "linear policy"
 guidance:
   type: ilos             # the guidance angles among its observations: III's, the most robust of the four
   lookahead: 2.5

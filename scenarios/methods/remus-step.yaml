@@ -1,4 +1,5 @@
 description: "Open loop on a fin vehicle: the Python Vehicle Simulator's remus100 step inputs (rpm and fins)"
+label: "open-loop steps"
 guidance:
   type: none
 controller:

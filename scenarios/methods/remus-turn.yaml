@@ -1,4 +1,5 @@
 description: "Open loop on a fin vehicle: full rudder at full rpm, the turning circle (and roll in the turn)"
+label: "open-loop turn"
 guidance:
   type: none
 controller:

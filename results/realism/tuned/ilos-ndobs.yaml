@@ -2,6 +2,7 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-realistic-case2'
 name: ilos-ndobs-tuned
+label: III ILOS+NDOBS, tuned
 guidance: {type: ilos, lookahead: 1.0782072076847133, sigma_y: 0.3234159041588231,
   sigma_z: 0.3234159041588231}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.6343601359999642,

@@ -2,6 +2,7 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-realistic-case2'
 name: los-ndobs-tuned
+label: II LOS+NDOBS, tuned
 guidance: {type: los, lookahead: 1.081176589512385}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.5648226841069948,
   k_psi: 0.6297045417735767, k_u: 1.0, k_q: 4.8759433497083124, k_r: 0.7611785100474758,

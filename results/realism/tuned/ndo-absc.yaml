@@ -2,6 +2,7 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- tuned by auvbench tune on tuning-realistic-case2'
 name: ndo-absc-tuned
+label: IV NDO-ABSC, tuned
 guidance: {type: alos, k_alpha: 0.20964219560805814, k_beta: 0.05122441107097529,
   k_ct: 1.0, k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 2.7574044136609626,

@@ -2,6 +2,7 @@
 description: 'Method I: ALOS guidance + backstepping sliding-mode control, no disturbance
   observer -- tuned by auvbench tune on tuning-remus-case2'
 name: alos-bs-tuned
+label: I ALOS+BS, tuned
 guidance: {type: alos, k_alpha: 0.36177170341335124, k_beta: 4.122322383640553, k_ct: 1.0,
   k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: false, k_b: 1.0, k_1: 1.0, k_theta: 0.6320903181447184,

@@ -2,6 +2,7 @@
 description: 'Method III: integral LOS (Borhaug-Caharija form) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-remus-case2'
 name: ilos-ndobs-tuned
+label: III ILOS+NDOBS, tuned
 guidance: {type: ilos, lookahead: 2.064074940963023, sigma_y: 0.05902712077057078,
   sigma_z: 0.05902712077057078}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 3.023503783058979,

@@ -2,6 +2,7 @@
 description: 'Method II: conventional LOS (constant look-ahead) + NDO-based backstepping
   sliding-mode control -- tuned by auvbench tune on tuning-remus-case2'
 name: los-ndobs-tuned
+label: II LOS+NDOBS, tuned
 guidance: {type: los, lookahead: 2.0006534520397787}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 3.737832084322331,
   k_psi: 0.657964185936468, k_u: 1.0, k_q: 5.3671534878442255, k_r: 2.0407593048077657,

@@ -2,6 +2,7 @@
 description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping sliding-mode
   control (NDO-ABSC) -- tuned by auvbench tune on tuning-remus-case2'
 name: ndo-absc-tuned
+label: IV NDO-ABSC, tuned
 guidance: {type: alos, k_alpha: 0.34746205998995566, k_beta: 0.7370039113774228, k_ct: 1.0,
   k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
 controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.9919077101936435,
