@@ -108,16 +108,18 @@ def table(
     paper: Annotated[bool, typer.Option("--paper", help="Show the paper's values and our deviation.")] = False,
 ) -> None:
     """Print the MAE/RMSE table of the stored results (layout of Tables 2-3) and write results/table.*."""
+    from auvbench.config.labels import register_folder
     from auvbench.report.tables import FORMATS, metrics_table, render, window_note, write_tables
 
     if format not in FORMATS:
         raise UsageError(f"--format: expected one of {', '.join(FORMATS)}, got {format!r}")
     _reading(out, [f"table.{ext}" for ext in ("md", "csv", "tex")])
+    register_folder(out)  # the methods' labels, from the runs and method files under `out`
     df = metrics_table(out, paper=paper, paper_cases=paper)
     typer.echo(render(df, format, window_note(out, set(df["case"]))), nl=False)
     written = write_tables(out, paper=paper)
     if paper and format == "markdown":
-        from auvbench.model.paper import numeral
+        from auvbench.config.labels import short_label
         from auvbench.report.claims import orderings
 
         rows = orderings(out)
@@ -126,8 +128,8 @@ def table(
             for row in rows:
                 verdict = "holds" if row["proposed_best"] else "does not hold"
                 same = "same ranking as the paper" if row["same_ranking"] else "ranking differs"
-                ours = " < ".join(numeral(m) for m in row["ours"])
-                theirs = " < ".join(numeral(m) for m in row["paper"])
+                ours = " < ".join(short_label(m) for m in row["ours"])
+                theirs = " < ".join(short_label(m) for m in row["paper"])
                 typer.echo(f"  {row['case']} {row['indicator']}: {verdict}; {same} (ours {ours}; paper {theirs})")
     typer.echo(f"\nwrote {', '.join(str(p) for p in written.values())}", err=True)
 
@@ -162,11 +164,11 @@ def plot(
 @app.command()
 def report(out: OutOption = Path("results")) -> None:
     """Write results/report.md and a self-contained results/report.html from the stored results."""
-    from auvbench.report.document import write_report
+    from auvbench.report.document import size_note, write_report
 
     _reading(out, ["report.md", "report.html"])
     for path in write_report(out):
-        typer.echo(f"wrote {path}")
+        typer.echo(f"wrote {path} ({size_note(path)})")
 
 
 def _study_command(study_ref, n, seed, out, jobs, scheduler, timeout, kind, params=None, engine="scalar"):

@@ -1,4 +1,4 @@
-"""What the paper says: its cases, its four methods and their labels, Tables 2-3, and its rankings.
+"""What the paper says: its cases, its four methods and their numerals, Tables 2-3, and its rankings.
 
 Every comparison with the published study goes through this module: the values of a cell, the ranking of
 the four methods in a cell (ours or the paper's), and the per-cell comparison of the two rankings.
@@ -14,13 +14,8 @@ PAPER_CASES = ("case1", "case2")
 PAPER_METHODS = ("alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc")
 #: The proposed method (IV).
 PROPOSED = "ndo-absc"
+#: The paper's numbering of its four (their labels are their method files', auvbench.config.labels).
 PAPER_NUMERALS = {"alos-bs": "I", "los-ndobs": "II", "ilos-ndobs": "III", "ndo-absc": "IV"}
-PAPER_LABELS = {
-    "alos-bs": "I ALOS+BS",
-    "los-ndobs": "II LOS+NDOBS",
-    "ilos-ndobs": "III ILOS+NDOBS",
-    "ndo-absc": "IV NDO-ABSC",
-}
 
 #: Rows of Tables 2-3: (metrics.json key, label).
 INDICATORS = (
@@ -52,16 +47,6 @@ def paper_value(case: str, method: str, key: str) -> float | None:
     """The published value of one cell, or None if the paper has none."""
     row = PAPER_VALUES.get(case, {}).get(method)
     return None if row is None else row[INDICATOR_KEYS.index(key)]
-
-
-def method_label(name: str) -> str:
-    """'IV NDO-ABSC' for a paper method, the name itself for any other."""
-    return PAPER_LABELS.get(name, name)
-
-
-def numeral(name: str) -> str:
-    """'IV' for a paper method, the name itself for any other."""
-    return PAPER_NUMERALS.get(name, name)
 
 
 def ordered(names, preferred=PAPER_METHODS) -> list[str]:

@@ -8,7 +8,8 @@ sources): ``ndo-absc-projected`` (projection), ``ndo-absc-leakage`` (sigma-modif
 
 from __future__ import annotations
 
-from auvbench.model.paper import PROPOSED, numeral
+from auvbench.config.labels import short_label
+from auvbench.model.paper import PROPOSED
 from auvbench.report.evidence import Study
 
 #: IV with its ALOS estimates projected onto a bound: the remedy that saves it on the real vehicles.
@@ -42,7 +43,7 @@ def remedy_sentence(study: Study) -> str | None:
     for key in ("y_e_rmse", "z_e_rmse"):
         means = {m: _row(study, m, key)["mean"] for m in alive}
         order = sorted(alive, key=lambda m: means[m])
-        ranks.append(f"{key} " + " < ".join(f"{numeral(m)} {means[m]:.3g}" for m in order))
+        ranks.append(f"{key} " + " < ".join(f"{short_label(m)} {means[m]:.3g}" for m in order))
     return (
         f"Anti-windup of IV's ALOS estimates over the {study.runs} paired draws of {study.name}: IV fails "
         f"{failing} of them. Among the methods that fail at most {SURVIVES:.0%} of the draws, by mean: "

@@ -11,8 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import short_label
 from auvbench.core.errors import ResultsError
-from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings, numeral
+from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, compare_rankings
 from auvbench.report.evidence import TOLERANCE, Cell, paper_studies
 from auvbench.report.tables import stored_metrics
 from auvbench.runs.results import read_trajectory
@@ -96,7 +97,7 @@ def _growth_claim(c1: dict[str, float], c2: dict[str, float], lab: str) -> dict[
     return _row(
         f"case2 vs case1: the proposed method's {lab} grows least under time-varying currents (Sec. IV-B)",
         verdict,
-        ", ".join(f"{numeral(m)} {rise[m]:+.4f}" for m in PAPER_METHODS),
+        ", ".join(f"{short_label(m)} {rise[m]:+.4f}" for m in PAPER_METHODS),
         f"nominal values, tie within {TOLERANCE:.0%} of the largest case-2 value",
     )
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.model.paper import PROPOSED, method_label
+from auvbench.config.labels import method_label
+from auvbench.model.paper import PROPOSED
 from auvbench.report.antiwindup import PROJECTED
 from auvbench.report.claims import HELD, judge
 from auvbench.report.evidence import Cell
@@ -61,10 +62,11 @@ def contender_blocks(out: Path) -> list[tuple[str, Any]]:
             1,
             (
                 "p",
-                f"`{STATE_OF_THE_ART}` is Fossen & Aguiar's 2024 ALOS through MSS's LOS observer into integral-SMC "
-                f"heading and PID pitch autopilots on the fins (MSS's REMUS 100 configuration): guidance and "
-                f"controller both differ from IV's. `{GUIDANCE_2024}` keeps the paper's NDO backstepping and swaps "
-                f"only the guidance, so IV's bounded ALOS (`{IV_BOUNDED}`) against it compares the guidance laws "
+                f"{method_label(STATE_OF_THE_ART)} (`{STATE_OF_THE_ART}`) is Fossen & Aguiar's 2024 ALOS through "
+                "MSS's LOS observer into integral-SMC heading and PID pitch autopilots on the fins (MSS's REMUS 100 "
+                f"configuration): guidance and controller both differ from IV's. {method_label(GUIDANCE_2024)} "
+                f"(`{GUIDANCE_2024}`) keeps the paper's NDO backstepping and swaps only the guidance, so IV's bounded "
+                f"ALOS ({method_label(IV_BOUNDED)}) against it compares the guidance laws "
                 "alone. MSS's autopilots have no anti-windup: remus-case2 starts about 60° off its path, the "
                 "heading integral winds up while the rudder is at its limit and REMUS circles before it settles "
                 "(docs/formats.md, the contenders' method files), so that study judges the start as much as the "

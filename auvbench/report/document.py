@@ -18,8 +18,9 @@ from pathlib import Path
 from typing import Any
 
 from auvbench._version import __version__
+from auvbench.config.labels import method_label, register_folder
 from auvbench.core.io import atomic_write_text
-from auvbench.model.paper import method_label
+from auvbench.report.captions import case_messages
 from auvbench.report.cases import plot_cases
 from auvbench.report.claims import HELD, NOT_HELD, TIE, claims
 from auvbench.report.findings import findings
@@ -36,6 +37,7 @@ from auvbench.report.verdicts import COLUMNS, IV_FAILED, VERDICT_COLOURS, verdic
 
 EVIDENCE = "The evidence in figures"
 GALLERY_PX = 720  # the width of a gallery figure in report.html
+HTML_BUDGET_MB = 3.0  # report.html stays below this (figures at screen resolution, galleries smaller)
 
 
 def slug(title: str) -> str:
@@ -107,6 +109,7 @@ def report_blocks(out: Path, figures=None, grid=None) -> list[tuple[str, Any]]:
     :func:`verdict_grid` (each read when not given)."""
     from auvbench.report.figures import FIGURES
 
+    register_folder(out)
     realistic = {c for c, _ in realistic_cases(out)} | {c for cs in remus_cases(out).values() for c in cs}
     cases = [c for c in stored_metrics(out)[0] if c not in realistic]  # realistic ones: in their own sections
     checked = claims(out)
@@ -170,10 +173,12 @@ def report_blocks(out: Path, figures=None, grid=None) -> list[tuple[str, Any]]:
         blocks.append(("table", _provenance(out, case)))
         blocks.append(("h3", "Figures"))
         blocks.append(("p", f"Embedded in report.html; as PNG files in `{case}/figures/`."))
+        messages = case_messages(out, case)
         for name, (what, f1, f2) in FIGURES.items():
             path = Path(case) / "figures" / f"{name}.png"
             paper_fig = f1 if case == "case1" else f2 if case == "case2" else "-"
-            caption = f"{what}" + (f" (paper's Fig. {paper_fig})" if paper_fig != "-" else "")
+            caption = f"{what[0].upper()}{what[1:]}: {messages[name]}"
+            caption += f" (paper's Fig. {paper_fig})" if paper_fig != "-" else ""
             blocks.append(("image", (path.as_posix(), caption)))
     return blocks
 
@@ -296,11 +301,19 @@ def to_html(blocks, root: Path) -> str:
     )
 
 
+def size_note(path: Path) -> str:
+    """'2.6 MB', and for report.html a warning when it has outgrown its budget."""
+    mb = Path(path).stat().st_size / 1e6
+    over = Path(path).suffix == ".html" and mb > HTML_BUDGET_MB
+    return f"{mb:.1f} MB" + (f"; over its {HTML_BUDGET_MB:g} MB budget: fewer or smaller figures" if over else "")
+
+
 def write_report(out: Path) -> list[Path]:
     """results/report.md (text and the key figures), results/report.html (every figure embedded) and the key
     figures under results/figures/, drawing missing PNGs first."""
     from auvbench.report.figures import FIGURES
 
+    register_folder(out)  # the labels of the methods its runs and method files name
     grid = verdict_grid(out)  # every stored record read and checked before anything is drawn or written
     figures = key_figures(out, grid)
     blocks = report_blocks(out, figures, grid)

@@ -18,9 +18,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import short_label
 from auvbench.core.errors import AuvbenchError
 from auvbench.core.jsonfile import read_json
-from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, numeral
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS
 from auvbench.runs.results import read_manifest
 from auvbench.studies.stats import wilson
 
@@ -155,13 +156,14 @@ class Cell:
         if self.study is not None:
             wins_a, n, lo, hi = self.win_rate(a, b)
             if n == 0:
-                return 0, f"{numeral(a)} and {numeral(b)}: no paired draw to compare"
+                return 0, f"{short_label(a)} and {short_label(b)}: no paired draw to compare"
             sign = -1 if lo > 0.5 else (1 if hi < 0.5 else 0)
-            return sign, f"{numeral(a)} better than {numeral(b)} in {wins_a / n:.0%} [{lo:.0%}, {hi:.0%}] of {n} draws"
+            share = f"{wins_a / n:.0%} [{lo:.0%}, {hi:.0%}]"
+            return sign, f"{short_label(a)} better than {short_label(b)} in {share} of {n} draws"
         va, vb = self.nominal[a], self.nominal[b]
         rel = (va - vb) / min(abs(va), abs(vb)) if min(abs(va), abs(vb)) > 0 else 0.0  # + : a larger (worse)
         sign = 0 if abs(rel) <= TOLERANCE else (-1 if va < vb else 1)
-        return sign, f"{numeral(a)} {va:.4f} vs {numeral(b)} {vb:.4f} ({rel:+.1%})"
+        return sign, f"{short_label(a)} {va:.4f} vs {short_label(b)} {vb:.4f} ({rel:+.1%})"
 
     @property
     def judged_by(self) -> str:

@@ -6,9 +6,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import short_label
 from auvbench.core.errors import AuvbenchError
 from auvbench.core.jsonfile import read_json
-from auvbench.model.paper import numeral
 from auvbench.studies.factors import factors_table
 
 
@@ -30,7 +30,7 @@ def _methods(names: list[str], verb: str, none: str) -> str:
     """'IV fails', 'II, IV fail' or the ``none`` phrase."""
     if not names:
         return none
-    return f"{', '.join(numeral(m) for m in names)} {verb if len(names) == 1 else verb[:-1]}"
+    return f"{', '.join(short_label(m) for m in names)} {verb if len(names) == 1 else verb[:-1]}"
 
 
 def factors_sentence(rows: list[dict[str, Any]]) -> str:
@@ -71,5 +71,5 @@ def factor_blocks(out: Path, case: str) -> list[tuple[str, Any]]:
             + factors_sentence(rows),
         ),
         ("table", factors_table(rows)),
-        ("image", (f"factors/{case}/factors.png", f"{case}: what breaks which method")),
+        ("image", (f"factors/{case}/factors.png", f"{case}, what breaks which method: {factors_sentence(rows)}")),
     ]

@@ -7,8 +7,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label, short_label
 from auvbench.core.jsonfile import read_json, reading, reads
-from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, PROPOSED, method_label, numeral
+from auvbench.model.paper import PAPER_CASES, PAPER_METHODS, PROPOSED
 from auvbench.report.claims import HELD, NOT_HELD, cell_values, judge
 from auvbench.report.contenders import contender_finding
 from auvbench.report.evidence import Cell, paper_studies
@@ -34,7 +35,7 @@ def _lead(by_key, studies, key: str, what: str) -> str | None:
         verdict, _ = judge(cell, [(PROPOSED, m) for m in OTHERS])
         verdicts.append(verdict)
         best_other = min(OTHERS, key=nominal.get)
-        text = f"{case} {nominal[PROPOSED]:.4f} m against {nominal[best_other]:.4f} m for {numeral(best_other)}"
+        text = f"{case} {nominal[PROPOSED]:.4f} m against {nominal[best_other]:.4f} m for {short_label(best_other)}"
         if cell.study is not None:
             _, evidence = cell.compare(PROPOSED, best_other)
             text += f" ({evidence})"
@@ -78,7 +79,7 @@ def _torque(out: Path, by_key) -> str | None:
 
 def _numeral(name: str) -> str:
     """'II' for los-ndobs or los-ndobs-tuned."""
-    return numeral(name[: -len("-tuned")] if name.endswith("-tuned") else name)
+    return short_label(name[: -len("-tuned")] if name.endswith("-tuned") else name)
 
 
 @reads("tuning summary", "tuned/summary.json")

@@ -14,8 +14,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label, short_label
 from auvbench.core.io import atomic_write_bytes, read_bytes
-from auvbench.model.paper import PAPER_METHODS, method_label, numeral
+from auvbench.model.paper import PAPER_METHODS
 from auvbench.report.evidence import paper_studies
 from auvbench.report.realism import PREFIX, finished_studies
 from auvbench.report.remus import REMUS_PREFIX
@@ -52,7 +53,7 @@ def _drawn(fig) -> bytes:
 
 def _failures(study) -> str:
     rate = study.failure_shares()
-    failed = [f"{numeral(m)} {rate[m]:.0%}" for m in study.methods if m in rate and rate[m] > 0]
+    failed = [f"{short_label(m)} {rate[m]:.0%}" for m in study.methods if m in rate and rate[m] > 0]
     return ("failed: " + ", ".join(failed)) if failed else "no method failed a draw"
 
 

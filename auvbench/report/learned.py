@@ -7,6 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label
 from auvbench.report.tuning import _number, mean_ci
 from auvbench.studies.training import LEARNING_RATE, SIGMA, TUNE_BUDGET
 from auvbench.studies.tuning import RANK_METRICS
@@ -18,7 +19,7 @@ def learned_markdown(summary: dict[str, Any]) -> str:
     name = p["trained_from"]
     curve = summary.get("curve_rows") or []
     lines = [
-        f"# {name} trained on {summary['study']}",
+        f"# {method_label(name)} trained on {summary['study']}",
         "",
         f"OpenAI-ES, population {summary['population']} (and the mean), sigma {SIGMA}, Adam step {LEARNING_RATE}, "
         f"seed {summary['seed']}: {summary['generations']} generations, {summary['simulations']} simulations on "
@@ -51,7 +52,7 @@ def heldout_rows(heldout: dict[str, Any]) -> list[dict[str, str]]:
     """One row per method of a held-out record: mean [CI] per metric, the failure rate, the median peak |N|."""
     rows = []
     for method, st in heldout["stats"].items():
-        row = {"method": method, **{m: mean_ci(st[m]) for m in RANK_METRICS}}
+        row = {"method": method_label(method), **{m: mean_ci(st[m]) for m in RANK_METRICS}}
         row["failed"] = f"{st['y_e_rmse']['failure_rate']:.1%}"
         row["peak N median"] = _number(st["peak_N"]["median"], ".0f")
         rows.append(row)
@@ -109,7 +110,8 @@ def learned_finding(out: Path) -> str | None:
         text = (
             f"on {summary['study']} the network trained with {summary['simulations']} simulations stands "
             f"{order.index(learned) + 1} of {len(order)} on {h['runs']} held-out draws by mean (y_e RMSE "
-            f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {best}: {mean_ci(b, 3)}, "
+            f"{mean_ci(st, 3)}, {st['failure_rate']:.0%} failed; the best other, {method_label(best)}: "
+            f"{mean_ci(b, 3)}, "
             f"{b['failure_rate']:.0%} failed{_overlaps(h, learned, order)})"
         )
         early = _stored_best_within(out, Path(summary["file"]).stem, TUNE_BUDGET)
@@ -144,7 +146,7 @@ def learned_blocks(out: Path) -> list[tuple[str, Any]]:
     for summary in summaries:
         t, s0, h = summary["training"], summary["initial"], summary.get("heldout")
         name = Path(summary["file"]).stem
-        blocks.append(("h3", f"{name}: trained on {summary['study']}"))
+        blocks.append(("h3", f"{method_label(name)}: trained on {summary['study']}"))
         blocks.append(
             (
                 "p",
@@ -158,7 +160,7 @@ def learned_blocks(out: Path) -> list[tuple[str, Any]]:
             blocks.append(("p", _standing(h)))
         curve = Path("learned") / f"{name}-curve.png"
         if (Path(out) / curve).is_file():
-            blocks.append(("image", (curve.as_posix(), f"{name}: the training objective by generation")))
+            blocks.append(("image", (curve.as_posix(), f"{method_label(name)}: the training objective by generation")))
     return blocks
 
 
@@ -169,8 +171,8 @@ def _standing(heldout: dict[str, Any]) -> str:
     learned = heldout["rankings"]["y_e_rmse"]["tuned"][0]
     return (
         "Standing on the held-out draws (fewest failed draws first, then the lowest mean y_e_rmse): "
-        + ", ".join(order)
-        + f"; the learned policy ({learned}) is {order.index(learned) + 1} of {len(order)}"
+        + ", ".join(map(method_label, order))
+        + f"; {method_label(learned)} stands {order.index(learned) + 1} of {len(order)}"
         + _overlaps(heldout, learned, order)
         + "."
     )
@@ -190,7 +192,7 @@ def _overlaps(heldout: dict[str, Any], learned: str, order: list[str]) -> str:
             other = stats[order[j]]
             same = other["failure_rate"] == own["failure_rate"] and other["mean"] is not None
             if same and other["mean_ci_low"] <= own["mean_ci_high"] and own["mean_ci_low"] <= other["mean_ci_high"]:
-                near.append(order[j])
+                near.append(method_label(order[j]))
     if not near:
         return ""
     return f"; its y_e_rmse interval overlaps {' and '.join(near)}'s (the order between them is not established)"

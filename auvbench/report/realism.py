@@ -20,15 +20,17 @@ import math
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label, short_label
 from auvbench.core.jsonfile import read_json, reading
-from auvbench.model.paper import INDICATORS, PAPER_METHODS, PROPOSED, method_label, numeral, ordered
+from auvbench.model.paper import INDICATORS, PAPER_METHODS, PROPOSED, ordered
 from auvbench.report.antiwindup import PROJECTED, remedy_sentence
+from auvbench.report.captions import study_message
 from auvbench.report.claims import HELD, NOT_HELD, TIE, judge
 from auvbench.report.evidence import Cell, Study, read_study
 from auvbench.report.factors import factor_blocks
 from auvbench.report.sweeps import sweep_blocks
 from auvbench.report.tables import stored_metrics
-from auvbench.report.tuning import mean_ci
+from auvbench.report.tuning import mean_ci, ranking_lines
 from auvbench.runs.results import read_manifest
 
 PREFIX = "realistic-"
@@ -162,7 +164,8 @@ def _windup(out: Path, case: str, by_key) -> str | None:
         if "alpha_hat" not in df or df["alpha_hat"].abs().max() == 0.0:
             continue
         parts.append(
-            f"{numeral(m)} fails at {rec['t_diverged']:.1f} s with |alpha_hat| up to {df['alpha_hat'].abs().max():.1f} "
+            f"{short_label(m)} fails at {rec['t_diverged']:.1f} s with |alpha_hat| up to "
+            f"{df['alpha_hat'].abs().max():.1f} "
             f"rad and |beta_hat| up to {df['beta_hat'].abs().max():.1f} rad (the true |alpha| at most "
             f"{df['alpha'].abs().max():.2f}, |beta| {df['beta'].abs().max():.2f} rad), its stern planes at their "
             f"limit {df['sat_stern'].mean():.0%} of the time"
@@ -180,8 +183,8 @@ def ranking(by_key, case: str, key: str) -> str:
     """Best first; failed runs last, marked."""
     recs = {m: by_key[case, m] for m in ordered({m for c, m in by_key if c == case})}
     ok = sorted((m for m, r in recs.items() if not r.get("diverged")), key=lambda m: recs[m][key])
-    failed = [f"{numeral(m)} (failed)" for m, r in recs.items() if r.get("diverged")]
-    return " < ".join([numeral(m) for m in ok] + failed)
+    failed = [f"{short_label(m)} (failed)" for m, r in recs.items() if r.get("diverged")]
+    return " < ".join([short_label(m) for m in ok] + failed)
 
 
 def study_table(study: Study, ideal: Study | None, label: str = "realistic"):
@@ -249,7 +252,7 @@ def _tuned_table(t: dict[str, Any], where: Path, title: str) -> list[tuple[str, 
         return []
     rows = []
     for name, st in h["stats"].items():
-        row = {"method": name}
+        row = {"method": method_label(name)}
         for key in KEYS:
             row[key] = mean_ci(st[key], 3)
         row["failed"] = f"{st[KEYS[0]]['failure_rate']:.0%}"
@@ -263,13 +266,7 @@ def _tuned_table(t: dict[str, Any], where: Path, title: str) -> list[tuple[str, 
             f"over the draws that did not fail (`{where.parent.as_posix()}/summary.md`).",
         ),
         ("table", pd.DataFrame(rows)),
-        (
-            "list",
-            [
-                f"{m}: default {' < '.join(r['default'])}; tuned {' < '.join(r['tuned'])}"
-                for m, r in h["rankings"].items()
-            ],
-        ),
+        ("list", ranking_lines(h)),
     ]
 
 
@@ -351,7 +348,8 @@ def realism_blocks(out: Path) -> list[tuple[str, Any]]:
             remedies = remedy_sentence(study)
             if remedies:
                 blocks.append(("p", remedies))
-            blocks.append(("image", ((study.folder / "figures" / "boxes.png").as_posix(), f"{study.name}: box plots")))
+            boxes = (study.folder / "figures" / "boxes.png").as_posix()
+            blocks.append(("image", (boxes, f"{study.name}, box plots: {study_message(study)}")))
         claims += judged_claims(by_key, case, study)
         blocks += factor_blocks(out, case)
         blocks.append(case_errors_image(case))
@@ -382,7 +380,7 @@ def vehicle_sentence(by_key, cases: list[str], mc: dict[str, Study], vehicle: st
         if k:
             n = "every nominal run" if k == len(cases) else f"{k} of {len(cases)} nominal runs"
             rates = [f"{share[m]:.0%} of the {st.runs} draws of {st.name}" for st, share in shares if m in share]
-            parts.append(f"{numeral(m)} fails {n}" + (f" ({', '.join(rates)})" if rates else ""))
+            parts.append(f"{short_label(m)} fails {n}" + (f" ({', '.join(rates)})" if rates else ""))
     text = f"On {vehicle} ({', '.join(cases)}) "
     text += _and(parts) if parts else "the paper's four finish every nominal run"
     failing = [m for m in four if all(by_key[c, m].get("diverged") for c in cases)]
@@ -390,7 +388,7 @@ def vehicle_sentence(by_key, cases: list[str], mc: dict[str, Study], vehicle: st
     for c in cases:
         alive = {m: by_key[c, m]["y_e_rmse"] for m in four if not by_key[c, m].get("diverged")}
         if alive:
-            leaders.setdefault(numeral(min(alive, key=alive.get)), []).append(c)
+            leaders.setdefault(short_label(min(alive, key=alive.get)), []).append(c)
     if leaders:
         text += "; of the survivors the smallest y_e RMSE is " + _and(
             [f"{m}'s on {_and(cs)}" for m, cs in leaders.items()]

@@ -13,8 +13,10 @@ import math
 from pathlib import Path
 from typing import Any
 
-from auvbench.model.paper import PAPER_METHODS, method_label, numeral, ordered
+from auvbench.config.labels import method_label
+from auvbench.model.paper import PAPER_METHODS, ordered
 from auvbench.report.antiwindup import remedy_sentence
+from auvbench.report.captions import study_message
 from auvbench.report.contenders import contender_blocks
 from auvbench.report.factors import factor_blocks
 from auvbench.report.realism import (
@@ -91,7 +93,8 @@ def _open_loop_lines(out: Path, cases: list[str], by_key) -> list[str]:
             u, r = float(tail["u"].mean()), float(tail["r"].mean())
             radius = f"a turning radius of {abs(u / r):.1f} m" if abs(r) > 1e-6 else "no turn"
             lines.append(
-                f"{case} / {m}: after {df['t'].iloc[-1]:.0f} s, u = {u:.2f} m/s and r = {r:.3f} rad/s over the last "
+                f"{case} / {method_label(m)}: after {df['t'].iloc[-1]:.0f} s, u = {u:.2f} m/s and r = {r:.3f} "
+                "rad/s over the last "
                 f"30 s ({radius}), max |phi| {math.degrees(df['phi'].abs().max()):.1f} deg, "
                 f"rpm {df['n_prop'].iloc[-1]:.0f}"
             )
@@ -141,7 +144,8 @@ def remus_blocks(out: Path) -> list[tuple[str, Any]]:
                 )
             )
             blocks.append(("table", study_table(study, None, "REMUS")))
-            blocks.append(("image", ((study.folder / "figures" / "boxes.png").as_posix(), f"{study.name}: box plots")))
+            boxes = (study.folder / "figures" / "boxes.png").as_posix()
+            blocks.append(("image", (boxes, f"{study.name}, box plots: {study_message(study)}")))
             remedies = remedy_sentence(study)
             if remedies:
                 blocks.append(("p", remedies))
@@ -167,4 +171,4 @@ def remus_finding(out: Path) -> str | None:
     return text + f" ([REMUS 100](#{anchor}))."
 
 
-__all__ = ["TITLE", "numeral", "remus_blocks", "remus_cases", "remus_finding"]
+__all__ = ["TITLE", "remus_blocks", "remus_cases", "remus_finding"]

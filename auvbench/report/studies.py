@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from auvbench.config.labels import method_label
 from auvbench.core.io import atomic_write_text, write_json
-from auvbench.model.paper import method_label
 
 STUDY_FIGURE_METRICS = ("y_e_rmse", "z_e_rmse", "y_e_mae", "z_e_mae", "x_e_rmse", "peak_N")
 

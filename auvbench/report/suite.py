@@ -7,8 +7,9 @@ import math
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label
 from auvbench.core.io import atomic_write_text
-from auvbench.model.paper import method_label
+from auvbench.report.captions import aggregate_message
 from auvbench.studies.scoreboard import read_scoreboard
 
 FIGURES = ("aggregates", "profiles", "ecdf", "poi")
@@ -300,7 +301,8 @@ REPORTED_SUITES = {
     "fin-vehicles": (
         "all,ndo-absc-projected,alos3d-bs,alos3d-smc,ilos-smc,"
         "results/learned/policy-tuning-remus-case2.yaml,results/learned/policy-tuning-realistic-case2.yaml",
-        "the vehicles with fins, where MSS's fin autopilots (alos3d-smc, ilos-smc) and the two learned policies "
+        f"the vehicles with fins, where MSS's fin autopilots ({method_label('alos3d-smc')}, "
+        f"{method_label('ilos-smc')}) and the two learned policies "
         "of `make train` (each trained on one family's vehicle, and flown on every family) can fly too",
     ),
 }
@@ -395,7 +397,7 @@ def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> lis
         ("table", per_family),
         ("p", f"**Probability of improvement ({name}, path error)**"),
         ("table", poi),
-        ("image", ((folder / "aggregates.png").as_posix(), f"{name}: mean, IQM and median normalised scores")),
+        ("image", ((folder / "aggregates.png").as_posix(), f"{name}, aggregate scores: {aggregate_message(board)}")),
         ("image", ((folder / "profiles.png").as_posix(), f"{name}: performance profiles of the path error")),
         ("image", ((folder / "ecdf.png").as_posix(), f"{name}: fixed-target ECDFs per family")),
         ("image", ((folder / "poi.png").as_posix(), f"{name}: probability-of-improvement matrix")),

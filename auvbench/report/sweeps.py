@@ -7,7 +7,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from auvbench.model.paper import numeral
+from auvbench.config.labels import short_label
+from auvbench.report.captions import sweep_message
 from auvbench.report.evidence import Study, read_study
 
 KEYS = ("y_e_rmse", "z_e_rmse")
@@ -42,7 +43,7 @@ def sweep_table(study: Study):
         for m in study.methods:
             y, z = (s[(s["point"] == p) & (s["method"] == m) & (s["metric"] == k)].iloc[0] for k in KEYS)
             med = "-" if y["n_ok"] == 0 else f"{y['median']:.2f} / {z['median']:.2f} m"
-            row[numeral(m)] = f"{y['failure_rate']:.0%} failed, {med}"
+            row[short_label(m)] = f"{y['failure_rate']:.0%} failed, {med}"
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -68,5 +69,5 @@ def sweep_blocks(out: Path, wanted: Callable[[str], bool]) -> list[tuple[str, An
         blocks.append(("table", sweep_table(sweep)))
         for param in params:
             figure = (sweep.folder / "figures" / f"sweep-{param}.png").as_posix()
-            blocks.append(("image", (figure, f"{sweep.name}: metrics against {param}")))
+            blocks.append(("image", (figure, f"{sweep.name}: {sweep_message(sweep, param)}")))
     return blocks

@@ -8,10 +8,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label
 from auvbench.core.errors import ResultsError
 from auvbench.core.io import atomic_write_text, remove_stale_temporaries
 from auvbench.core.metrics import relative_deviation
-from auvbench.model.paper import INDICATORS, PAPER_CASES, method_label, ordered, paper_value
+from auvbench.model.paper import INDICATORS, PAPER_CASES, ordered, paper_value
 from auvbench.runs.results import read_metrics
 
 FORMATS = ("markdown", "csv", "latex")

@@ -5,8 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from auvbench.config.labels import method_label, short_label
 from auvbench.core.jsonfile import read_json, reads
-from auvbench.model.paper import INDICATORS, PAPER_CASES, numeral, paper_ranking, rank
+from auvbench.model.paper import INDICATORS, PAPER_CASES, paper_ranking, rank
 from auvbench.report.claims import cell_values
 from auvbench.report.tables import stored_metrics
 from auvbench.studies.tuning import POPULATION, RANK_METRICS
@@ -46,7 +47,8 @@ def tuning_markdown(summary: dict[str, Any]) -> str:
     for r in summary["tuned"]:
         gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
         lines.append(
-            f"| {r['method']} | {r['simulations']} | {r['default_objective']:.4f} -> {r['objective']:.4f} | "
+            f"| {method_label(r['method'])} | {r['simulations']} | "
+            f"{r['default_objective']:.4f} -> {r['objective']:.4f} | "
             f"{', '.join(r['at_bound']) or '-'} | {gains} |"
         )
     h = summary.get("heldout")
@@ -61,13 +63,12 @@ def tuning_markdown(summary: dict[str, Any]) -> str:
         for name, st in h["stats"].items():
             cells = [mean_ci(st[m]) for m in RANK_METRICS]
             lines.append(
-                f"| {name} | "
+                f"| {method_label(name)} | "
                 + " | ".join(cells)
                 + f" | {st['y_e_rmse']['failure_rate']:.1%} | {_number(st['peak_N']['median'], '.0f')} |"
             )
         lines += ["", "Rankings by mean (best first):", ""]
-        for metric, rk in h["rankings"].items():
-            lines.append(f"- {metric}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}")
+        lines += [f"- {line}" for line in ranking_lines(h)]
     return "\n".join(lines) + "\n"
 
 
@@ -87,7 +88,9 @@ def calibration_markdown(s: dict[str, Any]) -> str:
     for c in s["cells"]:
         ours = "failed" if c["ours"] is None else f"{c['ours']:.4f}"
         err = "-" if c["rel_error"] is None else f"{c['rel_error']:+.1%}"
-        lines.append(f"| {c['method']} | {c['case']} | {c['indicator']} | {ours} | {c['paper']:.4f} | {err} |")
+        lines.append(
+            f"| {method_label(c['method'])} | {c['case']} | {c['indicator']} | {ours} | {c['paper']:.4f} | {err} |"
+        )
     lines += [
         "",
         "| method | loss | gains at a bound | peak X / M / N (case 1; case 2) | gains |",
@@ -100,7 +103,8 @@ def calibration_markdown(s: dict[str, Any]) -> str:
         )
         gains = ", ".join(f"{k} = {v:.3g}" for k, v in r["values"].items())
         lines.append(
-            f"| {r['method']} | {r['objective']:.4f} | {', '.join(r['at_bound']) or '-'} | {peaks} | {gains} |"
+            f"| {method_label(r['method'])} | {r['objective']:.4f} | {', '.join(r['at_bound']) or '-'} | {peaks} | "
+            f"{gains} |"
         )
     if s["orderings"]:
         held = sum(o["holds"] for o in s["orderings"])
@@ -108,7 +112,7 @@ def calibration_markdown(s: dict[str, Any]) -> str:
         for o in s["orderings"]:
             lines.append(
                 f"- {o['case']} {o['indicator']}: {'holds' if o['holds'] else 'differs'} "
-                f"(ours {' < '.join(o['ours'])}; paper {' < '.join(o['paper'])})"
+                f"(ours {' < '.join(map(method_label, o['ours']))}; paper {' < '.join(map(method_label, o['paper']))})"
             )
     return "\n".join(lines) + "\n"
 
@@ -120,7 +124,16 @@ def _peaks(rec) -> str:
 
 
 def _ranking_text(names) -> str:
-    return " < ".join(numeral(m) for m in names)
+    return " < ".join(short_label(m) for m in names)
+
+
+def ranking_lines(heldout: dict[str, Any]) -> list[str]:
+    """Per metric of a held-out record: the default and the tuned methods best first, by their labels."""
+
+    def chain(names) -> str:
+        return " < ".join(map(method_label, names))
+
+    return [f"{m}: default {chain(r['default'])}; tuned {chain(r['tuned'])}" for m, r in heldout["rankings"].items()]
 
 
 def _tuned_name(name: str) -> str:
@@ -194,7 +207,7 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
         )
         table = [
             {
-                "method": r["method"],
+                "method": method_label(r["method"]),
                 "gains at a bound": ", ".join(r["at_bound"]) or "-",
                 "peak X / M / N, case 1": _peaks(r["cells"].get("case1")),
                 "peak X / M / N, case 2": _peaks(r["cells"].get("case2")),
@@ -223,20 +236,12 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
                 lim = f" (limit {limits['N']:g})" if limits else ""
                 trows.append(
                     {
-                        "method": name,
+                        "method": method_label(name),
                         **ci,
                         "failed": f"{st['y_e_rmse']['failure_rate']:.1%}",
                         f"peak N median, N m{lim}": _number(st["peak_N"]["median"], ".0f"),
                     }
                 )
             blocks.append(("table", pd.DataFrame(trows)))
-            blocks.append(
-                (
-                    "list",
-                    [
-                        f"{m}: default {' < '.join(rk['default'])}; tuned {' < '.join(rk['tuned'])}"
-                        for m, rk in heldout["rankings"].items()
-                    ],
-                )
-            )
+            blocks.append(("list", ranking_lines(heldout)))
     return blocks

@@ -16,7 +16,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED, numeral
+from auvbench.config.labels import short_label
+from auvbench.model.paper import INDICATORS, PAPER_CASES, PAPER_METHODS, PROPOSED
 from auvbench.report.antiwindup import REMEDIES
 from auvbench.report.claims import HELD, NOT_HELD, TIE, cell_values, judge
 from auvbench.report.evidence import Cell, Study, paper_studies
@@ -142,11 +143,11 @@ def win_rates(out: Path, keys=("y_e_rmse", "z_e_rmse")):
         if study is None or PROPOSED not in study.methods:
             continue
         against = [m for m in study.methods if m not in REMEDIES]  # IV against the others, not its own remedies
-        groups.append((where, [numeral(m) for m in against]))
+        groups.append((where, [short_label(m) for m in against]))
         for key, values in panels:
             cell = Cell(study.scenario, key, {}, study, failed_loses=failed_loses)
             for m in against:
                 wins, n, lo, hi = cell.win_rate(PROPOSED, m)
                 if n:
-                    values[where, numeral(m)] = (wins / n, lo, hi, n)
+                    values[where, short_label(m)] = (wins / n, lo, hi, n)
     return groups, panels

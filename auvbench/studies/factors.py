@@ -170,7 +170,7 @@ def factors_table(rows: list[dict[str, Any]]):
     """Configurations by methods, each cell from :func:`cell`."""
     import pandas as pd
 
-    from auvbench.model.paper import method_label
+    from auvbench.config.labels import method_label
 
     confs = list(dict.fromkeys(r["configuration"] for r in rows))
     methods = list(dict.fromkeys(r["method"] for r in rows))

@@ -86,7 +86,7 @@ def test_train_end_to_end_and_its_bad_input(tmp_path):
         "policy-train",
     }
     markdown = (folder / "policy-train-summary.md").read_text()
-    assert "| ndo-absc-tuned |" in markdown and "the learned policy (policy-train) is" in markdown
+    assert "| IV NDO-ABSC, tuned |" in markdown and "; learned policy (remus-case2) stands 1 of 3" in markdown
     files = ("policy-train.yaml", "policy-train.npz", "policy-train-curve.csv", "policy-train-curve.png")
     for name in (*files, "policy-train-summary.md"):
         assert (folder / name).is_file(), name

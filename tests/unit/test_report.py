@@ -40,7 +40,8 @@ def out(tmp_path_factory):
     shutil.copy(ROOT / "results" / "calibration.json", out / "calibration.json")
     shutil.copy(ROOT / "results" / "calibration.md", out / "calibration.md")
     (out / "tuned").mkdir()
-    shutil.copy(ROOT / "results" / "tuned" / "summary.json", out / "tuned" / "summary.json")
+    for path in (ROOT / "results" / "tuned").glob("*.*"):  # the summary and the tuned method files
+        shutil.copy(path, out / "tuned" / path.name)
     res = CliRunner().invoke(app, ["report", "--out", str(out)])
     assert res.exit_code == 0, res.output
     return out
@@ -178,3 +179,40 @@ def test_repeated_headings_get_unique_ids():
 
     text = to_html([("h3", "Figures"), ("p", "x"), ("h3", "Figures")], Path("."))
     assert 'id="figures"' in text and 'id="figures-2"' in text
+
+
+def test_every_method_is_named_by_its_files_label(out):
+    """No table cell and no sentence calls a method by its identifier where its file gives a label (commands
+    and file names in code spans excepted)."""
+    from auvbench.config.labels import bundled, method_label, register_folder
+
+    register_folder(out)
+    tuned = [p.stem + "-tuned" for p in (out / "tuned").glob("*.yaml")]
+    names = {n for n in [*bundled(), *tuned] if method_label(n) != n}
+    assert "alos-bs-tuned" in names
+    md = (out / "report.md").read_text()
+    cells = {c.strip() for line in md.splitlines() if line.startswith("|") for c in line.strip("|").split("|")}
+    assert not cells & names
+    assert {"I ALOS+BS", "I ALOS+BS, tuned"} <= cells
+    prose = re.sub(r"`[^`]*`|\]\([^)]*\)", "", md)  # without code spans and link targets
+    used = {n for n in names if re.search(rf"(?<![\w/.-]){re.escape(n)}(?![\w.-])", prose)}
+    assert not used
+
+
+def test_every_case_figure_caption_states_its_numbers(out):
+    blocks = report_blocks(out)
+    captions = [caption for kind, (path, caption) in ((k, v) for k, v in blocks if k == "image") if "/figures/" in path]
+    assert len(captions) == 2 * len(figures.FIGURES)
+    for caption in captions:
+        assert re.search(r"\d\.\d", caption) and re.search(r"\((I|II|III|IV)[,)]", caption), caption
+    assert any("cross-track RMSE from " in c for c in captions)
+
+
+def test_the_html_keeps_within_its_budget_and_says_so_when_it_does_not(out, monkeypatch):
+    from auvbench.report import document
+
+    path = out / "report.html"
+    assert path.stat().st_size <= document.HTML_BUDGET_MB * 1e6
+    assert document.size_note(path) == f"{path.stat().st_size / 1e6:.1f} MB"
+    monkeypatch.setattr(document, "HTML_BUDGET_MB", path.stat().st_size / 2e6)
+    assert "over its" in document.size_note(path) and "over" not in document.size_note(out / "report.md")

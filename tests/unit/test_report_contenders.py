@@ -43,7 +43,7 @@ def test_the_claims_are_judged_on_the_paired_draws(out):
     table = study.table
     for r in rows:
         key = "y_e_rmse" if "y_e RMSE" in r["claim"] else "z_e_rmse"
-        a = "ndo-absc-projected" if ("bounded" in r["claim"] or "ndo-absc-projected" in r["claim"]) else "ndo-absc"
+        a = "ndo-absc-projected" if ("bounded" in r["claim"] or "IV projected" in r["claim"]) else "ndo-absc"
         b = "alos3d-bs" if "paper's controller" in r["claim"] else "alos3d-smc"
         wide = {m: g.set_index("run") for m, g in table.groupby("method")}
         va = np.where(wide[a]["diverged"].astype(bool), np.inf, wide[a][key])

@@ -36,11 +36,11 @@ def test_the_standing_counts_failures_before_the_mean():
     md = learned_markdown(_summary())
     # law-tuned has the lowest mean but failed 10 % of its draws: it stands behind both that never failed
     assert "law-tuned, policy-s, law" not in md  # not by the mean alone
-    assert "policy-s, law, law-tuned, gone; the learned policy (policy-s) is 1 of 4; its y_e_rmse interval " in md
+    assert "policy-s, law, law-tuned, gone; policy-s stands 1 of 4; its y_e_rmse interval " in md
     assert "overlaps law's (the order between them is not established)." in md  # [0.3, 0.5] and [0.4, 0.6]
     apart = _summary()
     apart["heldout"]["stats"]["law"]["y_e_rmse"] = _stats(0.7, 0.0)  # [0.6, 0.8]: no overlap with [0.3, 0.5]
-    assert "is 1 of 4." in learned_markdown(apart)
+    assert "stands 1 of 4." in learned_markdown(apart)
     assert "| gone | all failed | all failed | all failed | all failed | 100.0% | 12 |" in md
 
 
@@ -64,7 +64,7 @@ def test_report_section_reads_the_committed_summaries(tmp_path):
         and "table" in kinds
         and ("image", ("learned/policy-s-curve.png", "policy-s: the training objective by generation")) in blocks
     )
-    assert any(k == "p" and "is 1 of 4" in v for k, v in blocks)
+    assert any(k == "p" and "stands 1 of 4" in v for k, v in blocks)
     finding = learned_finding(tmp_path)
     assert finding.startswith(
         "on s the network trained with 2040 simulations stands 1 of 4 on 200 held-out draws by mean"

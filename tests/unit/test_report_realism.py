@@ -158,7 +158,7 @@ def test_the_remedy_sentence_by_hand():
     assert remedy_sentence(study) == (
         "Anti-windup of IV's ALOS estimates over the 10 paired draws of s: IV fails as printed 100%, projection "
         "0%, conditional integration 50% of them. Among the methods that fail at most 5% of the draws, by mean: "
-        "y_e_rmse II 0.8 < ndo-absc-projected 1.2; z_e_rmse II 0.2 < ndo-absc-projected 0.7 m."
+        "y_e_rmse II 0.8 < IV projected 1.2; z_e_rmse II 0.2 < IV projected 0.7 m."
     )
     assert remedy_sentence(Study("s", Path("x"), 10, None, "sc", ("los-ndobs",), ({},), summary)) is None
 

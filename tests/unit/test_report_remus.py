@@ -48,7 +48,7 @@ def test_the_report_has_the_remus_section_beside_table1(out):
     assert "remus-case2 beside realistic-case2 (Table 1 vehicle)" in md
     assert "max |phi| (deg)" in md and "y_e_rmse REMUS" in md and "y_e_rmse Table 1" in md
     assert "\n## remus-case2\n" not in md and "**Second vehicle**" in md
-    assert "remus-open-loop / remus-turn" in md and "turning radius of" in md
+    assert "remus-open-loop / open-loop turn" in md and "turning radius of" in md
 
 
 def test_the_remus_claims_are_judged(out):

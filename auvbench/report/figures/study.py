@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvbench.model.paper import numeral
+from auvbench.config.labels import short_label
 from auvbench.report.figures.style import label, legend, plt, styles
 
 METRIC_LABELS = {
@@ -37,7 +37,7 @@ def fig_mc_boxes(df, metrics, methods, title: str):
     fig, axes = _grid(len(metrics))
     ok = ~df["diverged"].astype(bool)
     runs = [int((df["method"] == m).sum()) for m in methods]
-    names = [numeral(m) for m in methods]
+    names = [short_label(m) for m in methods]
     turn = sum(len(n) for n in names) > 40  # long names: slanted, so that they do not run into each other
     for ax, metric in zip(axes, metrics, strict=True):
         data = [df[(df["method"] == m) & ok][metric].to_numpy() for m in methods]

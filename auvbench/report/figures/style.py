@@ -13,8 +13,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from auvbench.config.labels import method_label  # noqa: E402
 from auvbench.core.io import atomic_write_bytes  # noqa: E402
-from auvbench.model.paper import PAPER_LABELS, PAPER_METHODS  # noqa: E402
+from auvbench.model.paper import PAPER_METHODS  # noqa: E402
 
 #: The paper's four methods keep their styles; other methods take the next free one, in the order drawn.
 #: Okabe-Ito colours (no yellow: it vanishes on white), each with its own dash pattern, so that the methods
@@ -68,7 +69,8 @@ def styles(methods) -> dict[str, dict]:
 
 
 def label(method: str) -> str:
-    return PAPER_LABELS.get(method, method)
+    """A method's label in a legend: its file's (auvbench.config.labels)."""
+    return method_label(method)
 
 
 def legend(fig, axes) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvbench.model.paper import numeral
+from auvbench.config.labels import short_label
 from auvbench.report.figures.study import _grid
 from auvbench.report.figures.style import label, legend, plt, styles
 
@@ -89,7 +89,7 @@ def fig_poi(board):
             ax.text(
                 j, i, text, ha="center", va="center", fontsize=7, color="black" if 0.25 < p[i, j] < 0.75 else "white"
             )
-    names = [numeral(m) for m in methods]
+    names = [short_label(m) for m in methods]
     ax.set_xticks(range(k), names)
     ax.set_yticks(range(k), names)
     ax.set_xlabel("over (column)")

@@ -1,0 +1,23 @@
+"""A caption states the numbers its figure draws: the spread over the methods, hand-checked."""
+
+import math
+
+import numpy as np
+
+from auvbench.report.captions import _rms, _spread, _wrapped_deg
+
+
+def test_the_spread_names_the_smallest_and_the_largest_by_their_labels():
+    assert _spread({"alos-bs": 0.391, "ndo-absc": 0.142, "los-ndobs": 0.2}, ".2f", " m") == (
+        "from 0.14 m (IV) to 0.39 m (I)"
+    )
+    assert _spread({"ndo-absc": 0.00848, "los-ndobs": 0.008481}, ".3g", "") == "0.00848 (II, IV alike)"
+    assert _spread({"ilos-smc": 2.0}, ".1f", " m") == "2.0 m (ILOS+SMC (MSS))"
+    assert _spread({}, ".1f", " m") == "no method finished"
+
+
+def test_angle_differences_are_wrapped_before_their_rms():
+    assert math.isclose(_wrapped_deg(np.array([2 * math.pi + 0.1]))[0], math.degrees(0.1))
+    assert math.isclose(_wrapped_deg(np.array([-math.pi + 0.1 - 2 * math.pi]))[0], math.degrees(-math.pi + 0.1))
+    assert math.isclose(_rms(np.array([3.0, -4.0])), math.sqrt(12.5))
+    assert math.isnan(_rms(np.array([])))
