@@ -135,4 +135,14 @@ def aggregate_message(board: dict[str, Any]) -> str:
     return text + (f"; failed runs: {', '.join(failing)}" if failing else "")
 
 
-__all__ = ["aggregate_message", "case_messages", "study_message", "sweep_message"]
+def score_message(board: dict[str, Any], tau: float = 0.5) -> str:
+    """A suite's score distributions: the share of each method's runs scoring above ``tau``, best first."""
+    dist = board["score_distributions"]
+    i = min(range(len(dist["taus"])), key=lambda k: abs(dist["taus"][k] - tau))
+    shares = {m: c["fraction"][i] for m, c in dist["curves"].items() if c["fraction"][i] is not None}
+    order = sorted(shares, key=lambda m: -shares[m])
+    listed = ", ".join(f"{short_label(m)} {shares[m]:.0%}" for m in order)
+    return f"runs scoring above {dist['taus'][i]:g}: {listed}"
+
+
+__all__ = ["aggregate_message", "case_messages", "score_message", "study_message", "sweep_message"]

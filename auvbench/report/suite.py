@@ -9,10 +9,10 @@ from typing import Any
 
 from auvbench.config.labels import method_label
 from auvbench.core.io import atomic_write_text
-from auvbench.report.captions import aggregate_message
+from auvbench.report.captions import aggregate_message, score_message
 from auvbench.studies.scoreboard import read_scoreboard
 
-FIGURES = ("aggregates", "profiles", "ecdf", "poi")
+FIGURES = ("aggregates", "scores", "profiles", "ecdf", "poi")
 
 
 def _num(v, fmt: str = ".3f") -> str:
@@ -246,11 +246,17 @@ def write_suite_report(folder: Path, board: dict[str, Any]) -> list[Path]:
 
 
 def suite_figures(folder: Path, board: dict[str, Any]) -> list[Path]:
-    """aggregates.png, profiles.png, ecdf.png and poi.png of a scoreboard, into its folder."""
+    """aggregates.png, scores.png, profiles.png, ecdf.png and poi.png of a scoreboard, into its folder."""
     from auvbench.report import figures
 
     written = []
-    drawers = (figures.fig_aggregates, figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi)
+    drawers = (
+        figures.fig_aggregates,
+        figures.fig_score_distributions,
+        figures.fig_profiles,
+        figures.fig_target_ecdf,
+        figures.fig_poi,
+    )
     for name, draw in zip(FIGURES, drawers, strict=True):
         fig = draw(board)
         try:
@@ -398,6 +404,7 @@ def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> lis
         ("p", f"**Probability of improvement ({name}, path error)**"),
         ("table", poi),
         ("image", ((folder / "aggregates.png").as_posix(), f"{name}, aggregate scores: {aggregate_message(board)}")),
+        ("image", ((folder / "scores.png").as_posix(), f"{name}, score distributions: {score_message(board)}")),
         ("image", ((folder / "profiles.png").as_posix(), f"{name}: performance profiles of the path error")),
         ("image", ((folder / "ecdf.png").as_posix(), f"{name}: fixed-target ECDFs per family")),
         ("image", ((folder / "poi.png").as_posix(), f"{name}: probability-of-improvement matrix")),

@@ -14,7 +14,9 @@ Definitions (errors: lower is better; a failed run has an infinite error):
 - normalised score of an error e in a family: max(1 - e / w, -1), w the largest mean error of the family's
   baseline methods over their finished runs (1: zero error, 0: as bad as the worst baseline on average,
   -1: twice as bad or worse, and every failed run), so that every statistic of the scores stays finite;
-- fixed-target ECDF (COCO, Hansen et al. 2021): the fraction of (run, target) pairs reached by time t.
+- fixed-target ECDF (COCO, Hansen et al. 2021): the fraction of (run, target) pairs reached by time t;
+- score distribution of a method at tau (rliable's performance profile of scores): the fraction of its runs
+  whose normalised score exceeds tau, with a stratified-bootstrap band.
 
 The suite's scoreboard (auvbench.studies.scoreboard) is built on these; this module holds the definitions, tested
 against hand-computed values in tests/unit/test_aggregate.py. rliable itself is not a dependency: its
@@ -123,6 +125,30 @@ def normalised_scores(errors, worst_baseline_mean: float) -> np.ndarray:
     if not worst_baseline_mean > 0.0:
         raise ValueError(f"normalised_scores: the worst baseline mean must be > 0, got {worst_baseline_mean}")
     return np.maximum(1.0 - e / worst_baseline_mean, SCORE_FLOOR)
+
+
+#: The thresholds of a score distribution: the whole range of a normalised score.
+SCORE_TAUS = np.linspace(SCORE_FLOOR, 1.0, 41)
+
+
+def score_distribution(
+    strata: Sequence[np.ndarray], taus=SCORE_TAUS, reps: int = 2000, seed: int = 0, level: float = 0.95
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(fraction, low, high), each one value per tau: the fraction of the pooled runs whose normalised score
+    exceeds tau, and the percentile band of that fraction over ``reps`` stratified bootstrap resamples (each
+    stratum resampled to its own size, as stratified_bootstrap_ci does)."""
+    taus = np.asarray(taus, dtype=float)
+    groups = [np.asarray(g, dtype=float) for g in strata if len(g)]
+    if not groups:
+        return (np.full(taus.size, np.nan),) * 3
+    rng = np.random.default_rng(seed)
+    pooled = np.concatenate(groups)
+    fraction = np.mean(pooled[:, None] > taus, axis=0)
+    samples = np.concatenate([g[rng.integers(0, g.size, (reps, g.size))] for g in groups], axis=1)
+    per_rep = np.stack([np.mean(samples > t, axis=1) for t in taus], axis=1)  # (reps, taus)
+    tail = 100.0 * (1.0 - level) / 2.0
+    low, high = np.percentile(per_rep, [tail, 100.0 - tail], axis=0)
+    return fraction, low, high
 
 
 def reached_fraction(times, grid) -> np.ndarray:

@@ -219,6 +219,11 @@ def _across(suite, methods: list[str], common) -> dict[str, Any]:
             wins = [agg.wins(e[:, a], e[:, b]) for _, e, _ in common]
             row.append(list(agg.stratified_bootstrap_ci(wins, weighted_mean, reps=REPS, seed=seed)))
         poi.append({"method": name_a, "over": row})
+    scores = {}
+    for j, name in enumerate(methods):
+        strata = [agg.normalised_scores(e[:, j], w) for _, e, w in common]
+        fraction, low, high = agg.score_distribution(strata, reps=REPS, seed=seed)
+        scores[name] = {"fraction": fraction.tolist(), "low": low.tolist(), "high": high.tolist()}
     errors = np.concatenate([e for _, e, _ in common]) if common else np.zeros((0, len(methods)))
     profile = agg.performance_profile(errors) if len(errors) else np.full((len(methods), agg.TAUS.size), np.nan)
     return {
@@ -227,6 +232,7 @@ def _across(suite, methods: list[str], common) -> dict[str, Any]:
         "aggregate_by_plant": by_plant,
         "poi": poi,
         "profiles": {"taus": agg.TAUS.tolist(), "curves": {m: profile[j].tolist() for j, m in enumerate(methods)}},
+        "score_distributions": {"taus": agg.SCORE_TAUS.tolist(), "curves": scores},
     }
 
 
@@ -308,6 +314,7 @@ def json_schema() -> dict[str, Any]:
             "aggregate",
             "poi",
             "profiles",
+            "score_distributions",
         ],
         "properties": {
             "schema": {"const": SCHEMA_ID},
@@ -341,6 +348,21 @@ def json_schema() -> dict[str, Any]:
                     "curves": {"type": "object", "additionalProperties": {"type": "array", "items": num}},
                 },
             },
+            "score_distributions": {
+                "type": "object",
+                "required": ["taus", "curves"],
+                "properties": {
+                    "taus": {"type": "array", "items": {"type": "number"}},
+                    "curves": {
+                        "type": "object",
+                        "additionalProperties": {
+                            "type": "object",
+                            "required": ["fraction", "low", "high"],
+                            "additionalProperties": {"type": "array", "items": num},
+                        },
+                    },
+                },
+            },
         },
     }
 
@@ -372,9 +394,10 @@ def _disagreement(board: dict[str, Any]) -> str | None:
     for i, r in enumerate(board["poi"]):
         if r["method"] not in methods or len(r["over"]) != len(methods):
             return f"poi[{i}]: expected one interval per method for one of the methods"
-    for m in board["profiles"]["curves"]:
-        if m not in methods:
-            return f"profiles.curves.{m}: not one of the scoreboard's methods"
+    for key in ("profiles", "score_distributions"):
+        for m in board[key]["curves"]:
+            if m not in methods:
+                return f"{key}.curves.{m}: not one of the scoreboard's methods"
     if len(set(methods)) != len(methods):
         return "methods: a method is listed twice"
     return None

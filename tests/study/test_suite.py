@@ -173,8 +173,8 @@ def test_suite_command_writes_the_scoreboard_and_compares(tmp_path):
     assert res.exit_code == 0, res.output
     assert "best mean score first" in res.output and "IQM [CI] (its rank)" in res.output  # the standing, both ways
     folder = tmp_path / "a" / "suites" / "mini"
-    for name in ("scoreboard.md", "scoreboard.csv", "scoreboard.json", "aggregates.png", "profiles.png", "ecdf.png",
-                 "poi.png"):  # fmt: skip
+    for name in ("scoreboard.md", "scoreboard.csv", "scoreboard.json", "aggregates.png", "scores.png", "profiles.png",
+                 "ecdf.png", "poi.png"):  # fmt: skip
         assert (folder / name).is_file(), name
     same = runner.invoke(app, ["suite", "--compare", str(folder), str(folder / "scoreboard.json")])
     assert same.exit_code == 0 and "0 significant difference(s)" in same.output

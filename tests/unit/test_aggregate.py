@@ -17,6 +17,7 @@ from auvbench.studies.aggregate import (
     performance_profile,
     probability_of_improvement,
     reached_fraction,
+    score_distribution,
     stratified_bootstrap_ci,
     wins,
 )
@@ -119,3 +120,24 @@ def test_reached_fraction_is_a_monotone_ecdf(times):
     f = reached_fraction(times, grid)
     assert np.all(np.diff(f) >= 0.0) and 0.0 <= f[0] and f[-1] <= 1.0
     assert f[-1] == pytest.approx(np.mean(np.isfinite(times)))
+
+
+def test_score_distribution_by_hand_and_its_band():
+    # two families: scores (1, 0.5, -1: a failure) and (0,): above -0.5 are 3 of 4, above 0.25 two, above 0.75 one
+    strata = [np.array([1.0, 0.5, SCORE_FLOOR]), np.array([0.0])]
+    fraction, low, high = score_distribution(strata, taus=[-0.5, 0.25, 0.75, 1.0], reps=500, seed=3)
+    assert fraction.tolist() == [0.75, 0.5, 0.25, 0.0]  # "exceeds": a perfect score is not above 1
+    assert np.all(low <= fraction) and np.all(fraction <= high) and np.all((0 <= low) & (high <= 1))
+    # the single-run family is resampled to itself: the fraction above -0.5 moves only by the first family
+    assert low[0] >= 0.25 and high[0] <= 1.0
+    same = score_distribution(strata, taus=[-0.5, 0.25, 0.75, 1.0], reps=500, seed=3)
+    assert all(np.array_equal(a, b) for a, b in zip(same, (fraction, low, high), strict=True))  # seeded
+    empty = score_distribution([np.zeros(0)], taus=[0.0])
+    assert all(np.isnan(x).all() for x in empty)
+
+
+@settings(max_examples=30)
+@given(st.lists(st.lists(st.floats(-1, 1), min_size=1, max_size=8), min_size=1, max_size=4))
+def test_score_distributions_fall_with_tau(strata):
+    fraction, low, high = score_distribution([np.array(g) for g in strata], reps=50, seed=0)
+    assert np.all(np.diff(fraction) <= 0.0) and np.all(np.diff(low) <= 1e-12) and np.all(np.diff(high) <= 1e-12)

@@ -187,7 +187,7 @@ def test_a_waypoint_path_is_drawn_with_its_waypoints(case2):
     plt.close("all")
 
 
-def test_one_style_per_method_across_figures_and_eight_distinct_styles(case2):
+def test_one_style_per_method_across_figures_and_twelve_distinct_styles(case2):
     trajs, ctx = case2
     seen = {}
     for name, draw in figures.DRAW.items():
@@ -197,9 +197,9 @@ def test_one_style_per_method_across_figures_and_eight_distinct_styles(case2):
                 key = (ln.get_color(), str(ln.get_linestyle()))
                 assert seen.setdefault(m, key) == key, (name, m)
         plt.close(fig)
-    eight = [*figures.style.__globals__["METHOD_STYLE"], *[f"user-{i}" for i in range(4)]]
-    st = figures.styles(eight)
-    assert len({s["color"] for s in st.values()}) == 8 and len({str(s["linestyle"]) for s in st.values()}) == 8
+    twelve = [*figures.style.__globals__["METHOD_STYLE"], *[f"user-{i}" for i in range(8)]]
+    st = figures.styles(twelve)
+    assert len({s["color"] for s in st.values()}) == 12 and len({str(s["linestyle"]) for s in st.values()}) == 12
     assert "#F0E442" not in {s["color"] for s in st.values()}  # no yellow on white
     assert list(figures.styles(["mine", "ndo-absc", "alos-bs"])) == ["alos-bs", "ndo-absc", "mine"]  # I-IV first
 

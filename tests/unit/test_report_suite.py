@@ -42,8 +42,15 @@ def test_scoreboard_markdown_shows_the_standing_first_and_every_family(board):
 
 def test_figures_are_drawn_from_the_json(board, tmp_path):
     written = write_suite_report(tmp_path, board)
-    assert [p.name for p in written] == ["scoreboard.md", "aggregates.png", "profiles.png", "ecdf.png", "poi.png"]
-    drawers = (figures.fig_aggregates, figures.fig_profiles, figures.fig_target_ecdf, figures.fig_poi)
+    names = ["scoreboard.md", "aggregates.png", "scores.png", "profiles.png", "ecdf.png", "poi.png"]
+    assert [p.name for p in written] == names
+    drawers = (
+        figures.fig_aggregates,
+        figures.fig_score_distributions,
+        figures.fig_profiles,
+        figures.fig_target_ecdf,
+        figures.fig_poi,
+    )
     for fig in (draw(board) for draw in drawers):
         assert fig.axes
         figures.plt.close(fig)
@@ -55,7 +62,7 @@ def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
     folder.mkdir(parents=True)
     (folder / "scoreboard.json").write_text(json.dumps(board))
     draw_missing_suite_figures(tmp_path)
-    assert all((folder / f"{n}.png").is_file() for n in ("aggregates", "profiles", "ecdf", "poi"))
+    assert all((folder / f"{n}.png").is_file() for n in ("aggregates", "scores", "profiles", "ecdf", "poi"))
     blocks = suite_blocks(tmp_path)
     assert blocks[0] == ("h2", "Where the methods stand across a suite")
     tables = [v for k, v in blocks if k == "table"]

@@ -25,7 +25,13 @@ from auvbench.report.figures.case import (
 from auvbench.report.figures.factors import fig_factors
 from auvbench.report.figures.study import METRIC_LABELS, fig_mc_boxes, fig_mc_ecdf, fig_sweep
 from auvbench.report.figures.style import FORMATS, PNG_DPI, T_START, label, plt, save, style, styles
-from auvbench.report.figures.suite import fig_aggregates, fig_poi, fig_profiles, fig_target_ecdf
+from auvbench.report.figures.suite import (
+    fig_aggregates,
+    fig_poi,
+    fig_profiles,
+    fig_score_distributions,
+    fig_target_ecdf,
+)
 
 __all__ = [
     "DRAW",
@@ -37,6 +43,7 @@ __all__ = [
     "T_START",
     "draw_case",
     "fig_aggregates",
+    "fig_score_distributions",
     "fig_angle_estimates",
     "fig_disturbances",
     "fig_factors",

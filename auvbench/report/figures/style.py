@@ -18,8 +18,8 @@ from auvbench.core.io import atomic_write_bytes  # noqa: E402
 from auvbench.model.paper import PAPER_METHODS  # noqa: E402
 
 #: The paper's four methods keep their styles; other methods take the next free one, in the order drawn.
-#: Okabe-Ito colours (no yellow: it vanishes on white), each with its own dash pattern, so that the methods
-#: stay apart in greyscale too.
+#: Okabe-Ito colours (no yellow: it vanishes on white), then four of Paul Tol's muted ones, each with its own
+#: dash pattern, so that up to 12 methods (the fin-vehicle suite has 10) stay apart, in greyscale too.
 METHOD_STYLE = {
     "alos-bs": {"color": "#E69F00", "linestyle": "--", "linewidth": 1.4},
     "los-ndobs": {"color": "#56B4E9", "linestyle": "-.", "linewidth": 1.4},
@@ -31,6 +31,10 @@ OTHER_STYLES = (
     {"color": "#CC79A7", "linestyle": (0, (3, 1, 1, 1, 1, 1)), "linewidth": 1.4},
     {"color": "#555555", "linestyle": (0, (1, 1)), "linewidth": 1.8},
     {"color": "#8C564B", "linestyle": (0, (8, 2, 2, 2)), "linewidth": 1.4},
+    {"color": "#332288", "linestyle": (0, (2, 2)), "linewidth": 1.6},
+    {"color": "#882255", "linestyle": (0, (5, 1, 1, 1)), "linewidth": 1.4},
+    {"color": "#44AA99", "linestyle": (0, (10, 3)), "linewidth": 1.3},
+    {"color": "#999933", "linestyle": (0, (4, 1, 1, 1, 1, 1, 1, 1)), "linewidth": 1.4},
 )
 REFERENCE = {"color": "black", "linestyle": "-", "linewidth": 0.9, "alpha": 0.85}
 LIMIT = {"color": "black", "linestyle": (0, (4, 2)), "linewidth": 0.8}

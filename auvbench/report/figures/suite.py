@@ -1,5 +1,6 @@
-"""Figures of a suite's scoreboard: performance profiles, fixed-target ECDFs per family, the probability-of-
-improvement matrix. Each draws from scoreboard.json's data only (so `auvbench report` can redraw them)."""
+"""Figures of a suite's scoreboard: aggregate scores, score distributions, performance profiles, fixed-target
+ECDFs per family, the probability-of-improvement matrix. Each draws from scoreboard.json's data only (so
+`auvbench report` can redraw them)."""
 
 from __future__ import annotations
 
@@ -27,6 +28,34 @@ def fig_profiles(board):
     ax.grid(alpha=0.3, which="both")
     n = len(board["common_families"])
     ax.set_title(f"{board['suite']}: performance profiles over {n} families (failed: never within)", fontsize=9)
+    legend(fig, [ax])
+    return fig
+
+
+def fig_score_distributions(board):
+    """rliable's score distributions: per method, the fraction of the runs of the common families whose
+    normalised score exceeds tau, with its 95 % stratified-bootstrap band (a failed run scores -1, so it is
+    never above any tau > -1)."""
+    methods = board["methods"]
+    st = styles(methods)
+    dist = board["score_distributions"]
+    taus = np.asarray(dist["taus"], dtype=float)
+    fig, ax = plt.subplots(figsize=(6.0, 3.8), layout="constrained")
+
+    def arr(values):
+        return np.asarray([np.nan if v is None else v for v in values], dtype=float)
+
+    for m in methods:
+        c = dist["curves"][m]
+        ax.fill_between(taus, arr(c["low"]), arr(c["high"]), step="post", color=st[m]["color"], alpha=0.2, lw=0)
+        ax.step(taus, arr(c["fraction"]), where="post", label=label(m), **st[m])
+    ax.set_xlabel(r"$\tau$: normalised score (1: no error, 0: the worst baseline's mean error, -1: failed)")
+    ax.set_ylabel(r"fraction of runs with score > $\tau$")
+    ax.set_xlim(taus[0], taus[-1])
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    n = len(board["common_families"])
+    ax.set_title(f"{board['suite']}: score distributions over {n} families, 95 % bands", fontsize=9)
     legend(fig, [ax])
     return fig
 
