@@ -44,16 +44,11 @@ def test_figures_are_drawn_from_the_json(board, tmp_path):
     written = write_suite_report(tmp_path, board)
     names = ["scoreboard.md", "aggregates.png", "scores.png", "profiles.png", "ecdf.png", "poi.png"]
     assert [p.name for p in written] == names
-    drawers = (
-        figures.fig_aggregates,
-        figures.fig_score_distributions,
-        figures.fig_profiles,
-        figures.fig_target_ecdf,
-        figures.fig_poi,
-    )
-    for fig in (draw(board) for draw in drawers):
-        assert fig.axes
-        figures.plt.close(fig)
+    from PIL import Image
+
+    for path in written[1:]:  # each a picture, not an empty canvas
+        with Image.open(path) as im:
+            assert im.width > 500 and len(im.getcolors(1 << 16) or range(1 << 16)) > 8
 
 
 def test_report_section_reads_the_stored_standard_scoreboard(board, tmp_path):
@@ -128,7 +123,6 @@ def test_equal_iqms_keep_the_means_order_and_say_nothing():
 def test_the_target_ecdf_pools_families_of_one_duration_on_a_log_axis():
     from types import SimpleNamespace
 
-    from auvbench.report import figures
 
     suite, fam = _suite()
     other = SimpleNamespace(name="fam2", group="g2", study=fam.study, excluded=())
