@@ -123,7 +123,6 @@ def test_equal_iqms_keep_the_means_order_and_say_nothing():
 def test_the_target_ecdf_pools_families_of_one_duration_on_a_log_axis():
     from types import SimpleNamespace
 
-
     suite, fam = _suite()
     other = SimpleNamespace(name="fam2", group="g2", study=fam.study, excluded=())
     board = to_json_data(build(suite, [(fam, _runs()), (other, _runs())]))
