@@ -17,6 +17,7 @@ from typing import Any
 from auvbench.config.labels import method_label, short_label
 from auvbench.core.io import atomic_write_bytes, read_bytes
 from auvbench.model.paper import PAPER_METHODS
+from auvbench.report.captions import case_messages
 from auvbench.report.evidence import paper_studies
 from auvbench.report.realism import PREFIX, finished_studies
 from auvbench.report.remus import REMUS_PREFIX
@@ -124,6 +125,7 @@ def key_figures(out: Path, grid=None) -> list[tuple[str, Callable[[], bytes], st
     for name, (data, caption) in drawn:
         found.append((name, lambda data=data: data, caption, None))
     case2_stored = "case2" in stored_metrics(out)[0]
+    numbers = case_messages(out, "case2") if case2_stored else {}
     for fig, message in (
         ("path-3d", "the four methods' paths beside the S-curve"),
         ("errors", "cross-track and vertical errors against time"),
@@ -131,7 +133,7 @@ def key_figures(out: Path, grid=None) -> list[tuple[str, Callable[[], bytes], st
         src = out / "case2" / "figures" / f"{fig}.png"
         if case2_stored:
             what, _, paper = FIGURES[fig]
-            caption = f"Case 2 (time-varying current), {message} ({what}; the paper's Fig. {paper})."
+            caption = f"Case 2 (time-varying current), {message}: {numbers[fig]} ({what}; the paper's Fig. {paper})."
             found.append((f"case2-{fig}.png", _copied(src), caption, f"case2/figures/{fig}.png"))
     studies = {**finished_studies(out, "montecarlo"), **paper_studies(out)}
     for case, where in (("case2", "the ideal vehicle"), (PREFIX + "case2", "the realistic Table 1 vehicle"),
