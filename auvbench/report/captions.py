@@ -145,4 +145,47 @@ def score_message(board: dict[str, Any], tau: float = 0.5) -> str:
     return f"runs scoring above {dist['taus'][i]:g}: {listed}"
 
 
-__all__ = ["aggregate_message", "case_messages", "score_message", "study_message", "sweep_message"]
+def profile_message(board: dict[str, Any]) -> str:
+    """A suite's performance profiles: the share of the draws on which each method has the smallest error
+    (tau = 1), most first."""
+    curves = board["profiles"]["curves"]
+    best = {m: c[0] for m, c in curves.items() if c and c[0] is not None}
+    listed = ", ".join(f"{short_label(m)} {best[m]:.0%}" for m in sorted(best, key=lambda m: -best[m]))
+    return f"the smallest path error of a draw (tau = 1): {listed}"
+
+
+def poi_message(board: dict[str, Any]) -> str:
+    """A suite's probability-of-improvement matrix: for each method, the one it beats most surely."""
+    methods = board["methods"]
+    parts = []
+    for row in board["poi"]:
+        over = {m: c[0] for m, c in zip(methods, row["over"], strict=True) if m != row["method"] and c[0] is not None}
+        if over:
+            m = max(over, key=over.get)
+            parts.append(f"{short_label(row['method'])} over {short_label(m)} {over[m]:.2f}")
+    return "each method's surest win: " + "; ".join(parts)
+
+
+def ecdf_message(board: dict[str, Any]) -> str:
+    """A suite's fixed-target ECDFs: per family, the method that ends within the targets most often."""
+    parts = []
+    for fam in board["families"]:
+        final = {m: v[-1] for m, v in fam["ecdf"].items() if v and v[-1] is not None}
+        if final:
+            top = f"{max(final.values()):.0%}"
+            leaders = [short_label(m) for m in ordered(final) if f"{final[m]:.0%}" == top]
+            who = ", ".join(leaders) if len(leaders) <= 2 else f"{len(leaders)} methods"
+            parts.append(f"{fam['name']} {who} {top}")
+    return "the most (run, target) pairs reached by the end: " + "; ".join(parts)
+
+
+__all__ = [
+    "aggregate_message",
+    "case_messages",
+    "ecdf_message",
+    "poi_message",
+    "profile_message",
+    "score_message",
+    "study_message",
+    "sweep_message",
+]

@@ -9,7 +9,13 @@ from typing import Any
 
 from auvbench.config.labels import method_label
 from auvbench.core.io import atomic_write_text
-from auvbench.report.captions import aggregate_message, score_message
+from auvbench.report.captions import (
+    aggregate_message,
+    ecdf_message,
+    poi_message,
+    profile_message,
+    score_message,
+)
 from auvbench.studies.scoreboard import read_scoreboard
 
 FIGURES = ("aggregates", "scores", "profiles", "ecdf", "poi")
@@ -405,9 +411,9 @@ def _one_suite(board: dict[str, Any], name: str, chosen: str, scope: str) -> lis
         ("table", poi),
         ("image", ((folder / "aggregates.png").as_posix(), f"{name}, aggregate scores: {aggregate_message(board)}")),
         ("image", ((folder / "scores.png").as_posix(), f"{name}, score distributions: {score_message(board)}")),
-        ("image", ((folder / "profiles.png").as_posix(), f"{name}: performance profiles of the path error")),
-        ("image", ((folder / "ecdf.png").as_posix(), f"{name}: fixed-target ECDFs per family")),
-        ("image", ((folder / "poi.png").as_posix(), f"{name}: probability-of-improvement matrix")),
+        ("image", ((folder / "profiles.png").as_posix(), f"{name}, performance profiles: {profile_message(board)}")),
+        ("image", ((folder / "ecdf.png").as_posix(), f"{name}, fixed-target ECDFs: {ecdf_message(board)}")),
+        ("image", ((folder / "poi.png").as_posix(), f"{name}, probability of improvement: {poi_message(board)}")),
     ]
 
 

@@ -21,3 +21,24 @@ def test_angle_differences_are_wrapped_before_their_rms():
     assert math.isclose(_wrapped_deg(np.array([-math.pi + 0.1 - 2 * math.pi]))[0], math.degrees(-math.pi + 0.1))
     assert math.isclose(_rms(np.array([3.0, -4.0])), math.sqrt(12.5))
     assert math.isnan(_rms(np.array([])))
+
+
+def test_the_suite_captions_name_the_leaders_and_their_ties():
+    from auvbench.report.captions import ecdf_message, poi_message, profile_message
+
+    board = {
+        "methods": ["alos-bs", "ndo-absc", "mine"],
+        "profiles": {"taus": [1.0, 2.0], "curves": {"alos-bs": [0.1, 0.5], "ndo-absc": [0.6, 0.9], "mine": [0.3, 1]}},
+        "poi": [
+            {"method": "alos-bs", "over": [[0.5, 0.5, 0.5], [0.2, 0.1, 0.3], [0.4, 0.3, 0.5]]},
+            {"method": "ndo-absc", "over": [[0.8, 0.7, 0.9], [0.5, 0.5, 0.5], [0.6, 0.5, 0.7]]},
+            {"method": "mine", "over": [[0.6, 0.5, 0.7], [0.4, 0.3, 0.5], [0.5, 0.5, 0.5]]},
+        ],
+        "families": [
+            {"name": "f", "ecdf": {"alos-bs": [0.0, 0.5], "ndo-absc": [0.0, 0.9], "mine": [0.1, 0.9]}},
+            {"name": "g", "ecdf": {"alos-bs": [0.0, 1.0], "ndo-absc": [0.0, 1.0], "mine": [0.0, 1.0]}},
+        ],
+    }
+    assert profile_message(board) == "the smallest path error of a draw (tau = 1): IV 60%, mine 30%, I 10%"
+    assert poi_message(board) == "each method's surest win: I over mine 0.40; IV over I 0.80; mine over I 0.60"
+    assert ecdf_message(board) == "the most (run, target) pairs reached by the end: f IV, mine 90%; g 3 methods 100%"
