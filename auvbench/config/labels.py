@@ -37,11 +37,6 @@ def register(labels: dict[str, str]) -> None:
     _registered.update(labels)
 
 
-def register_methods(methods) -> None:
-    """Add the labels of validated methods (config.Method)."""
-    register({m.name: m.label for m in methods})
-
-
 def register_folder(root: Path) -> None:
     """Add the labels of what a results folder holds: its runs' (manifest.json's ``label``) and those of its
     method files (written by tune, calibrate and train)."""
@@ -76,4 +71,4 @@ def short_label(name: str) -> str:
     return PAPER_NUMERALS.get(name) or method_label(name)
 
 
-__all__ = ["bundled", "method_label", "register", "register_folder", "register_methods", "short_label"]
+__all__ = ["bundled", "method_label", "register", "register_folder", "short_label"]

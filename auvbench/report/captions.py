@@ -2,7 +2,8 @@
 
 A case figure's caption names the extremes of the quantity it shows (the runs' metrics, or an RMS or peak
 of the plotted signal after the start-up transient the figures draw apart, from the stored trajectories) and
-the runs that failed; a study's box plot its medians and failure rates.
+the runs that failed; a study's box plot its medians and failure rates (its summary.csv); a sweep's figure the
+medians at its two ends; a suite's figures their leaders (its scoreboard.json).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from typing import Any
 
 from auvbench.config.labels import short_label
 from auvbench.model.paper import ordered
-from auvbench.report.figures.style import T_START
+from auvbench.report.figures.style import T_START, wrapped_deg
 from auvbench.report.tables import stored_metrics
 from auvbench.runs.results import read_trajectory
 
@@ -31,12 +32,6 @@ def _spread(values: dict[str, float], fmt: str, unit: str) -> str:
 
 def _rms(x) -> float:
     return float(math.sqrt((x**2).mean())) if len(x) else math.nan
-
-
-def _wrapped_deg(a):
-    import numpy as np
-
-    return np.degrees(np.angle(np.exp(1j * a)))
 
 
 def case_messages(out: Path, case: str) -> dict[str, str]:
@@ -68,14 +63,14 @@ def case_messages(out: Path, case: str) -> dict[str, str]:
     observer = lambda d: "tau_hat_r" in d and bool(d["tau_hat_r"].abs().max() > 0)  # noqa: E731
     alos = lambda d: "beta_hat" in d and bool(d["beta_hat"].abs().max() > 0)  # noqa: E731
     ndo = rms("tau_hat_r", "tau_r", keep=observer)
-    beta = rms("beta_hat", "beta", scale=_wrapped_deg, keep=alos)
+    beta = rms("beta_hat", "beta", scale=wrapped_deg, keep=alos)
     messages = {
         "path-3d": f"cross-track RMSE {_spread(metric('y_e_rmse'), '.2f', ' m')}",
         "path-projections": f"depth error RMSE {_spread(metric('z_e_rmse'), '.2f', ' m')}",
         "errors": f"y_e RMSE {_spread(metric('y_e_rmse'), '.2f', ' m')}, z_e RMSE "
         f"{_spread(metric('z_e_rmse'), '.2f', ' m')}",
-        "heading": f"RMS of ψ − ψ_d {start} {_spread(rms('psi', 'psi_d', _wrapped_deg), '.1f', '°')}",
-        "pitch": f"RMS of θ − θ_d {start} {_spread(rms('theta', 'theta_d', _wrapped_deg), '.1f', '°')}",
+        "heading": f"RMS of ψ − ψ_d {start} {_spread(rms('psi', 'psi_d', wrapped_deg), '.1f', '°')}",
+        "pitch": f"RMS of θ − θ_d {start} {_spread(rms('theta', 'theta_d', wrapped_deg), '.1f', '°')}",
         "angle-estimates": (
             f"RMS of β̂ − β {start} {_spread(beta, '.1f', '°')}" if beta else "no ALOS method among the runs"
         ),
@@ -93,11 +88,10 @@ def case_messages(out: Path, case: str) -> dict[str, str]:
 
 def study_message(study) -> str:
     """A study's box plot: the median y_e RMSE of each method over its first point, and who fails how often."""
-    table = study.first_point
-    alive = table[~table["diverged"].astype(bool)]
-    medians = {m: float(g["y_e_rmse"].median()) for m, g in alive.groupby("method")}
-    shares = study.failure_shares()
-    failing = [f"{short_label(m)} fails {s:.0%}" for m, s in shares.items() if s > 0]
+    s = study.summary
+    rows = s[(s["point"] == 0) & (s["metric"] == "y_e_rmse")].set_index("method")
+    medians = {m: float(r["median"]) for m, r in rows.iterrows() if r["n_ok"] > 0}
+    failing = [f"{short_label(m)} fails {r['failure_rate']:.0%}" for m, r in rows.iterrows() if r["failure_rate"] > 0]
     text = f"{study.runs} paired draws: median y_e RMSE {_spread(medians, '.2f', ' m')}"
     return text + (f"; {', '.join(failing)}" if failing else "; no draw failed")
 

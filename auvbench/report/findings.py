@@ -18,6 +18,7 @@ from auvbench.report.realism import realism_finding
 from auvbench.report.remus import remus_finding
 from auvbench.report.suite import suite_finding
 from auvbench.report.tables import stored_metrics
+from auvbench.report.tuning import untuned
 from auvbench.runs.results import read_manifest
 
 OTHERS = [m for m in PAPER_METHODS if m != PROPOSED]
@@ -79,7 +80,7 @@ def _torque(out: Path, by_key) -> str | None:
 
 def _numeral(name: str) -> str:
     """'II' for los-ndobs or los-ndobs-tuned."""
-    return short_label(name[: -len("-tuned")] if name.endswith("-tuned") else name)
+    return short_label(untuned(name))
 
 
 @reads("tuning summary", "tuned/summary.json")

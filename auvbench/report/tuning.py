@@ -136,8 +136,9 @@ def ranking_lines(heldout: dict[str, Any]) -> list[str]:
     return [f"{m}: default {chain(r['default'])}; tuned {chain(r['tuned'])}" for m, r in heldout["rankings"].items()]
 
 
-def _tuned_name(name: str) -> str:
-    return name[: -len("-tuned")] if name.endswith("-tuned") else name
+def untuned(name: str) -> str:
+    """'los-ndobs' for los-ndobs-tuned (the name `tune` gives what it writes), the name itself otherwise."""
+    return name.removesuffix("-tuned")
 
 
 def _objective_text(t: dict[str, Any], limits: dict[str, float] | None) -> str:
@@ -182,7 +183,7 @@ def tuning_blocks(out: Path) -> list[tuple[str, Any]]:
                 ok = len(got) == 4 and all(v is not None for v in got.values())
                 row["calibrated to the paper"] = _ranking_text(rank(got)) if ok else "-"
             if heldout:
-                order = [_tuned_name(n) for n in heldout["rankings"][key]["tuned"]]
+                order = [untuned(n) for n in heldout["rankings"][key]["tuned"]]
                 row["tuned (held-out case-2 draws)"] = _ranking_text(order) if case == "case2" else "-"
             rows.append(row)
     blocks.append(

@@ -75,13 +75,23 @@ def stratified_bootstrap_ci(
     groups = [np.asarray(g, dtype=float) for g in strata if len(g)]
     if not groups:
         return float("nan"), float("nan"), float("nan")
-    rng = np.random.default_rng(seed)
     point = float(statistic(np.concatenate(groups)[None, :], axis=1)[0])
-    samples = np.concatenate([g[rng.integers(0, g.size, (reps, g.size))] for g in groups], axis=1)
-    draws = np.asarray(statistic(samples, axis=1), dtype=float)
-    tail = 100.0 * (1.0 - level) / 2.0
-    low, high = np.percentile(draws, [tail, 100.0 - tail])
+    draws = np.asarray(statistic(_resamples(groups, reps, seed), axis=1), dtype=float)
+    low, high = np.percentile(draws, _tails(level))
     return point, float(low), float(high)
+
+
+def _resamples(groups: list[np.ndarray], reps: int, seed: int) -> np.ndarray:
+    """(reps, n): ``reps`` stratified bootstrap resamples of the union of ``groups``, each group resampled with
+    replacement to its own size, drawn together group by group in the given order from ``seed``."""
+    rng = np.random.default_rng(seed)
+    return np.concatenate([g[rng.integers(0, g.size, (reps, g.size))] for g in groups], axis=1)
+
+
+def _tails(level: float) -> list[float]:
+    """The percentiles of a two-sided percentile interval at ``level``."""
+    tail = 100.0 * (1.0 - level) / 2.0
+    return [tail, 100.0 - tail]
 
 
 def equal_family_weights(sizes: Sequence[int]) -> np.ndarray:
@@ -141,13 +151,10 @@ def score_distribution(
     groups = [np.asarray(g, dtype=float) for g in strata if len(g)]
     if not groups:
         return (np.full(taus.size, np.nan),) * 3
-    rng = np.random.default_rng(seed)
-    pooled = np.concatenate(groups)
-    fraction = np.mean(pooled[:, None] > taus, axis=0)
-    samples = np.concatenate([g[rng.integers(0, g.size, (reps, g.size))] for g in groups], axis=1)
+    fraction = np.mean(np.concatenate(groups)[:, None] > taus, axis=0)
+    samples = _resamples(groups, reps, seed)
     per_rep = np.stack([np.mean(samples > t, axis=1) for t in taus], axis=1)  # (reps, taus)
-    tail = 100.0 * (1.0 - level) / 2.0
-    low, high = np.percentile(per_rep, [tail, 100.0 - tail], axis=0)
+    low, high = np.percentile(per_rep, _tails(level), axis=0)
     return fraction, low, high
 
 

@@ -4,7 +4,8 @@ import math
 
 import numpy as np
 
-from auvbench.report.captions import _rms, _spread, _wrapped_deg
+from auvbench.report.captions import _rms, _spread
+from auvbench.report.figures.style import wrapped_deg
 
 
 def test_the_spread_names_the_smallest_and_the_largest_by_their_labels():
@@ -17,8 +18,8 @@ def test_the_spread_names_the_smallest_and_the_largest_by_their_labels():
 
 
 def test_angle_differences_are_wrapped_before_their_rms():
-    assert math.isclose(_wrapped_deg(np.array([2 * math.pi + 0.1]))[0], math.degrees(0.1))
-    assert math.isclose(_wrapped_deg(np.array([-math.pi + 0.1 - 2 * math.pi]))[0], math.degrees(-math.pi + 0.1))
+    assert math.isclose(wrapped_deg(np.array([2 * math.pi + 0.1]))[0], math.degrees(0.1))
+    assert math.isclose(wrapped_deg(np.array([-math.pi + 0.1 - 2 * math.pi]))[0], math.degrees(-math.pi + 0.1))
     assert math.isclose(_rms(np.array([3.0, -4.0])), math.sqrt(12.5))
     assert math.isnan(_rms(np.array([])))
 

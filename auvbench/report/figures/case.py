@@ -22,6 +22,7 @@ from auvbench.report.figures.style import (
     ordered,
     plt,
     styles,
+    wrapped_deg,
 )
 
 #: y labels (mathtext, with units) of the stored columns the figures draw.
@@ -238,10 +239,6 @@ def fig_errors(trajs: dict, case: str, ctx: dict | None = None):
     return _time_figure(trajs, ["x_e", "y_e", "z_e"], f"{case}: position errors in the path frame", ctx)
 
 
-def _wrapped_deg(a) -> np.ndarray:
-    return np.degrees((np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi)
-
-
 def _angle_figure(trajs, case, actual, desired, symbol, name, ctx):
     """Per method the angle against its command (one shared y-range), then every method's error (Figs 7, 8)."""
     st = styles(trajs)
@@ -264,7 +261,7 @@ def _angle_figure(trajs, case, actual, desired, symbol, name, ctx):
     pair = (fig.add_subplot(grid[n, 0]), fig.add_subplot(grid[n, 1])) if split else (None, fig.add_subplot(grid[n, :]))
     for m in methods:
         df = trajs[m]
-        err = _wrapped_deg(df[actual].to_numpy() - df[desired].to_numpy())
+        err = wrapped_deg(df[actual].to_numpy() - df[desired].to_numpy())
         _draw(pair, df["t"].to_numpy(), err, label=label(m), **st[m])
     rows = [pair]
     title = f"{case}: {name} ${symbol}$ against its command"

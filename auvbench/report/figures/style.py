@@ -49,6 +49,11 @@ T_START = 10.0  # s: the start-up transient is drawn in its own panel, before th
 plt.rcParams.update({"mathtext.fontset": "dejavusans", "axes.titlesize": 9, "axes.labelsize": 9})
 
 
+def wrapped_deg(a) -> np.ndarray:
+    """An angle difference in rad as degrees in [-180, 180): what the angle figures and their captions show."""
+    return np.degrees((np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi)
+
+
 def ordered(methods) -> list[str]:
     """Legend order: I-IV, then the other methods in the order given."""
     methods = list(methods)
