@@ -451,7 +451,9 @@ def main(argv=None) -> None:
     print(f"  auvbench montecarlo robustness-case2: {r['median']:.1f} simulations/s ({r['simulations']} simulations, "
           f"{r['wall_s_median']:.1f} s end to end)")  # fmt: skip
     doc["vecmath_worst_ulp"] = vecmath.accuracy()
-    print("  own math, worst error against libm (ulp): " + str(doc["vecmath_worst_ulp"]))
+    doc["vecmath_worst_ulp_fused"] = vecmath.accuracy(fused=True)  # as the lanes engine compiles them
+    print(f"  own math, worst error against libm (ulp): {doc['vecmath_worst_ulp']}; multiply-adds fused, as on lanes: "
+          f"{doc['vecmath_worst_ulp_fused']}")  # fmt: skip
     doc["batch_interpreted"] = interpreted_rate(args.interpreted_runs, jobs, reps, duration)
     ratio = doc["batch_compiled"]["median"] / doc["batch_interpreted"]["median"]
     doc["compiled_over_interpreted"] = ratio

@@ -2,7 +2,8 @@
 
 Every hot function (each equation, the closed loop, the RK4 stage helpers) is decorated with :func:`kernel`,
 and the loop is compiled by :func:`compile_loop`: ``numba.njit(nogil=True)`` without fastmath, so the
-compiled code evaluates the same expressions in the same order as the Python source. With ``AUVBENCH_JIT=0`` in the
+compiled code evaluates the same expressions in the same order as the Python source (the lanes engine alone
+lets products fuse with their sums, :data:`FUSED`). With ``AUVBENCH_JIT=0`` in the
 environment (or numba's own ``NUMBA_DISABLE_JIT=1``) :func:`kernel` returns the function unchanged and
 everything runs interpreted: the reference path, used to check the compiled one.
 
@@ -20,6 +21,12 @@ import types
 from pathlib import Path
 
 from auvbench.core.limits import word  # the one reader of the AUVBENCH_* switches
+
+#: The one fast-math flag a loop may be compiled with (``fused=True``, the lanes engine only): LLVM may fuse a
+#: product and the sum it feeds into one fused multiply-add (FMA), which rounds once instead of twice. Nothing
+#: else of fast math: no reordering, no approximate division, NaN and infinity kept (the failure checks see
+#: them). The scalar engine, the reference, is compiled without it: each operation rounds as written.
+FUSED = ("contract",)
 
 ENABLED = word("AUVBENCH_JIT", ("0", "1"), "1") == "1" and os.environ.get("NUMBA_DISABLE_JIT", "0") in ("", "0")
 
@@ -94,16 +101,20 @@ if ENABLED:
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
         return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
 
-    def compile_loop(fn, cache: bool):
-        """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``)."""
-        return numba.njit(cache=cache, nogil=True, error_model="numpy")(fn)
+    def compile_loop(fn, cache: bool, fused: bool = False):
+        """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``; ``fused``: see
+        :data:`FUSED`)."""
+        return numba.njit(cache=cache, nogil=True, error_model="numpy", **_fused(fused))(fn)
 
-    def compile_march(fn, cache: bool):
+    def compile_march(fn, cache: bool, fused: bool = False):
         """Compile a step loop (:func:`auvbench.sim.engine.march` with its hooks) without numba's reference
         counting: it allocates nothing and only borrows its arrays, and with counting on, every array handed
         down its inlined calls costs an atomic increment and decrement (~140 per RK4 step of the scalar engine,
         ~160 per step of a block of lanes), each a barrier to the processor's reordering of memory accesses."""
-        return numba.njit(cache=cache, nogil=True, error_model="numpy", _nrt=False)(fn)
+        return numba.njit(cache=cache, nogil=True, error_model="numpy", _nrt=False, **_fused(fused))(fn)
+
+    def _fused(fused: bool) -> dict:
+        return {"fastmath": set(FUSED)} if fused else {}
 
     from numba.core import types as _nbt
     from numba.extending import intrinsic
@@ -128,11 +139,11 @@ else:
         """Interpreted mode: return fn unchanged."""
         return fn
 
-    def compile_loop(fn, cache: bool):
+    def compile_loop(fn, cache: bool, fused: bool = False):
         """Interpreted mode: return fn unchanged."""
         return fn
 
-    def compile_march(fn, cache: bool):
+    def compile_march(fn, cache: bool, fused: bool = False):
         """Interpreted mode: return fn unchanged."""
         return fn
 

@@ -4,7 +4,9 @@ libm's functions are calls, and a call in a loop over lanes stops LLVM from vect
 route is gone from current numba). These are straight-line code of our own — a range reduction and the
 minimax polynomials of fdlibm (Sun's freely distributable libm, the source of most C libraries' double
 functions), with the quadrant and interval selection done by selects instead of branches — so a lane loop
-that calls them compiles to packed instructions. No fastmath: every operation rounds as written.
+that calls them compiles to packed instructions. No fastmath: every operation rounds as written (in the lanes
+engine, whose loop lets a product fuse with the sum it feeds, :data:`auvbench.core.jit.FUSED`, they stay within
+the same bound: measured 2 ulp for sin, cos and tanh, 1 for the others; ``accuracy(fused=True)``).
 
 Accuracy, against the C library (tests/unit/test_vecmath.py measures the worst error on dense grids and
 random samples, :func:`accuracy`): at most 2 ulp for every function (measured: 1 for sin, atan, atan2 and
@@ -26,6 +28,7 @@ import types
 
 import numpy as np
 
+from auvbench.core import jit
 from auvbench.core.jit import kernel, pow2
 
 # sin/cos: pi/2 in three parts (fdlibm's pio2_1 has 33 bits, so k * PIO2_1 is exact for |k| < 2^20)
@@ -280,11 +283,39 @@ def samples(seed: int = 0, n: int = 100_000) -> dict[str, tuple[np.ndarray, ...]
 REFERENCE = {"sin": np.sin, "cos": np.cos, "atan": np.arctan, "atan2": np.arctan2, "tanh": np.tanh, "exp": np.exp}
 
 
-def accuracy(seed: int = 0, n: int = 100_000) -> dict[str, float]:
-    """The worst error of each function against the C library's (numpy's ufuncs), in ulp, on :func:`samples`."""
+def _fused_map(fn, arity: int):
+    """``fn`` over arrays, compiled as the lanes engine compiles it: inlined into a loop whose products may fuse
+    with their sums (:data:`auvbench.core.jit.FUSED`)."""
+    if arity == 1:
+
+        def run(out, a):
+            for i in range(out.shape[0]):
+                out[i] = fn(a[i])
+    else:
+
+        def run(out, a, b):
+            for i in range(out.shape[0]):
+                out[i] = fn(a[i], b[i])
+
+    loop = jit.compile_loop(run, cache=False, fused=True)
+
+    def call(*args):
+        out = np.empty(args[0].shape[0])
+        loop(out, *args)
+        return out
+
+    return call
+
+
+def accuracy(seed: int = 0, n: int = 100_000, fused: bool = False) -> dict[str, float]:
+    """The worst error of each function against the C library's (numpy's ufuncs), in ulp, on :func:`samples`;
+    ``fused``: compiled as the lanes engine runs them, multiply-adds fused (:func:`_fused_map`)."""
     fns = {"sin": sin, "cos": cos, "atan": atan, "atan2": atan2, "tanh": tanh, "exp": exp}
     out = {}
     for name, args in samples(seed, n).items():
-        got = np.array([fns[name](*a) for a in zip(*(x.tolist() for x in args), strict=True)])
+        if fused:
+            got = _fused_map(fns[name], len(args))(*args)
+        else:
+            got = np.array([fns[name](*a) for a in zip(*(x.tolist() for x in args), strict=True)])
         out[name] = float(ulp_error(got, REFERENCE[name](*args)).max())
     return out

@@ -36,6 +36,7 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled, vector_
         "batch_lanes",
         "search_generation_sims_per_s",
         "vecmath_worst_ulp",
+        "vecmath_worst_ulp_fused",
         "robustness_study",
         "contenders_us_per_step",
         "targets",
@@ -49,6 +50,7 @@ def test_quick_bench_writes_its_record(tmp_path, capsys, lanes_compiled, vector_
     assert set(doc["us_per_rk4_step"]) == {"alos-bs", "los-ndobs", "ilos-ndobs", "ndo-absc"}
     assert set(doc["lanes_us_per_step"]) == set(doc["us_per_rk4_step"])
     assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp"].values())
+    assert all(0.0 <= ulp <= 2.0 for ulp in doc["vecmath_worst_ulp_fused"].values())
     search = doc["search_generation_sims_per_s"]
     assert search["scalar"]["simulations"] == search["lanes"]["simulations"] == 16 * 4
     assert search["lanes"]["median"] > 0 and search["scalar"]["median"] > 0

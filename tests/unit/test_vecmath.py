@@ -23,6 +23,16 @@ def test_worst_error_against_libm_is_within_two_ulp():
     assert all(0.0 <= w <= BOUND_ULP for w in worst.values()), worst
 
 
+@pytest.mark.skipif(not jit.ENABLED, reason="fused multiply-adds are a compiler's; interpreted, nothing fuses")
+def test_fused_multiply_adds_keep_the_two_ulp_bound():
+    """The lanes engine compiles these in a loop whose products may fuse with their sums (jit.FUSED): the
+    same bound holds there."""
+    worst = vecmath.accuracy(fused=True)
+    print("worst error, fused (ulp):", worst)
+    assert set(worst) == {"sin", "cos", "atan", "atan2", "tanh", "exp"}
+    assert all(0.0 <= w <= BOUND_ULP for w in worst.values()), worst
+
+
 def test_exact_values_and_identities():
     assert vecmath.sin(0.0) == 0.0 and vecmath.cos(0.0) == 1.0
     assert vecmath.atan(1.0) == math.pi / 4 and vecmath.atan(0.0) == 0.0
