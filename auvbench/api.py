@@ -83,38 +83,106 @@ def plot(result: RunResult, kind: str = "errors", ctx: dict[str, Any] | None = N
 # ------------------------------------------------------------------------------ what the commands do
 
 
-def warm_up(notify=None, scenarios=None) -> bool:
-    """Compile the loops the runs of ``scenarios`` need (default: every loop), those whose on-disk cache is
-    empty, before the first timed run; ``notify`` says so first.
+def warm_up(notify=None, scenarios=None, lanes: bool = False) -> bool:
+    """Compile the loops the runs of ``scenarios`` need (default: every loop), and with ``lanes`` the lanes
+    engine, those whose on-disk cache is empty, before the first timed run; ``notify`` says so first.
 
-    Returns whether it compiled. Afterwards every run's wall time is its own, without the compile.
+    Two or more are compiled side by side, each in a process of its own (:func:`_side_by_side`): on two
+    cores the first study's compile takes its longest loop's time, not their sum. Returns whether it
+    compiled. Afterwards every run's wall time is its own, without the compile.
     """
     from auvbench.core import jit
-    from auvbench.runs.runner import build_problem, prepare
+    from auvbench.runs.runner import build_problem
     from auvbench.sim import engine
+    from auvbench.sim import lanes as lanes_engine
 
     if scenarios is None:  # continuous control on an ideal and on a fin vehicle, and sampled control
         scenarios = [load_scenario(name) for name in ("case2", "realistic-case2")]
-    need: dict[str, object] = {}
+    need = [] if not lanes or lanes_engine.is_compiled() else [LANES]
     for sc in scenarios:
-        for loop in engine.loops_of(build_problem(sc), sc.control_every):
-            if not jit.loop_is_compiled(loop):
-                need.setdefault(loop, sc)
-    if not need:
+        need += [loop for loop in engine.loops_of(build_problem(sc), sc.control_every) if loop not in need]
+    need = [name for name in need if name == LANES or not jit.loop_is_compiled(name)]
+    if need and notify is not None:
+        what = ", ".join("the lanes engine" if n == LANES else f"the engine's {n}" for n in need)
+        notify(f"compiling {what}{' side by side' if len(need) > 1 else ''}, once per install or upgrade "
+               f"({'about 1.5 min' if LANES in need else 'under a minute'} on two cores) ...")  # fmt: skip
+    _side_by_side(need)
+    if lanes:
+        warm_up_lanes()  # loads what was compiled (and is the one place the lanes engine is compiled in-process)
+    return bool(need)
+
+
+LANES = "lanes"  # warm_up's name for the lanes engine beside the scalar engine's loops
+
+#: A scenario whose runs need each compiled loop of the engine (auvbench.sim.engine: loops_of).
+LOOP_SCENARIOS = {
+    "simulate_ideal_loop": "case2",
+    "simulate_closed_loop": "realistic-case2",
+    "simulate_sampled_loop": "realistic-case2",
+}
+
+_HELPER = (
+    "import os, sys, threading, time\n"
+    "def _orphaned(parent=os.getppid()):  # a helper does not outlive the command that started it\n"
+    "    while os.getppid() == parent: time.sleep(0.5)\n"
+    "    os._exit(1)\n"
+    "threading.Thread(target=_orphaned, daemon=True).start()\n"
+    "from auvbench import api\n"
+    "api.compile_one(sys.argv[1])\n"
+)
+
+
+def compile_one(name: str) -> None:
+    """Compile (or load) one of :func:`warm_up`'s loops: a scalar engine's loop or :data:`LANES`."""
+    if name == LANES:
+        warm_up_lanes()
+    else:
+        warm_up_loop(name)
+
+
+def _side_by_side(names: list[str]) -> None:
+    """Compile ``names`` at once: the first in this process, each other one in a helper process; then load
+    them all here (a helper that failed leaves its loop to be compiled here, so nothing depends on helpers)."""
+    import subprocess
+    import sys
+
+    helpers = [
+        subprocess.Popen([sys.executable, "-c", _HELPER, name], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        for name in names[1:]
+    ]
+    try:
+        if names:
+            compile_one(names[0])
+    finally:
+        for proc in helpers:
+            proc.wait()
+    for name in names[1:]:
+        compile_one(name)
+
+
+def warm_up_loop(name: str) -> bool:
+    """Compile the one loop ``name`` of :data:`LOOP_SCENARIOS` if its on-disk cache is empty, without running
+    (or compiling) any other — each loop can compile in a process of its own, side by side. Returns whether
+    it compiled."""
+    from auvbench.core import jit
+    from auvbench.runs.runner import prepare
+    from auvbench.sim import engine
+
+    if jit.loop_is_compiled(name):
         return False
-    if notify is not None:
-        notify(f"compiling the engine's {', '.join(need)}, once per install or upgrade (under a minute each on two "
-               "cores) ...")  # fmt: skip
-    method = load_method("ndo-absc")
-    for sc in {id(sc): sc for sc in need.values()}.values():  # its start compiles the continuous loop, a step the rest
-        inp = prepare(sc, method)
-        engine.simulate(inp._replace(n_steps=1, every=1, n_window=0))
+    with jit.compile_lock(name):  # another process compiling it: wait for its cache
+        if jit.loop_is_compiled(name):
+            return False
+        inp = prepare(load_scenario(LOOP_SCENARIOS[name]), load_method("ndo-absc"), initialise=False)
+        inp = inp._replace(n_steps=1, every=1, n_window=0)
+        engine.simulate(inp._replace(control_every=0) if name == engine.CLOSED_LOOP else inp)
     return True
 
 
 def warm_up_lanes(notify=None) -> bool:
     """Compile the lanes engine before a study that uses it, if its on-disk cache is empty (``notify`` says
-    so first); returns whether it compiled."""
+    so first; no scalar loop is needed for it); returns whether it compiled."""
+    from auvbench.core import jit
     from auvbench.runs.runner import prepare
     from auvbench.sim import lanes
 
@@ -122,9 +190,11 @@ def warm_up_lanes(notify=None) -> bool:
         return False
     if notify is not None:
         notify("compiling the lanes engine, once per install or upgrade (about 1.5 min on two cores) ...")
-    lanes.simulate_lanes(
-        [prepare(load_scenario("case2", {"duration": 0.01, "output_interval": 0.01}), load_method("ndo-absc"))]
-    )
+    with jit.compile_lock(LANES):  # another process compiling it: wait for its cache
+        if lanes.is_compiled():
+            return False
+        sc = load_scenario("case2", {"duration": 0.01, "output_interval": 0.01})
+        lanes.simulate_lanes([prepare(sc, load_method("ndo-absc"), initialise=False)])
     return True
 
 

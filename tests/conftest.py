@@ -1,4 +1,3 @@
-import contextlib
 from pathlib import Path
 
 import matplotlib
@@ -57,53 +56,37 @@ def pytest_collection_modifyitems(items):
     items.sort(key=lambda item: "lanes_compiled" in getattr(item, "fixturenames", ()))
 
 
-@contextlib.contextmanager
-def compile_lock(name: str):
-    """An exclusive lock on a file beside the compile cache: of the test processes (pytest-xdist's workers,
-    the background compile) one compiles, the others wait for it and then load its cache instead of compiling
-    the same code again on the same two cores. No lock where fcntl is missing (each process compiles)."""
-    try:
-        import fcntl
-    except ImportError:  # not POSIX
-        yield
-        return
-    from auvbench.core import jit
-
-    jit.cache_dir().parent.mkdir(parents=True, exist_ok=True)
-    with open(jit.cache_dir().parent / f"{jit.cache_dir().name}.{name}.lock", "w") as f:
-        fcntl.flock(f, fcntl.LOCK_EX)
-        yield
-
-
 def warm_up(lanes: bool = False) -> None:
-    """Compile the scalar engine's loops, or with ``lanes`` its ideal loop (which the lanes engine uses: the
-    initial state of a run) and then the lanes engine, or load them from the cache, each under its lock: the
-    one warm-up of the main process and of the background compile. The ideal loop comes first in both, so the
-    lanes engine compiles on the second core while the main process compiles the other scalar loops."""
-    from auvbench import api
-    from auvbench.config import load_scenario
+    """Compile the scalar engine's loops, or with ``lanes`` the lanes engine, or load them from the cache:
+    the one warm-up of the test processes and of the background compile. Each loop compiles under its own
+    lock (jit.compile_lock: one process compiles, the others wait for its cache), no loop waits for another
+    (api.warm_up_loop), and the two pytest-xdist workers take the scalar loops in opposite orders, so that
+    on two cores they compile side by side beside the lanes engine's background compile."""
+    import os
 
-    with compile_lock("ideal"):
-        api.warm_up(scenarios=[load_scenario("case2")])
+    from auvbench import api
+
     if lanes:
-        with compile_lock("lanes"):
-            api.warm_up_lanes()
+        api.warm_up_lanes()
         return
-    with compile_lock("engine"):
-        api.warm_up()
+    names = list(api.LOOP_SCENARIOS)
+    if int(os.environ.get("PYTEST_XDIST_WORKER", "gw0")[2:] or 0) % 2:
+        names.reverse()
+    for name in names:
+        api.warm_up_loop(name)
 
 
 @pytest.fixture(scope="session", autouse=True)
 def engine_compiled(lanes_warm_up):
-    """The scalar engine compiled (or loaded from the cache) once, by one process at a time (after the lanes
-    engine's background compile has started: it waits for this one, then compiles beside the tests)."""
+    """The scalar engine's loops compiled (or loaded from the cache), each by one process at a time, after the
+    lanes engine's background compile has started (it compiles beside them, then beside the tests)."""
     warm_up()
 
 
 class _Warmer:
-    """A background compile of the lanes engine (or nothing, when its cache is there). It waits for the
-    scalar engine's ideal loop (which it uses) and holds the lanes lock while it compiles, so that under
-    pytest-xdist one worker's warmer compiles and the other's then finds the cache."""
+    """A background compile of the lanes engine (or nothing, when its cache is there). It holds the lanes
+    lock while it compiles, so that under pytest-xdist one worker's warmer compiles and the other's then
+    finds the cache."""
 
     CODE = "from tests.conftest import warm_up; warm_up(lanes=True)"
 
@@ -167,9 +150,10 @@ def lanes_compiled(lanes_warm_up):
 def vector_env_compiled():
     """The vector environment's compiled step (auvbench.sim.stepped), compiled by one test process at a time
     (the others then load its cache) before a test uses it."""
+    from auvbench.core import jit
     from auvbench.sim import stepped
 
-    with compile_lock("stepped"):
+    with jit.compile_lock("stepped"):
         if not stepped.is_compiled():
             from auvbench.gym.vector import PathFollowingVectorEnv
 

@@ -206,6 +206,4 @@ def _destination(out: Path, writes=(), warm: bool = True, engine: str = "scalar"
     if then is not None:
         then()
     if warm:
-        api.warm_up(lambda text: typer.echo(text, err=True), scenarios)
-        if engine != "scalar":
-            api.warm_up_lanes(lambda text: typer.echo(text, err=True))
+        api.warm_up(lambda text: typer.echo(text, err=True), scenarios, lanes=engine != "scalar")

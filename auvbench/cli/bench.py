@@ -184,6 +184,17 @@ _ENGINE_WARM_UP = "from auvbench import api; api.warm_up()"
 _LANES_WARM_UP = "from auvbench import api; api.warm_up_lanes()"
 
 
+def calibration_record(path: Path) -> dict:
+    """What the committed calibration (``make calibrate``: results/calibration.json) reaches — read, not
+    measured here (the search takes ~12 minutes): cells within 15 % of Tables 2-3 and orderings kept."""
+    if not path.is_file():
+        return {}
+    cal = json.loads(path.read_text())
+    kept = sum(bool(o["holds"]) for o in cal["orderings"])
+    return {"cells_within_15pct": int(cal["within"]["15%"]), "cells": int(cal["n_cells"]), "orderings_kept": kept,
+            "orderings": len(cal["orderings"]), "budget": int(cal["budget"]), "source": str(path)}  # fmt: skip
+
+
 def cold_compile(repeats: int, code: str = _ONE_RUN, before: str = "") -> dict[str, float]:
     """Time of ``code`` (a 1 s run) in a new process with an empty cache — into which ``before`` has run, if
     given (the scalar engine, for the lanes engine's compile) — minus the same with a warm cache."""
@@ -470,6 +481,7 @@ def main(argv=None) -> None:
     doc["startup_s"] = startup(reps)
     for cmd, s in doc["startup_s"].items():
         print(f"  auvbench {cmd}: {s['median']:.2f} s")
+    doc["calibration"] = calibration_record(args.out / "calibration.json")
     doc["targets"] = against_targets(doc)
     print("  against the targets of issues 27 and 29:")
     for t in doc["targets"].values():

@@ -11,6 +11,7 @@ TARGETS = {
     "cold_compile_lanes_s": ("<=", 40.0, "s of compile, first study on lanes"),
     "robustness_study": (">=", 150.0, "simulations/s, auvbench montecarlo robustness-case2 --n 200"),
     "gym_vector_env_steps_per_s": (">=", 50000.0, "env steps/s, the Gymnasium vector env of 64 remus-case2 envs"),
+    "calibration": (">=", 25.0, "of 32 cells within 15 % of Tables 2-3, every ordering kept (make calibrate; read)"),
 }
 
 
@@ -28,8 +29,14 @@ def against_targets(doc: dict) -> dict[str, dict]:
             if "64" not in value:  # gymnasium not installed
                 continue
             value = value["64"]["median"]
+        elif key == "calibration":
+            if not value:  # no results/calibration.json beside the bench's record
+                continue
+            kept, value = value["orderings_kept"] == value["orderings"], value["cells_within_15pct"]
         elif isinstance(value, dict):
             value = value["median"]
         met = value <= target if sense == "<=" else value >= target
+        if key == "calibration":
+            met = met and kept
         out[key] = {"value": float(value), "target": f"{sense} {target:g}", "met": bool(met), "what": what}
     return out

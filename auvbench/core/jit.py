@@ -14,6 +14,7 @@ file, so the cache lives in a folder named for a hash of the sources of the laye
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import math
 import os
@@ -215,6 +216,23 @@ def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict |
     new.__module__ = py.__module__
     new.__doc__ = py.__doc__
     return new
+
+
+@contextlib.contextmanager
+def compile_lock(name: str):
+    """An exclusive lock on a file beside the compile cache, for compiling the loop ``name``: of several
+    processes that would compile it at once (two commands started together, the test suite's workers and
+    its background compile) one compiles and the others wait, then load its cache instead of compiling the
+    same code again on the same cores. No lock where fcntl is missing (each process compiles)."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX
+        yield
+        return
+    cache_dir().parent.mkdir(parents=True, exist_ok=True)
+    with open(cache_dir().parent / f"{cache_dir().name}.{name}.lock", "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        yield
 
 
 def loop_is_compiled(name: str) -> bool:

@@ -186,6 +186,7 @@ def prepare(
     plant_keys=PLANT_DRAW_KEYS,
     store: bool = True,
     run: int = 0,
+    initialise: bool = True,
 ) -> engine.EngineInputs:
     """The engine's inputs of one run.
 
@@ -193,7 +194,9 @@ def prepare(
     "initial.psi.offset": 0.1, ...}) and ``sweep`` a sweep point ({"current.scale": 1.5, ...}; plant.scale
     multiplies ``plant_keys``, actuators.scale the fin areas, sensors.scale every navigation error). With
     ``store`` False only the first and last rows are kept (studies). ``run`` (a study's run index) seeds the
-    sensor errors with the scenario's seed.
+    sensor errors with the scenario's seed. ``initialise`` False leaves the controller's initial states at
+    zero instead of running the continuous loop for them (a compile of another loop that need not wait for
+    that one: :func:`auvbench.api.warm_up_loop`).
     """
     why = incompatibility(scenario, method)
     if why:
@@ -216,7 +219,8 @@ def prepare(
     if scenario.plant_model != "table1":  # roll, where the plant has it
         X0[ix.phi] = scenario.initial.get("phi", 0.0) + offsets.get("phi", 0.0)
         X0[ix.p] = scenario.initial.get("p", 0.0) + offsets.get("p", 0.0)
-    engine.initialise(X0, pr, tab, mp, scenario.control_every * scenario.dt)
+    if initialise:
+        engine.initialise(X0, pr, tab, mp, scenario.control_every * scenario.dt)
     every = round(scenario.output_interval / scenario.dt) if store else scenario.n_steps
     n_window = round(scenario.window_start / scenario.dt)
     inp = engine.EngineInputs(X0, scenario.dt, scenario.n_steps, every, n_window, pr, tab, mp)

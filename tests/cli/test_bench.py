@@ -78,3 +78,22 @@ def test_a_figure_is_met_on_the_right_side_of_its_target():
     assert t["us_per_rk4_step"] == {**t["us_per_rk4_step"], "value": 1.4, "met": False}
     assert t["study_8_runs_s"]["met"] and t["robustness_study"]["met"]
     assert "cold_compile_s" not in t  # not measured: not shown
+    cal = {"cells_within_15pct": 25, "cells": 32, "orderings_kept": 8, "orderings": 8}
+    assert against_targets({"calibration": cal})["calibration"]["met"]
+    assert not against_targets({"calibration": {**cal, "orderings_kept": 7}})["calibration"]["met"]  # an ordering lost
+    assert not against_targets({"calibration": {**cal, "cells_within_15pct": 24}})["calibration"]["met"]
+    assert "calibration" not in against_targets({"calibration": {}})  # no calibration beside the record
+
+
+def test_the_calibration_figure_is_read_from_make_calibrates_record(tmp_path):
+    import json
+    from pathlib import Path
+
+    from auvbench.cli.bench import calibration_record
+
+    committed = Path(__file__).resolve().parents[2] / "results" / "calibration.json"
+    cal = json.loads(committed.read_text())
+    rec = calibration_record(committed)
+    assert rec["cells_within_15pct"] == cal["within"]["15%"] and rec["cells"] == 32
+    assert rec["orderings_kept"] == sum(o["holds"] for o in cal["orderings"]) and rec["budget"] == cal["budget"]
+    assert calibration_record(tmp_path / "calibration.json") == {}
