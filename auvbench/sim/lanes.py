@@ -436,12 +436,25 @@ def _same(a, b) -> bool:
 STRUCTURE = ("piece_ptr", "piece_start", "term_ptr", "term_kind", "term_first")  # what a block's lanes share
 
 
+def _hashable(value):
+    """``value`` (numbers, arrays, tuples of them) as a hashable key that is equal exactly when the values
+    are: an array by its type, shape and bytes, a NaN as one key (a study's ~800 keys in milliseconds; the
+    repr of the method's arrays took 13 % of a study's time)."""
+    if isinstance(value, tuple):
+        return tuple(_hashable(v) for v in value)
+    if isinstance(value, np.ndarray):
+        return (value.dtype.str, value.shape, value.tobytes())
+    if isinstance(value, float) and value != value:
+        return "nan"
+    return value
+
+
 def block_key(inp: EngineInputs) -> tuple:
     """What the runs of one block share: everything but the initial state, the vehicle, the schedule values
     and the gains (a hashable summary; :func:`simulate_lanes` checks the full equality)."""
     tab = inp.schedules
     shape = tuple(tuple(getattr(tab, f).tolist()) for f in STRUCTURE) + (tab.samples.shape,)
-    return (inp.dt, inp.n_steps, inp.every, inp.n_window, inp.X0.shape, repr(method_shape(inp.method)), shape)
+    return (inp.dt, inp.n_steps, inp.every, inp.n_window, inp.X0.shape, _hashable(method_shape(inp.method)), shape)
 
 
 def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
