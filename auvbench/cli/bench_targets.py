@@ -22,7 +22,7 @@ def against_targets(doc: dict) -> dict[str, dict]:
     for key, (sense, target, what) in TARGETS.items():
         if key not in doc:
             continue
-        value = doc[key]
+        value, kept = doc[key], True  # kept: the calibration's orderings, which its target also asks
         if key == "us_per_rk4_step":
             value = max(v["median"] for v in value.values())
         elif key == "gym_vector_env_steps_per_s":
@@ -35,8 +35,6 @@ def against_targets(doc: dict) -> dict[str, dict]:
             kept, value = value["orderings_kept"] == value["orderings"], value["cells_within_15pct"]
         elif isinstance(value, dict):
             value = value["median"]
-        met = value <= target if sense == "<=" else value >= target
-        if key == "calibration":
-            met = met and kept
+        met = (value <= target if sense == "<=" else value >= target) and kept
         out[key] = {"value": float(value), "target": f"{sense} {target:g}", "met": bool(met), "what": what}
     return out

@@ -425,21 +425,14 @@ def method_supported(method) -> bool:
     return method.controller != "python" and method.los_observer is None
 
 
-def _same(a, b) -> bool:
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and np.array_equal(a, b)
-    if isinstance(a, tuple):
-        return isinstance(b, tuple) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
-    return a == b
-
-
 STRUCTURE = ("piece_ptr", "piece_start", "term_ptr", "term_kind", "term_first")  # what a block's lanes share
 
 
 def _hashable(value):
     """``value`` (numbers, arrays, tuples of them) as a hashable key that is equal exactly when the values
-    are: an array by its type, shape and bytes, a NaN as one key (a study's ~800 keys in milliseconds; the
-    repr of the method's arrays took 13 % of a study's time)."""
+    are: an array by its type, shape and bytes, a NaN as one key. The key of a block (:func:`block_key`) and
+    the check that its runs share their problem (:func:`simulate_lanes`); a study's ~800 keys take milliseconds
+    (the repr of the method's arrays took 13 % of a study's time)."""
     if isinstance(value, tuple):
         return tuple(_hashable(v) for v in value)
     if isinstance(value, np.ndarray):
@@ -464,13 +457,12 @@ def simulate_lanes(inputs: list[EngineInputs], loop=None) -> list[EngineOutput]:
     if not inputs:
         return []
     first = inputs[0]
+    key, problem = block_key(first), _hashable(first.problem._replace(plant=None))
     for inp in inputs:
         why = unsupported(inp)
         if why:
             raise ValueError(f"simulate_lanes: {why}")
-        if block_key(inp) != block_key(first) or not _same(
-            inp.problem._replace(plant=None), first.problem._replace(plant=None)
-        ):
+        if block_key(inp) != key or _hashable(inp.problem._replace(plant=None)) != problem:
             raise ValueError("simulate_lanes: the runs of a block must share their laws, step, horizon and problem")
     out = []
     for start in range(0, len(inputs), WIDTH):
