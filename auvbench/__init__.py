@@ -27,10 +27,7 @@ def __getattr__(name: str):
 #: Where the modules of the flat layout (before the folders by layer) now live: ``import auvbench.layout`` or
 #: ``from auvbench.plugins import CompiledLaw`` in a user's law keeps working (tests/test_layers.py checks it).
 MOVED = {
-    **{
-        m: f"core.{m}"
-        for m in ("errors", "limits", "io", "jsonfile", "angles", "metrics", "jit", "jit_inline", "layout")
-    },
+    **{m: f"core.{m}" for m in ("errors", "limits", "io", "jsonfile", "angles", "metrics", "jit", "layout")},
     **{
         m: f"model.{m}"
         for m in (

@@ -105,7 +105,7 @@ def warm_up(notify=None, scenarios=None, lanes: bool = False) -> bool:
     if need and notify is not None:
         what = ", ".join("the lanes engine" if n == LANES else f"the engine's {n}" for n in need)
         notify(f"compiling {what}{' side by side' if len(need) > 1 else ''}, once per install or upgrade "
-               f"({'about 1.5 min' if LANES in need else 'under a minute'} on two cores) ...")  # fmt: skip
+               f"({'about half a minute' if LANES in need else 'under a minute'} on two cores) ...")  # fmt: skip
     _side_by_side(need)
     if lanes:
         warm_up_lanes()  # loads what was compiled (and is the one place the lanes engine is compiled in-process)
@@ -189,7 +189,7 @@ def warm_up_lanes(notify=None) -> bool:
     if lanes.is_compiled():
         return False
     if notify is not None:
-        notify("compiling the lanes engine, once per install or upgrade (about 1.5 min on two cores) ...")
+        notify("compiling the lanes engine, once per install or upgrade (about half a minute on two cores) ...")
     with jit.compile_lock(LANES):  # another process compiling it: wait for its cache
         if lanes.is_compiled():
             return False

@@ -93,26 +93,32 @@ def _install_cache_locator(folder: str) -> None:
 if ENABLED:
     import numba
 
-    from auvbench.core import jit_inline
+    from auvbench.core import jit_pipeline
 
     _install_cache_locator(str(cache_dir()))
-    jit_inline.install(_own)  # numba's inliner copies IR in time linear in its size (see auvbench.core.jit_inline)
+
+    def _njit(**options):
+        """numba.njit with auvbench's pipeline (its inlining and SSA passes linear in the IR's size,
+        :mod:`auvbench.core.jit_pipeline`) where this numba has what it needs."""
+        if jit_pipeline.AVAILABLE:
+            options["pipeline_class"] = jit_pipeline.Compiler
+        return numba.njit(**options)
 
     def kernel(fn):
         """Compile an equation with numba (no fastmath, cached on disk), inlined into its callers."""
-        return numba.njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
+        return _njit(cache=True, nogil=True, inline="always", error_model="numpy")(fn)
 
     def compile_loop(fn, cache: bool, fused: bool = False):
         """Compile a loop-level function with numba, not inlined (on-disk cache if ``cache``; ``fused``: see
         :data:`FUSED`)."""
-        return numba.njit(cache=cache, nogil=True, error_model="numpy", **_fused(fused))(fn)
+        return _njit(cache=cache, nogil=True, error_model="numpy", **_fused(fused))(fn)
 
     def compile_march(fn, cache: bool, fused: bool = False):
         """Compile a step loop (:func:`auvbench.sim.engine.march` with its hooks) without numba's reference
         counting: it allocates nothing and only borrows its arrays, and with counting on, every array handed
         down its inlined calls costs an atomic increment and decrement (~140 per RK4 step of the scalar engine,
         ~160 per step of a block of lanes), each a barrier to the processor's reordering of memory accesses."""
-        return numba.njit(cache=cache, nogil=True, error_model="numpy", _nrt=False, **_fused(fused))(fn)
+        return _njit(cache=cache, nogil=True, error_model="numpy", _nrt=False, **_fused(fused))(fn)
 
     def _fused(fused: bool) -> dict:
         return {"fastmath": set(FUSED)} if fused else {}
@@ -166,7 +172,7 @@ def _recompiled(original, copy):
     if options.get("inline", "never") == "always":
         return kernel(copy)
     options.pop("nopython", None)
-    return numba.njit(cache=True, **options)(copy)
+    return _njit(cache=True, **options)(copy)
 
 
 def variant(fn, replace: dict, suffix: str, compiled: bool = True, _memo: dict | None = None):

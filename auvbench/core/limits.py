@@ -86,7 +86,7 @@ def check(name: str, amount: float, where: str) -> None:
 VARIABLES = {
     "AUVBENCH_LANES": "an integer from 1 to 256 (lanes per block of the lanes engine)",
     "AUVBENCH_JIT": "0 or 1 (1: compile with numba)",
-    "AUVBENCH_INLINE_COPY": "0 or 1 (1: numba's inliner copies IR through auvbench's faster copy)",
+    "AUVBENCH_PIPELINE": "auvbench or numba (numba: compile with numba's own pipeline, not auvbench.core.jit_pipeline)",
     "AUVBENCH_CACHE_DIR": "a folder for the compiled-code cache",
     "AUVBENCH_SCHEDULER": "a Dask scheduler address (the --scheduler option)",
     "AUVBENCH_PROMISE_ONLY": "0 or 1 (the trust tests: check the promise, not the exact messages)",
@@ -117,8 +117,10 @@ def check_environment(environ=None) -> None:
             positive_number(name, text)
         elif name == "AUVBENCH_LANES":
             lanes_width(text)
-        elif name in ("AUVBENCH_JIT", "AUVBENCH_INLINE_COPY", "AUVBENCH_PROMISE_ONLY"):
+        elif name in ("AUVBENCH_JIT", "AUVBENCH_PROMISE_ONLY"):
             word(name, ("0", "1"), "1", text)
+        elif name == "AUVBENCH_PIPELINE":
+            word(name, ("auvbench", "numba"), "auvbench", text)
         elif name == "AUVBENCH_CACHE_DIR":
             if text and os.path.exists(text) and not os.path.isdir(text):
                 raise LimitError(f"{name}: expected a folder, got a file: {text}")

@@ -152,6 +152,9 @@ def test_a_report_builder_turns_a_missing_key_into_the_files_damage(tmp_path):
         ("AUVBENCH_LANES", "257", False),
         ("AUVBENCH_JIT", "0", True),
         ("AUVBENCH_JIT", "off", False),
+        ("AUVBENCH_PIPELINE", "numba", True),
+        ("AUVBENCH_PIPELINE", "1", False),
+        ("AUVBENCH_INLINE_COPY", "1", False),  # the switch of the inliner patch, which is gone
         ("AUVBENCH_SCHEDULER", "tcp://h:1", True),
         ("AUVBENCH_CACHEDIR", "/tmp", False),
     ],
