@@ -1,28 +1,32 @@
 """auvbench's numba pipeline: numba's own passes, two of them in versions whose time grows with the size of the IR
 rather than with its square (used by :mod:`auvbench.core.jit` for every function it compiles).
 
-Every equation is a kernel inlined into its callers (``inline="always"``), so the closed loop reaches numba as
-one function of ~1,400 blocks and ~15,000 statements. Two of numba's passes then cost more than everything else:
+Every equation is a kernel inlined into its callers (``inline="always"``), so the lanes engine's step loop
+reaches numba as one function of ~1,400 blocks and ~15,000 statements. Two of numba's passes then cost more than
+everything else:
 
 - **Inlining** (numba's ``InlineInlinables``): for each of the ~400 call sites of a kernel, numba translates the
   kernel's bytecode and runs its untyped passes again (its own inlinings included), then copies its IR twice,
   block by block, each block's copy with a deepcopy memo of its own, so that each copies the kernel's whole
   variable scope again (numba/numba#8989): blocks × variables. :class:`InlineKernels` runs a kernel's untyped
   passes once per compile (``_MEMO``: sin's IR is made once, then copied to its 53 call sites) and copies it once
-  per call site with one memo (one scope copy). The steps after the copy are numba's, through its own helpers:
-  relabel, rename the callee's variables into the caller's scope, bind the arguments, split the caller's block,
-  turn returns into jumps.
+  per call site with one memo (one scope copy; a large one, called once, is not copied at all: :data:`CONSUME`).
+  The steps after the copy are numba's, through its own helpers: relabel, rename the callee's variables into the
+  caller's scope, bind the arguments, split the caller's block, turn returns into jumps.
 - **SSA reconstruction** (numba's ``ReconstructSSA``): for each of the ~350 variables assigned more than once
   (loop counters, the phis of conditional expressions, the result of a kernel with several returns), numba
   rewrites every statement of every block twice. :func:`reconstruct_ssa` runs the same two rewrites, with
   numba's own handlers, over the blocks where that variable appears (a rewrite leaves every other block as it
   is) and puts the phi nodes numba would put where numba would put them.
 
-Neither changes what is computed: the same statements in the same order, the same SSA form with variables of
-other names (tests/unit/test_jit_pipeline.py compares the machine code of a tree of kernels with numba's
-pipeline and this one). Nothing of numba is patched: the two passes are ours, in a pipeline of ours
-(``pipeline_class``), built on numba's public pass machinery and some of its helper functions; a numba without
-those helpers gets its own pipeline (:data:`AVAILABLE` False), as does ``AUVBENCH_PIPELINE=numba``.
+Both end as numba's do, but without the live-variable sets of every block (:func:`postprocess`).
+
+Neither changes what is computed: the same statements in the same order (the inlined variables named
+otherwise), the same SSA form; tests/unit/test_jit_pipeline.py compares the machine code of a tree of kernels
+compiled by numba's pipeline and by this one, and the SSA form of both reconstructions. Nothing of numba is
+patched: the two passes are ours, in a pipeline of ours (``pipeline_class``), built on numba's public pass
+machinery and some of its helper functions; a numba without those helpers gets its own pipeline
+(:data:`AVAILABLE` False), as does ``AUVBENCH_PIPELINE=numba``.
 """
 
 from __future__ import annotations
