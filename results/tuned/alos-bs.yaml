@@ -57,7 +57,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 2.0136525959665073
-  default_objective_value: 17.48142663428091
+  objective_value: 2.0136525959665432
+  default_objective_value: 17.481426634280925
   gains_at_bounds: [k_beta]
   auvbench_version: 0.1.0

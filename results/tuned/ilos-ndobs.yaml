@@ -62,7 +62,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 1.4440189366615417
-  default_objective_value: 13.325219893411909
+  objective_value: 1.4440189366613139
+  default_objective_value: 13.325219893411944
   gains_at_bounds: [k_r]
   auvbench_version: 0.1.0

@@ -57,7 +57,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 1.4025148446282658
-  default_objective_value: 13.253508313576182
+  objective_value: 1.402514844628316
+  default_objective_value: 13.25350831357617
   gains_at_bounds: [k_r]
   auvbench_version: 0.1.0

@@ -62,7 +62,7 @@ provenance:
     metrics: [y_e_rmse, z_e_rmse]
     divergence_penalty: 10.0
     torque_penalty: 1.0
-  objective_value: 1.7685368297631696
-  default_objective_value: 18.64639627602694
+  objective_value: 1.7685368297631914
+  default_objective_value: 18.64639627602695
   gains_at_bounds: []
   auvbench_version: 0.1.0
