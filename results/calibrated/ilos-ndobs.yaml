@@ -54,7 +54,7 @@ provenance:
   budget: 16000
   simulations: 16000
   search_seed: 0
-  loss: 0.0183638423459096
+  loss: 0.018363842345909494
   scenarios: [case1, case2]
   gains_at_bounds: [k_theta, k_q, h]
   auvbench_version: 0.1.0

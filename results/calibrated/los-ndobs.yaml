@@ -3,11 +3,11 @@ description: 'Method II: conventional LOS (constant look-ahead) + NDO-based back
   sliding-mode control -- calibrated to the paper''s Tables 2-3'
 name: los-ndobs-calibrated
 label: II LOS+NDOBS, calibrated
-guidance: {type: los, lookahead: 2.193459685466359}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.7846544808148547,
-  k_psi: 1.6808867837725252, k_u: 1.0, k_q: 0.8250500748419822, k_r: 1.8252249894323909,
-  h_1: 0.7325140940469334, h_2: 0.7325140940469334, h_3: 0.7325140940469334, k_delta_1: 0.00010000000000144385,
-  k_delta_2: 0.00010000000000144385, k_delta_3: 0.00010000000000144385, epsilon: 0.05,
+guidance: {type: los, lookahead: 2.193459432463602}
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.7846547317009713,
+  k_psi: 1.6808874933009255, k_u: 1.0, k_q: 0.8250495159520358, k_r: 1.8252231054791948,
+  h_1: 0.7325142526512256, h_2: 0.7325142526512256, h_3: 0.7325142526512256, k_delta_1: 0.00010000000000045483,
+  k_delta_2: 0.00010000000000045483, k_delta_3: 0.00010000000000045483, epsilon: 0.05,
   T_f: 0.05, u_d: 1.8}
 variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
@@ -49,7 +49,7 @@ provenance:
   budget: 16000
   simulations: 16000
   search_seed: 0
-  loss: 0.5237592262517643
+  loss: 0.5237592262517501
   scenarios: [case1, case2]
   gains_at_bounds: [k_delta]
   auvbench_version: 0.1.0

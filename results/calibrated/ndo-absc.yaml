@@ -3,12 +3,12 @@ description: 'Method IV (proposed): ALOS guidance + NDO-based backstepping slidi
   control (NDO-ABSC) -- calibrated to the paper''s Tables 2-3'
 name: ndo-absc-calibrated
 label: IV NDO-ABSC, calibrated
-guidance: {type: alos, k_alpha: 0.38889184786954584, k_beta: 0.6064209872897928, k_ct: 1.0,
+guidance: {type: alos, k_alpha: 0.3888918546818888, k_beta: 0.6064209882594218, k_ct: 1.0,
   k_cu: 1.0, leakage: 0.0, freeze_on_saturation: false}
-controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.500000000001765,
-  k_psi: 7.999999999914804, k_u: 1.0, k_q: 0.20000000000042478, k_r: 9.999999999803913,
-  h_1: 0.5000000000105815, h_2: 0.5000000000105815, h_3: 0.5000000000105815, k_delta_1: 0.1008288112821419,
-  k_delta_2: 0.1008288112821419, k_delta_3: 0.1008288112821419, epsilon: 0.05, T_f: 0.05,
+controller: {type: backstepping, observer: true, k_b: 1.0, k_1: 1.0, k_theta: 0.5000000000011882,
+  k_psi: 7.999999999956363, k_u: 1.0, k_q: 0.20000000000172574, k_r: 9.99999999994115,
+  h_1: 0.5000000000022675, h_2: 0.5000000000022675, h_3: 0.5000000000022675, k_delta_1: 0.10082880051275546,
+  k_delta_2: 0.10082880051275546, k_delta_3: 0.10082880051275546, epsilon: 0.05, T_f: 0.05,
   u_d: 1.8}
 variants: {frame: standard, sgn: tanh, observer_input: achieved}
 thrust_limits: {X: null, M: null, N: null}
@@ -54,7 +54,7 @@ provenance:
   budget: 16000
   simulations: 16000
   search_seed: 0
-  loss: 0.27671035364220303
+  loss: 0.27671035364199476
   scenarios: [case1, case2]
   gains_at_bounds: [k_theta, k_psi, k_q, k_r, h]
   auvbench_version: 0.1.0
