@@ -59,7 +59,8 @@ AVAILABLE = word("AUVBENCH_PIPELINE", ("auvbench", "numba"), "auvbench") == "auv
     hasattr(module, name) for module, names in _HELPERS for name in names
 )
 
-_MEMO: dict | None = None  # py_func -> its untyped IR (its own kernels inlined), while a top-level compile runs
+_MEMO: dict | None = None  # py_func -> (its untyped IR, its own kernels inlined; its statement count), while a
+# top-level compile runs
 
 
 def _always_inlined(func_ir, expr):
@@ -87,11 +88,12 @@ CONSUME = 1000
 def _callee_ir(worker, py_func):
     """The kernel's untyped IR with its own kernels inlined, made once per compile, and whether the caller
     gets it to keep (a large one, dropped from the memo) or must copy it."""
-    got = _MEMO.get(py_func)
-    if got is None:
-        got = _MEMO[py_func] = worker.run_untyped_passes(py_func)
-        icc.callee_ir_validator(got)
-    if sum(len(blk.body) for blk in got.blocks.values()) >= CONSUME:
+    if py_func not in _MEMO:
+        made = worker.run_untyped_passes(py_func)
+        icc.callee_ir_validator(made)
+        _MEMO[py_func] = made, sum(len(blk.body) for blk in made.blocks.values())
+    got, size = _MEMO[py_func]
+    if size >= CONSUME:
         del _MEMO[py_func]
         return got, True
     return got, False
@@ -102,7 +104,7 @@ def inline_call(caller_ir, block, i, callee_ir, freevars, owned: bool = False):
     (none if ``owned``: the callee's IR is the caller's to change): the callee's blocks are placed into the
     caller in place of the call at ``block.body[i]``; returns the new (label, block) pairs (the block after
     the call, then the callee's)."""
-    # one memo: the scope all the blocks point to is copied once
+    # a copy with one memo: the scope all the blocks point to is copied once
     blocks = dict(callee_ir.blocks) if owned else copy.deepcopy(callee_ir.blocks)
     scope, instr = block.scope, block.body[i]
     call_expr = instr.value
@@ -233,17 +235,11 @@ def reconstruct_ssa(blocks: dict) -> dict:
         for label, phis in phimap.items():
             blk = blocks[label]
             if label not in part:  # a block the variable did not appear in: a new one, as numba's rewrite makes
-                blk = blocks[label] = _copy_block(blk)
+                blk = blocks[label] = blk.copy()
             blk.body = phis + blk.body
     if compute_cfg_from_blocks(blocks) != cfg:
         raise RuntimeError("CFG mutated in SSA pass")
     return blocks
-
-
-def _copy_block(blk):
-    new = ir.Block(scope=blk.scope, loc=blk.loc)
-    new.body = list(blk.body)
-    return new
 
 
 @register_pass(mutates_CFG=False, analysis_only=False)
